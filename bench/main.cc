@@ -1,0 +1,20 @@
+// The `ecaif` command line.
+
+#include <CLI/CLI.hpp>
+
+#include "bench/infer_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ecaif: Environment-Centric Active Inference benchmark harness"};
+  app.set_version_flag("--version", std::string("ecaif ") + ECAIF_VERSION);
+  app.require_subcommand(1);
+  ecaif::bench::AddInferCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // usage errors exit with 2 (CLI11's own code for --help and --version is 0)
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  return 0;
+}

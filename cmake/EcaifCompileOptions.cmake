@@ -1,0 +1,18 @@
+# Warning, sanitizer and Eigen options shared by every ecaif target.
+add_library(ecaif_options INTERFACE)
+target_compile_options(ecaif_options INTERFACE -Wall -Wextra -Wpedantic)
+if(ECAIF_WERROR)
+  target_compile_options(ecaif_options INTERFACE -Werror)
+endif()
+if(ECAIF_SANITIZE)
+  target_compile_options(ecaif_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                 -fno-sanitize-recover=undefined)
+  target_link_options(ecaif_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(ECAIF_EIGEN_NAN_INIT)
+  target_compile_definitions(ecaif_options INTERFACE EIGEN_INITIALIZE_MATRICES_BY_NAN)
+endif()
+# include paths start at the repository root: #include "core/inference.h"
+target_include_directories(ecaif_options INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(ecaif_options INTERFACE
+  ECAIF_VERSION="${PROJECT_VERSION}" ECAIF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

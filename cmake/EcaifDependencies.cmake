@@ -1,0 +1,36 @@
+# Third-party packages, all from Debian 12 (scripts/setup installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(mujoco 2.2 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+# OMPL 1.5.2 has no imported target and its OMPL_LIBRARIES names boost libraries that
+# libompl-dev does not install: link libompl.so alone (NOTES.md).
+find_path(OMPL_INCLUDE_DIR ompl/config.h PATH_SUFFIXES ompl-1.5 REQUIRED)
+find_library(OMPL_LIBRARY ompl REQUIRED)
+find_package(Boost REQUIRED)
+add_library(ecaif_ompl INTERFACE)
+target_include_directories(ecaif_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
+target_link_libraries(ecaif_ompl INTERFACE ${OMPL_LIBRARY})
+
+if(ECAIF_WITH_OSMESA)
+  find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+  find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+  add_library(ecaif_osmesa INTERFACE)
+  target_include_directories(ecaif_osmesa SYSTEM INTERFACE ${OSMESA_INCLUDE_DIR})
+  target_link_libraries(ecaif_osmesa INTERFACE ${OSMESA_LIBRARY})
+  target_compile_definitions(ecaif_osmesa INTERFACE ECAIF_WITH_OSMESA=1)
+endif()
+
+if(ECAIF_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(ECAIF_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()

@@ -1,0 +1,16 @@
+# ecaif_core: discrete active inference (pymdp numpy semantics). Eigen only.
+add_library(ecaif_core
+  action_selection.cc
+  agent.cc
+  expected_free_energy.cc
+  generative_model.cc
+  inference.cc
+  maths.cc
+  planner.cc
+  planners/enumerate.cc
+  planners/tree.cc
+  policies.cc
+)
+add_library(ecaif::core ALIAS ecaif_core)
+target_link_libraries(ecaif_core PUBLIC Eigen3::Eigen PRIVATE ecaif_options)
+target_include_directories(ecaif_core PUBLIC ${PROJECT_SOURCE_DIR})

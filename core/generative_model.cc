@@ -1,0 +1,195 @@
+#include "core/generative_model.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace ecaif::core {
+namespace {
+
+// Throws std::invalid_argument with the pieces of `parts` streamed together.
+template <typename... Parts>
+[[noreturn]] void Fail(const Parts&... parts) {
+  std::ostringstream message;
+  (message << ... << parts);
+  throw std::invalid_argument(message.str());
+}
+
+// Checks that every column of `m` is a finite, non-negative distribution.
+void ValidateColumns(const SparseMatrix& m, const std::string& name, double tolerance) {
+  for (int col = 0; col < m.outerSize(); ++col) {
+    double total = 0.0;
+    for (SparseMatrix::InnerIterator it(m, col); it; ++it) {
+      if (!std::isfinite(it.value()) || it.value() < 0.0) {
+        Fail(name, ": entry (", it.row(), ", ", col, ") is ", it.value(),
+             ", expected a finite probability >= 0");
+      }
+      total += it.value();
+    }
+    if (std::abs(total - 1.0) > tolerance) {
+      Fail(name, ": column ", col, " sums to ", total, ", expected 1 (within ", tolerance, ")");
+    }
+  }
+}
+
+// Checks that `v` is a finite, non-negative distribution of `size` entries.
+void ValidateDistribution(const Eigen::VectorXd& v, Eigen::Index size, const std::string& name,
+                          double tolerance) {
+  if (v.size() != size) Fail(name, ": has ", v.size(), " entries, expected ", size);
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i]) || v[i] < 0.0) {
+      Fail(name, ": entry ", i, " is ", v[i], ", expected a finite probability >= 0");
+    }
+  }
+  if (std::abs(v.sum() - 1.0) > tolerance) {
+    Fail(name, ": sums to ", v.sum(), ", expected 1 (within ", tolerance, ")");
+  }
+}
+
+}  // namespace
+
+int NumControls(const GenerativeModel& model, int f) {
+  return static_cast<int>(model.B[static_cast<std::size_t>(f)].size());
+}
+
+std::vector<int> NumControls(const GenerativeModel& model) {
+  std::vector<int> counts;
+  counts.reserve(model.B.size());
+  for (const auto& b : model.B) counts.push_back(static_cast<int>(b.size()));
+  return counts;
+}
+
+std::size_t NumJointStates(const std::vector<int>& num_states) {
+  std::size_t total = 1;
+  for (int n : num_states) total *= static_cast<std::size_t>(n);
+  return total;
+}
+
+std::size_t FlatIndex(const std::vector<int>& num_states, const std::vector<int>& tuple) {
+  std::size_t flat = 0;
+  for (std::size_t f = 0; f < num_states.size(); ++f) {
+    flat = flat * static_cast<std::size_t>(num_states[f]) + static_cast<std::size_t>(tuple[f]);
+  }
+  return flat;
+}
+
+std::vector<int> StateTuple(const std::vector<int>& num_states, std::size_t flat) {
+  std::vector<int> tuple(num_states.size());
+  for (std::size_t f = num_states.size(); f-- > 0;) {
+    const auto n = static_cast<std::size_t>(num_states[f]);
+    tuple[f] = static_cast<int>(flat % n);
+    flat /= n;
+  }
+  return tuple;
+}
+
+Eigen::VectorXd JointBelief(const Belief& qs) {
+  Eigen::VectorXd joint = qs.at(0);
+  for (std::size_t f = 1; f < qs.size(); ++f) {
+    Eigen::VectorXd next(joint.size() * qs[f].size());
+    for (Eigen::Index i = 0; i < joint.size(); ++i) {
+      next.segment(i * qs[f].size(), qs[f].size()) = joint[i] * qs[f];
+    }
+    joint = std::move(next);
+  }
+  return joint;
+}
+
+void ValidateModel(const GenerativeModel& model, double tolerance) {
+  const std::size_t num_factors = model.num_states.size();
+  const std::size_t num_modalities = model.num_obs.size();
+  if (num_factors == 0) Fail("model: num_states is empty, expected at least one factor");
+  if (num_modalities == 0) Fail("model: num_obs is empty, expected at least one modality");
+  for (std::size_t f = 0; f < num_factors; ++f) {
+    if (model.num_states[f] < 1) {
+      Fail("model: num_states[", f, "] is ", model.num_states[f], ", expected >= 1");
+    }
+  }
+  for (std::size_t m = 0; m < num_modalities; ++m) {
+    if (model.num_obs[m] < 1)
+      Fail("model: num_obs[", m, "] is ", model.num_obs[m], ", expected >= 1");
+  }
+  const auto joint = static_cast<Eigen::Index>(NumJointStates(model.num_states));
+
+  if (model.A.size() != num_modalities) {
+    Fail("A: has ", model.A.size(), " modalities, expected ", num_modalities);
+  }
+  for (std::size_t m = 0; m < num_modalities; ++m) {
+    const std::string name = "A[" + std::to_string(m) + "]";
+    if (model.A[m].rows() != model.num_obs[m] || model.A[m].cols() != joint) {
+      Fail(name, ": is ", model.A[m].rows(), " x ", model.A[m].cols(), ", expected ",
+           model.num_obs[m], " x ", joint, " (observations x joint states)");
+    }
+    ValidateColumns(model.A[m], name, tolerance);
+  }
+
+  if (model.B.size() != num_factors)
+    Fail("B: has ", model.B.size(), " factors, expected ", num_factors);
+  for (std::size_t f = 0; f < num_factors; ++f) {
+    if (model.B[f].empty()) Fail("B[", f, "]: has no controls, expected at least one");
+    for (std::size_t u = 0; u < model.B[f].size(); ++u) {
+      const std::string name = "B[" + std::to_string(f) + "][" + std::to_string(u) + "]";
+      const int n = model.num_states[f];
+      if (model.B[f][u].rows() != n || model.B[f][u].cols() != n) {
+        Fail(name, ": is ", model.B[f][u].rows(), " x ", model.B[f][u].cols(), ", expected ", n,
+             " x ", n);
+      }
+      ValidateColumns(model.B[f][u], name, tolerance);
+    }
+  }
+
+  if (model.C.size() != num_modalities)
+    Fail("C: has ", model.C.size(), " modalities, expected ", num_modalities);
+  for (std::size_t m = 0; m < num_modalities; ++m) {
+    if (model.C[m].size() != model.num_obs[m]) {
+      Fail("C[", m, "]: has ", model.C[m].size(), " entries, expected ", model.num_obs[m]);
+    }
+    for (Eigen::Index i = 0; i < model.C[m].size(); ++i) {
+      if (!std::isfinite(model.C[m][i]))
+        Fail("C[", m, "]: entry ", i, " is ", model.C[m][i], ", expected a finite number");
+    }
+  }
+
+  if (model.D.size() != num_factors)
+    Fail("D: has ", model.D.size(), " factors, expected ", num_factors);
+  for (std::size_t f = 0; f < num_factors; ++f) {
+    ValidateDistribution(model.D[f], model.num_states[f], "D[" + std::to_string(f) + "]",
+                         tolerance);
+  }
+
+  for (Eigen::Index i = 0; i < model.E.size(); ++i) {
+    if (!std::isfinite(model.E[i]) || model.E[i] < 0.0) {
+      Fail("E: entry ", i, " is ", model.E[i], ", expected a finite probability >= 0");
+    }
+  }
+}
+
+void ValidateObservation(const GenerativeModel& model, const Observation& obs) {
+  if (obs.size() != model.num_obs.size()) {
+    Fail("observation: has ", obs.size(), " modalities, expected ", model.num_obs.size());
+  }
+  for (std::size_t m = 0; m < obs.size(); ++m) {
+    if (obs[m] != kMissingObservation && (obs[m] < 0 || obs[m] >= model.num_obs[m])) {
+      Fail("observation: modality ", m, " is ", obs[m], ", expected 0..", model.num_obs[m] - 1,
+           " or missing");
+    }
+  }
+}
+
+void ValidateBelief(const GenerativeModel& model, const Belief& qs, double tolerance) {
+  if (qs.size() != model.num_states.size()) {
+    Fail("belief: has ", qs.size(), " factors, expected ", model.num_states.size());
+  }
+  for (std::size_t f = 0; f < qs.size(); ++f) {
+    ValidateDistribution(qs[f], model.num_states[f], "belief[" + std::to_string(f) + "]",
+                         tolerance);
+  }
+}
+
+SparseMatrix ToSparse(const Eigen::MatrixXd& dense) {
+  SparseMatrix sparse = dense.sparseView(1.0, 0.0);
+  sparse.makeCompressed();
+  return sparse;
+}
+
+}  // namespace ecaif::core

@@ -1,0 +1,90 @@
+#include "core/planner.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "core/maths.h"
+#include "core/planners/common.h"
+
+namespace ecaif::core {
+
+std::string PlannerName(PlannerKind kind) {
+  return kind == PlannerKind::kEnumerate ? "enumerate" : "tree";
+}
+
+PlannerKind ParsePlannerKind(const std::string& name) {
+  if (name == "enumerate") return PlannerKind::kEnumerate;
+  if (name == "tree") return PlannerKind::kTree;
+  throw std::invalid_argument("planner is '" + name + "', expected 'enumerate' or 'tree'");
+}
+
+PolicyPosterior InferPolicies(const GenerativeModel& model, const Belief& qs,
+                              const PlannerOptions& options) {
+  if (options.policy_len < 1) {
+    throw std::invalid_argument("policy_len is " + std::to_string(options.policy_len) +
+                                ", expected >= 1");
+  }
+  if (options.kind == PlannerKind::kEnumerate) return InferPoliciesEnumerate(model, qs, options);
+  return InferPoliciesTree(model, qs, options);
+}
+
+namespace planners {
+
+Eigen::VectorXd LogPolicyPrior(const GenerativeModel& model, std::size_t num_policies) {
+  if (model.E.size() == 0) {
+    return Eigen::VectorXd::Constant(
+        static_cast<Eigen::Index>(num_policies),
+        std::log(1.0 / static_cast<double>(num_policies) + kLogEpsilon));
+  }
+  if (static_cast<std::size_t>(model.E.size()) != num_policies) {
+    throw std::invalid_argument("E has " + std::to_string(model.E.size()) + " entries, expected " +
+                                std::to_string(num_policies) + " (one per policy)");
+  }
+  return LogStable(model.E);
+}
+
+std::vector<Eigen::VectorXd> MarginalsFromFirstActions(const std::vector<int>& num_controls,
+                                                       const Eigen::VectorXd& first_action_log_q) {
+  std::vector<Eigen::VectorXd> marginals;
+  for (int n : num_controls) marginals.push_back(Eigen::VectorXd::Zero(n));
+  for (Eigen::Index a = 0; a < first_action_log_q.size(); ++a) {
+    const double q = std::exp(first_action_log_q[a]);
+    const std::vector<int> action = JointAction(num_controls, static_cast<std::size_t>(a));
+    for (std::size_t f = 0; f < num_controls.size(); ++f) marginals[f][action[f]] += q;
+  }
+  for (auto& m : marginals) m /= m.sum();
+  return marginals;
+}
+
+void FinishFromPolicies(const GenerativeModel& model, const PlannerOptions& options,
+                        PolicyPosterior& posterior) {
+  const std::vector<int> num_controls = NumControls(model);
+  const std::size_t num_policies = posterior.policies.size();
+  posterior.q_pi = Softmax(options.gamma * posterior.G + LogPolicyPrior(model, num_policies));
+
+  // policies are in construct order, so the first joint action is the slowest digit
+  const auto per_step = static_cast<Eigen::Index>(NumJointActions(num_controls));
+  const Eigen::Index per_first = static_cast<Eigen::Index>(num_policies) / per_step;
+  posterior.first_action_best_G =
+      Eigen::VectorXd::Constant(per_step, -std::numeric_limits<double>::infinity());
+  Eigen::VectorXd first_q = Eigen::VectorXd::Zero(per_step);
+  posterior.action_marginals.clear();
+  for (int n : num_controls) posterior.action_marginals.push_back(Eigen::VectorXd::Zero(n));
+  for (std::size_t p = 0; p < num_policies; ++p) {
+    const Eigen::Index first = static_cast<Eigen::Index>(p) / per_first;
+    const auto pi = static_cast<Eigen::Index>(p);
+    first_q[first] += posterior.q_pi[pi];
+    posterior.first_action_best_G[first] =
+        std::max(posterior.first_action_best_G[first], posterior.G[pi]);
+    for (std::size_t f = 0; f < num_controls.size(); ++f) {
+      posterior.action_marginals[f][posterior.policies[p].at(0, static_cast<int>(f))] +=
+          posterior.q_pi[pi];
+    }
+  }
+  posterior.first_action_log_q = first_q.array().log().matrix();
+  for (auto& m : posterior.action_marginals) m /= m.sum();
+}
+
+}  // namespace planners
+}  // namespace ecaif::core

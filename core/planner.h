@@ -1,0 +1,91 @@
+#pragma once
+
+// Policy inference: expected free energy of every policy, the policy posterior q(pi) and the
+// action marginals. Two implementations give the same numbers:
+//  - kEnumerate (core/planners/enumerate.cc): pymdp's update_posterior_policies, one policy at
+//    a time; the reference.
+//  - kTree (core/planners/tree.cc): the policy tree evaluated once per shared prefix, with
+//    memoised subtrees whose predicted beliefs coincide, and log-sum-exp accumulation of the
+//    marginals; deep horizons without enumerating leaves.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/generative_model.h"
+#include "core/policies.h"
+
+namespace ecaif::core {
+
+enum class PlannerKind { kEnumerate, kTree };
+
+// Returns "enumerate" or "tree".
+std::string PlannerName(PlannerKind kind);
+
+// Parses "enumerate" or "tree"; throws std::invalid_argument otherwise.
+PlannerKind ParsePlannerKind(const std::string& name);
+
+struct PlannerOptions {
+  // Planning horizon in steps (pymdp policy_len), >= 1.
+  int policy_len = 1;
+  // Policy precision (pymdp gamma): q(pi) = softmax(gamma G + ln E).
+  double gamma = 16.0;
+  // Include the expected-utility term.
+  bool use_utility = true;
+  // Include the state-information-gain term.
+  bool use_states_info_gain = true;
+  PlannerKind kind = PlannerKind::kTree;
+  // The tree planner fills per-policy G, q_pi and policies only while the number of policies
+  // is at most this; the action marginals are always exact.
+  std::size_t max_materialized_policies = 100'000;
+  // Tree planner, up to this many policies: every belief entry is kept and only bitwise-equal
+  // beliefs share a subtree, so G and q_pi equal enumeration's to rounding, including the
+  // 1e-14-sized effects of belief tails that decide pymdp's argmax among near-ties.
+  std::size_t exact_tree_policies = 256;
+  // Tree planner, above exact_tree_policies: predicted beliefs whose entries all differ by at
+  // most this share one memoised subtree. Their values then agree to this order, far inside
+  // 1e-9.
+  double memo_tolerance = 1e-12;
+  // Tree planner, above exact_tree_policies: belief entries below this are dropped from
+  // predicted beliefs, as long as the dropped mass stays below memo_tolerance; their effect on
+  // G is below 40 * that mass per step.
+  double belief_floor = 1e-14;
+};
+
+// The result of policy inference for one decision.
+struct PolicyPosterior {
+  // Number of policies (NumJointActions^policy_len, saturating).
+  std::size_t num_policies = 0;
+  // Per policy, in construct order; empty when not materialised (too many policies).
+  std::vector<Policy> policies;
+  Eigen::VectorXd G;          // utility + info_gain (pymdp's sign)
+  Eigen::VectorXd utility;    // expected-utility term, summed over the horizon
+  Eigen::VectorXd info_gain;  // state-information-gain term, summed over the horizon
+  Eigen::VectorXd q_pi;       // softmax(gamma G + ln E)
+  // Per first joint action (flat index, JointAction order): the best G of any policy that
+  // starts with it, and log of the summed q(pi) of those policies (-inf when they have none).
+  Eigen::VectorXd first_action_best_G;
+  Eigen::VectorXd first_action_log_q;
+  // action_marginals[f][u]: summed q(pi) of the policies whose first action for factor f is u.
+  std::vector<Eigen::VectorXd> action_marginals;
+  // Tree planner statistics: distinct predicted beliefs evaluated, memo hits.
+  std::size_t nodes_evaluated = 0;
+  std::size_t memo_hits = 0;
+};
+
+// Infers the policy posterior from the current belief `qs` with the planner options.kind.
+// Throws std::invalid_argument on inconsistent sizes (E of the wrong length, policy_len < 1)
+// and when kEnumerate would exceed 10 million policies. A non-uniform E requires kEnumerate
+// or a materialisable tree (the tree planner then falls back to enumeration).
+PolicyPosterior InferPolicies(const GenerativeModel& model, const Belief& qs,
+                              const PlannerOptions& options);
+
+// Reference implementation (pymdp update_posterior_policies + action marginals).
+PolicyPosterior InferPoliciesEnumerate(const GenerativeModel& model, const Belief& qs,
+                                       const PlannerOptions& options);
+
+// Tree implementation; equal to InferPoliciesEnumerate within 1e-9 (see PlannerOptions).
+PolicyPosterior InferPoliciesTree(const GenerativeModel& model, const Belief& qs,
+                                  const PlannerOptions& options);
+
+}  // namespace ecaif::core

@@ -1,0 +1,47 @@
+// The reference planner: pymdp's update_posterior_policies, one policy at a time.
+
+#include "core/expected_free_energy.h"
+#include "core/inference.h"
+#include "core/planner.h"
+#include "core/planners/common.h"
+
+namespace ecaif::core {
+
+PolicyPosterior InferPoliciesEnumerate(const GenerativeModel& model, const Belief& qs,
+                                       const PlannerOptions& options) {
+  const std::vector<int> num_controls = NumControls(model);
+  PolicyPosterior posterior;
+  posterior.policies = ConstructPolicies(num_controls, options.policy_len);
+  posterior.num_policies = posterior.policies.size();
+  const auto n = static_cast<Eigen::Index>(posterior.num_policies);
+  posterior.G = Eigen::VectorXd::Zero(n);
+  posterior.utility = Eigen::VectorXd::Zero(n);
+  posterior.info_gain = Eigen::VectorXd::Zero(n);
+  const std::vector<Eigen::VectorXd> log_preferences = LogPreferences(model);
+
+  Action step(num_controls.size());
+  for (Eigen::Index p = 0; p < n; ++p) {
+    const Policy& policy = posterior.policies[static_cast<std::size_t>(p)];
+    // roll the belief forward through the policy, scoring every future step
+    Belief predicted = qs;
+    double utility = 0.0;
+    double info_gain = 0.0;
+    for (int t = 0; t < policy.horizon; ++t) {
+      for (int f = 0; f < policy.num_factors; ++f)
+        step[static_cast<std::size_t>(f)] = policy.at(t, f);
+      predicted = PredictStates(model, predicted, step);
+      if (options.use_utility) {
+        utility += ExpectedUtility(PredictObservations(model, predicted), log_preferences);
+      }
+      if (options.use_states_info_gain) info_gain += StatesInfoGain(model, predicted);
+      ++posterior.nodes_evaluated;
+    }
+    posterior.utility[p] = utility;
+    posterior.info_gain[p] = info_gain;
+    posterior.G[p] = utility + info_gain;
+  }
+  planners::FinishFromPolicies(model, options, posterior);
+  return posterior;
+}
+
+}  // namespace ecaif::core

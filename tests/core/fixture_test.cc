@@ -1,0 +1,82 @@
+// Reproduces every golden fixture made with the real pymdp 0.0.7.1 (numpy), with both
+// planners: qs, G, q_pi, action marginals and probabilities within 1e-9, actions equal.
+
+#include <string>
+#include <tuple>
+
+#include <gtest/gtest.h>
+
+#include "bench/model_file.h"
+#include "core/agent.h"
+
+namespace ecaif::core {
+namespace {
+
+constexpr double kTolerance = 1e-9;
+
+void ExpectNear(const Eigen::VectorXd& actual, const Eigen::VectorXd& expected,
+                const std::string& what) {
+  ASSERT_EQ(actual.size(), expected.size()) << what;
+  for (Eigen::Index i = 0; i < actual.size(); ++i) {
+    EXPECT_NEAR(actual[i], expected[i], kTolerance) << what << "[" << i << "]";
+  }
+}
+
+void ExpectNear(const std::vector<Eigen::VectorXd>& actual,
+                const std::vector<Eigen::VectorXd>& expected, const std::string& what) {
+  ASSERT_EQ(actual.size(), expected.size()) << what;
+  for (std::size_t f = 0; f < actual.size(); ++f) {
+    ExpectNear(actual[f], expected[f], what + "[" + std::to_string(f) + "]");
+  }
+}
+
+class FixtureTest : public testing::TestWithParam<std::tuple<std::string, PlannerKind>> {};
+
+TEST_P(FixtureTest, ReproducesPymdpStepByStep) {
+  const auto& [name, planner] = GetParam();
+  const bench::ModelFile file = bench::LoadModelFile("tests/testdata/pymdp/" + name + ".json");
+  AgentOptions options = file.options;
+  options.planner.kind = planner;
+
+  // the file's policies are pymdp's construct_policies order
+  const std::vector<Policy> policies =
+      ConstructPolicies(NumControls(file.model), options.planner.policy_len);
+  ASSERT_EQ(policies.size(), file.policies.size());
+  for (std::size_t p = 0; p < policies.size(); ++p) {
+    for (int t = 0; t < policies[p].horizon; ++t) {
+      for (int f = 0; f < policies[p].num_factors; ++f) {
+        ASSERT_EQ(policies[p].at(t, f),
+                  file.policies[p][static_cast<std::size_t>(t)][static_cast<std::size_t>(f)]);
+      }
+    }
+  }
+
+  Rng rng(0);
+  AgentBeliefs beliefs;
+  ASSERT_FALSE(file.steps.empty());
+  for (std::size_t k = 0; k < file.steps.size(); ++k) {
+    SCOPED_TRACE("step " + std::to_string(k));
+    const bench::ModelFileStep& step = file.steps[k];
+    const Decision decision = Decide(file.model, options, beliefs, step.obs, rng);
+    ExpectNear(decision.qs, *step.qs, "qs");
+    ExpectNear(decision.policies.G, *step.G, "G");
+    ExpectNear(decision.policies.q_pi, *step.q_pi, "q_pi");
+    ExpectNear(decision.policies.action_marginals, *step.action_marginals, "action_marginals");
+    ExpectNear(decision.action_probabilities, *step.action_probabilities, "action_probabilities");
+    EXPECT_EQ(decision.action, *step.action);
+    beliefs = Remember(decision, *step.action);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Pymdp, FixtureTest,
+    testing::Combine(testing::Values("random_1f_L1", "random_1f_L2", "random_2f_L2_noinfogain",
+                                     "random_3f_L2", "tmaze_L2", "world_baseline_ur5e_P12_L2",
+                                     "world_ecaif_P5_L1"),
+                     testing::Values(PlannerKind::kEnumerate, PlannerKind::kTree)),
+    [](const testing::TestParamInfo<FixtureTest::ParamType>& info) {
+      return std::get<0>(info.param) + "_" + PlannerName(std::get<1>(info.param));
+    });
+
+}  // namespace
+}  // namespace ecaif::core

@@ -1,0 +1,153 @@
+// Property tests of policy inference, and a randomised cross-check of the tree planner against
+// enumeration on seeded random models (several factors, horizons 1 to 4).
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/expected_free_energy.h"
+#include "core/inference.h"
+#include "core/planner.h"
+
+namespace ecaif::core {
+namespace {
+
+// Returns a random column-stochastic matrix; with `deterministic`, each column is one-hot.
+Eigen::MatrixXd RandomStochastic(int rows, int cols, bool deterministic, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> uniform(0.01, 1.0);
+  std::uniform_int_distribution<int> pick(0, rows - 1);
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(rows, cols);
+  for (int c = 0; c < cols; ++c) {
+    if (deterministic) {
+      m(pick(rng), c) = 1.0;
+    } else {
+      for (int r = 0; r < rows; ++r) m(r, c) = uniform(rng);
+      m.col(c) /= m.col(c).sum();
+    }
+  }
+  return m;
+}
+
+// Returns a random model: factor sizes, modality sizes and control counts as given.
+GenerativeModel RandomModel(const std::vector<int>& num_states, const std::vector<int>& num_obs,
+                            const std::vector<int>& num_controls, bool deterministic_b,
+                            std::mt19937_64& rng) {
+  GenerativeModel model;
+  model.num_states = num_states;
+  model.num_obs = num_obs;
+  const int joint = static_cast<int>(NumJointStates(num_states));
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int o : num_obs) {
+    model.A.push_back(ToSparse(RandomStochastic(o, joint, false, rng)));
+    Eigen::VectorXd c(o);
+    for (int i = 0; i < o; ++i) c[i] = normal(rng);
+    model.C.push_back(c);
+  }
+  for (std::size_t f = 0; f < num_states.size(); ++f) {
+    std::vector<SparseMatrix> b;
+    for (int u = 0; u < num_controls[f]; ++u) {
+      b.push_back(ToSparse(RandomStochastic(num_states[f], num_states[f], deterministic_b, rng)));
+    }
+    model.B.push_back(std::move(b));
+    model.D.push_back(RandomStochastic(num_states[f], 1, false, rng).col(0));
+  }
+  ValidateModel(model);
+  return model;
+}
+
+struct Case {
+  std::vector<int> num_states, num_obs, num_controls;
+  bool deterministic_b;
+};
+
+class TreeVersusEnumerationTest : public testing::TestWithParam<int> {};
+
+TEST_P(TreeVersusEnumerationTest, SameTermsMarginalsAndAction) {
+  const int horizon = GetParam();
+  const std::vector<Case> cases = {
+      {{4}, {3}, {3}, false},
+      {{5}, {5, 2}, {4}, true},
+      {{3, 2}, {4, 3}, {2, 2}, false},
+      {{3, 4, 2}, {4, 3, 5}, {3, 1, 2}, true},
+  };
+  std::mt19937_64 rng(1234 + static_cast<unsigned>(horizon));
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    SCOPED_TRACE("case " + std::to_string(c) + ", horizon " + std::to_string(horizon));
+    const Case& spec = cases[c];
+    const GenerativeModel model =
+        RandomModel(spec.num_states, spec.num_obs, spec.num_controls, spec.deterministic_b, rng);
+    Observation obs;
+    for (int o : spec.num_obs) obs.push_back(std::uniform_int_distribution<int>(0, o - 1)(rng));
+    const Belief qs = InferStates(model, obs, model.D);
+
+    PlannerOptions options;
+    options.policy_len = horizon;
+    options.kind = PlannerKind::kEnumerate;
+    const PolicyPosterior reference = InferPolicies(model, qs, options);
+
+    // the tree, materialising every policy
+    options.kind = PlannerKind::kTree;
+    const PolicyPosterior tree = InferPolicies(model, qs, options);
+    ASSERT_EQ(tree.G.size(), reference.G.size());
+    EXPECT_LT((tree.G - reference.G).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((tree.utility - reference.utility).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((tree.info_gain - reference.info_gain).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((tree.q_pi - reference.q_pi).cwiseAbs().maxCoeff(), 1e-9);
+
+    // the tree by log-sum-exp alone, as for horizons too deep to enumerate, both with exact
+    // beliefs and with the memo tolerance and belief floor of deep horizons
+    options.max_materialized_policies = 0;
+    for (const std::size_t exact_limit : {std::size_t{10'000}, std::size_t{0}}) {
+      options.exact_tree_policies = exact_limit;
+      const PolicyPosterior deep = InferPolicies(model, qs, options);
+      EXPECT_EQ(deep.G.size(), 0);
+      for (std::size_t f = 0; f < reference.action_marginals.size(); ++f) {
+        EXPECT_LT((deep.action_marginals[f] - reference.action_marginals[f]).cwiseAbs().maxCoeff(),
+                  1e-9);
+      }
+      EXPECT_LT((deep.first_action_best_G - reference.first_action_best_G).cwiseAbs().maxCoeff(),
+                1e-9);
+      for (Eigen::Index a = 0; a < reference.first_action_log_q.size(); ++a) {
+        EXPECT_NEAR(std::exp(deep.first_action_log_q[a]), std::exp(reference.first_action_log_q[a]),
+                    1e-9);
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Horizons, TreeVersusEnumerationTest, testing::Values(1, 2, 3, 4));
+
+TEST(PlannerPropertiesTest, NormalisedFiniteAndNonNegativeInformationGain) {
+  std::mt19937_64 rng(99);
+  for (int trial = 0; trial < 20; ++trial) {
+    const GenerativeModel model = RandomModel({3, 2}, {3, 2}, {3, 2}, trial % 2 == 0, rng);
+    const Belief qs = InferStates(model, {trial % 3, trial % 2}, model.D);
+    for (const auto& q : qs) EXPECT_NEAR(q.sum(), 1.0, 1e-12);
+    PlannerOptions options;
+    options.policy_len = 2;
+    options.kind = PlannerKind::kEnumerate;
+    const PolicyPosterior posterior = InferPolicies(model, qs, options);
+    EXPECT_NEAR(posterior.q_pi.sum(), 1.0, 1e-12);
+    EXPECT_TRUE(posterior.utility.allFinite());
+    EXPECT_GE(posterior.info_gain.minCoeff(), -1e-12);
+    for (const auto& m : posterior.action_marginals) EXPECT_NEAR(m.sum(), 1.0, 1e-12);
+    // the one-step information gain is a mutual information: >= 0 and <= H(states)
+    const double gain = StatesInfoGain(model, qs);
+    EXPECT_GE(gain, -1e-12);
+  }
+}
+
+TEST(PlannerPropertiesTest, RejectsBadOptions) {
+  std::mt19937_64 rng(5);
+  GenerativeModel model = RandomModel({3}, {3}, {2}, false, rng);
+  PlannerOptions options;
+  options.policy_len = 0;
+  EXPECT_THROW(InferPolicies(model, model.D, options), std::invalid_argument);
+  options.policy_len = 2;
+  model.E = Eigen::VectorXd::Constant(3, 1.0 / 3);  // 4 policies, 3 entries
+  options.kind = PlannerKind::kEnumerate;
+  EXPECT_THROW(InferPolicies(model, model.D, options), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ecaif::core
