@@ -1,0 +1,120 @@
+// The model-file reader and `ecaif infer`: the fixture format as it is, and one clear error per
+// kind of bad file.
+
+#include "bench/model_file.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "bench/infer_command.h"
+
+namespace ecaif::bench {
+namespace {
+
+// A valid one-factor model file: 2 states, 2 observations, 2 controls, one step.
+std::string ValidFile() {
+  return R"({"format": "ecaif-aif-fixture/1", "name": "tiny",
+    "model": {"A": [{"shape": [2, 2], "data": [0.9, 0.2, 0.1, 0.8]}],
+              "B": [{"shape": [2, 2, 2], "nonzeros": [[0, 0, 0, 1.0], [1, 1, 0, 1.0], [1, 0, 1, 1.0], [0, 1, 1, 1.0]]}],
+              "C": [[0.0, 2.0]], "D": [[0.5, 0.5]], "E": null},
+    "agent": {"policy_len": 2},
+    "steps": [{"obs": [0]}, {"obs": [1]}]})";
+}
+
+// Returns the message of the ModelFileError that parsing `text` throws ("" if none).
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseModelFile(text, "bad.json");
+  } catch (const ModelFileError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+TEST(ModelFileTest, ReadsDenseAndSparseArrays) {
+  const ModelFile file = ParseModelFile(ValidFile(), "tiny.json");
+  EXPECT_EQ(file.model.num_states, std::vector<int>{2});
+  EXPECT_EQ(file.model.num_obs, std::vector<int>{2});
+  ASSERT_EQ(file.model.B[0].size(), 2u);
+  EXPECT_EQ(file.model.B[0][1].coeff(1, 0), 1.0);  // B[s'=1, s=0, u=1]
+  EXPECT_EQ(file.model.A[0].coeff(1, 0), 0.1);     // A[o=1, s=0]
+  EXPECT_EQ(file.options.planner.policy_len, 2);
+  EXPECT_EQ(file.steps.size(), 2u);
+}
+
+TEST(ModelFileTest, NamesTheFileThePlaceAndWhatWasExpected) {
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "0.1, 0.8]", "0.1]")),
+            "bad.json: model.A[0].data: expected 4 entries for shape [2,2], found 3");
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "[0.5, 0.5]", "[0.7, 0.5]")),
+            "bad.json: model.D[0]: sums to 1.2, expected 1 (within 1e-06)");
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "0.9, 0.2", "0.9, 0.3")),
+            "bad.json: model.A[0]: column 1 sums to 1.1, expected 1 (within 1e-06)");
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "[1, 0, 1, 1.0]", "[2, 0, 1, 1.0]")),
+            "bad.json: model.B[0].nonzeros[2][0]: expected an index in 0..1, found 2");
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "{\"obs\": [1]}", "{\"obs\": [5]}")),
+            "bad.json: steps[1].obs: observation: modality 0 is 5, expected 0..1 or missing");
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "\"policy_len\": 2", "\"policy_len\": 0")),
+            "bad.json: agent.policy_len: expected >= 1, found 0");
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "ecaif-aif-fixture/1", "other")),
+            "bad.json: format: expected \"ecaif-aif-fixture/1\", found \"other\"");
+  const std::string syntax =
+      ErrorOf(Replace(ValidFile(), "\"name\": \"tiny\",", "\"name\": \"tiny\",,"));
+  EXPECT_EQ(syntax.rfind("bad.json:1:", 0), 0u) << syntax;
+  EXPECT_NE(syntax.find("not valid JSON"), std::string::npos) << syntax;
+}
+
+TEST(ModelFileTest, InferPrintsTheFixtureFieldsForEveryStep) {
+  const ModelFile file = ParseModelFile(ValidFile(), "tiny.json");
+  InferRequest request;
+  const nlohmann::json out = RunInfer(file, request);
+  ASSERT_EQ(out["steps"].size(), 2u);
+  for (const char* key :
+       {"qs", "G", "q_pi", "action_marginals", "action_probabilities", "action"}) {
+    EXPECT_TRUE(out["steps"][0].contains(key)) << key;
+  }
+  EXPECT_EQ(out["num_policies"], 4);
+  // the planners agree on the printed results
+  request.planner = core::PlannerKind::kEnumerate;
+  const nlohmann::json reference = RunInfer(file, request);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(out["steps"][k]["action"], reference["steps"][k]["action"]);
+    for (std::size_t p = 0; p < 4; ++p) {
+      EXPECT_NEAR(out["steps"][k]["q_pi"][p].get<double>(),
+                  reference["steps"][k]["q_pi"][p].get<double>(), 1e-12);
+    }
+  }
+}
+
+TEST(InferCommandTest, BadFileExitsWithTwoAndOneLine) {
+  const std::string bad = testing::TempDir() + "/ecaif_bad_model.json";
+  std::ofstream(bad) << Replace(ValidFile(), "[0.5, 0.5]", "[0.7, 0.5]");
+  const std::string command =
+      std::string(ECAIF_BINARY_DIR) + "/bin/ecaif infer " + bad + " > /dev/null 2> " + bad + ".err";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::ifstream err(bad + ".err");
+  std::string line;
+  std::getline(err, line);
+  EXPECT_EQ(line, "ecaif infer: " + bad + ": model.D[0]: sums to 1.2, expected 1 (within 1e-06)");
+}
+
+TEST(InferCommandTest, MissingFileExitsWithTwo) {
+  const std::string command =
+      std::string(ECAIF_BINARY_DIR) + "/bin/ecaif infer /nonexistent/model.json > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+}
+
+}  // namespace
+}  // namespace ecaif::bench
