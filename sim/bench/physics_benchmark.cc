@@ -1,0 +1,84 @@
+// Physics benchmark of models/scene.xml: steps per second inside the harness (Simulation::Step,
+// gravity compensation included) against the `mujoco-testspeed` sample on the same file, in one
+// run, and the planning time per skill move. Run from the repository root:
+//   build/bin/ecaif_physics_benchmark
+// The counter `harness_vs_testspeed` is the ratio of the two step rates (target >= 0.9).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "sim/simulation.h"
+#include "sim/skills.h"
+
+namespace ecaif::sim {
+namespace {
+
+const std::string kScene = std::string(ECAIF_SOURCE_DIR) + "/models/scene.xml";
+constexpr int kSteps = 20000;
+
+// Steps per second that mujoco-testspeed reports for the scene (single thread), 0 on failure.
+double TestspeedStepsPerSecond() {
+  const std::string command = "mujoco-testspeed " + kScene + " " + std::to_string(kSteps) +
+                              " 1 0 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return 0.0;
+  char line[512];
+  double rate = 0.0;
+  while (std::fgets(line, sizeof(line), pipe) != nullptr) {
+    std::sscanf(line, " Steps per second : %lf", &rate);
+  }
+  pclose(pipe);
+  return rate;
+}
+
+// The same number of steps from the same initial state (qpos0) as testspeed, in the harness.
+void BM_HarnessStepsVsTestspeed(benchmark::State& state) {
+  double harness_rate = 0.0;
+  for (auto _ : state) {
+    Simulation simulation = Simulation::Load(kScene);
+    const auto start = std::chrono::steady_clock::now();
+    simulation.Step(kSteps);
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+    harness_rate = kSteps / elapsed.count();
+  }
+  const double testspeed_rate = TestspeedStepsPerSecond();
+  state.counters["harness_steps_per_s"] = harness_rate;
+  state.counters["testspeed_steps_per_s"] = testspeed_rate;
+  state.counters["harness_vs_testspeed"] = testspeed_rate > 0 ? harness_rate / testspeed_rate : 0;
+}
+BENCHMARK(BM_HarnessStepsVsTestspeed)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Median wall time of the motion plans of a pick at P7-like target and a place (UR5e).
+void BM_PlanningTimePerMove(benchmark::State& state) {
+  std::vector<double> times;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    Simulation simulation = Simulation::Load(kScene, "home");
+    RobotConfig ur5e;
+    ur5e.prefix = "ur5e";
+    SkillRunner skills(simulation, {ur5e});
+    const int arm = skills.RobotIndex("ur5e");
+    const mjModel& model = simulation.model();
+    // targets: the P7 and P12 sites of the scene
+    const int p7 = mj_name2id(&model, mjOBJ_SITE, "P7");
+    const int p12 = mj_name2id(&model, mjOBJ_SITE, "P12");
+    for (int site : {p7, p12}) {
+      const SkillResult result =
+          skills.Move(arm, {model.site_pos[3 * site], model.site_pos[3 * site + 1]}, seed++);
+      times.insert(times.end(), result.planning_times.begin(), result.planning_times.end());
+    }
+  }
+  std::sort(times.begin(), times.end());
+  state.counters["median_plan_ms"] = times.empty() ? 0 : 1e3 * times[times.size() / 2];
+  state.counters["plans"] = static_cast<double>(times.size());
+}
+BENCHMARK(BM_PlanningTimePerMove)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+}  // namespace
+}  // namespace ecaif::sim
+
+BENCHMARK_MAIN();

@@ -1,0 +1,142 @@
+#include "sim/render.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+#include <utility>
+
+#include <png.h>
+
+#include "sim/simulation.h"
+
+#if defined(ECAIF_WITH_OSMESA)
+#include <GL/osmesa.h>
+#endif
+
+namespace ecaif::sim {
+
+#if defined(ECAIF_WITH_OSMESA)
+struct Renderer::Impl {
+  const mjModel* model = nullptr;
+  int width = 0;
+  int height = 0;
+  OSMesaContext context = nullptr;
+  std::vector<unsigned char> buffer;
+  mjvScene scene;
+  mjvCamera camera;
+  mjvOption option;
+  mjrContext mjr;
+
+  ~Impl() {
+    mjr_freeContext(&mjr);
+    mjv_freeScene(&scene);
+    if (context != nullptr) {
+      OSMesaDestroyContext(context);
+    }
+  }
+};
+
+Renderer::Renderer(const mjModel& model, int width, int height) : impl_(new Impl) {
+  if (width <= 0 || height <= 0 || width > model.vis.global.offwidth ||
+      height > model.vis.global.offheight) {
+    throw SimError("render size " + std::to_string(width) + "x" + std::to_string(height) +
+                   " must be positive and within the model's offscreen buffer " +
+                   std::to_string(model.vis.global.offwidth) + "x" +
+                   std::to_string(model.vis.global.offheight));
+  }
+  InstallMujocoHandlers();
+  Impl& impl = *impl_;
+  impl.model = &model;
+  impl.width = width;
+  impl.height = height;
+  mjv_defaultScene(&impl.scene);
+  mjv_defaultCamera(&impl.camera);
+  mjv_defaultOption(&impl.option);
+  mjr_defaultContext(&impl.mjr);
+  // the OSMesa context must be current before mjr_makeContext
+  impl.context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
+  if (impl.context == nullptr) {
+    throw SimError("OSMesa context creation failed");
+  }
+  impl.buffer.resize(static_cast<size_t>(width) * height * 4);
+  if (!OSMesaMakeCurrent(impl.context, impl.buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
+    throw SimError("OSMesa make current failed");
+  }
+  mjv_makeScene(&model, &impl.scene, 2000);
+  mjr_makeContext(&model, &impl.mjr, mjFONTSCALE_100);
+  mjr_setBuffer(mjFB_OFFSCREEN, &impl.mjr);
+  if (impl.mjr.currentBuffer != mjFB_OFFSCREEN) {
+    throw SimError("MuJoCo offscreen buffer is not available");
+  }
+}
+
+Image Renderer::Render(const mjData& data, const std::string& camera) {
+  Impl& impl = *impl_;
+  const int camera_id = mj_name2id(impl.model, mjOBJ_CAMERA, camera.c_str());
+  if (camera_id < 0) {
+    throw SimError("no camera '" + camera + "' in the model");
+  }
+  OSMesaMakeCurrent(impl.context, impl.buffer.data(), GL_UNSIGNED_BYTE, impl.width, impl.height);
+  impl.camera.type = mjCAMERA_FIXED;
+  impl.camera.fixedcamid = camera_id;
+  // mjv_updateScene only reads the data
+  mjv_updateScene(impl.model, const_cast<mjData*>(&data), &impl.option, nullptr, &impl.camera,
+                  mjCAT_ALL, &impl.scene);
+  const mjrRect viewport = {0, 0, impl.width, impl.height};
+  mjr_render(viewport, &impl.scene, &impl.mjr);
+  Image image;
+  image.width = impl.width;
+  image.height = impl.height;
+  std::vector<unsigned char> bottom_up(static_cast<size_t>(impl.width) * impl.height * 3);
+  mjr_readPixels(bottom_up.data(), nullptr, viewport, &impl.mjr);
+  // OpenGL rows run bottom to top
+  image.rgb.resize(bottom_up.size());
+  const size_t row = static_cast<size_t>(impl.width) * 3;
+  for (int y = 0; y < impl.height; ++y) {
+    std::copy_n(bottom_up.data() + (impl.height - 1 - y) * row, row, image.rgb.data() + y * row);
+  }
+  return image;
+}
+#else
+struct Renderer::Impl {};
+
+Renderer::Renderer(const mjModel&, int, int) {
+  throw SimError("offscreen rendering needs OSMesa: configure with -DECAIF_WITH_OSMESA=ON");
+}
+
+Image Renderer::Render(const mjData&, const std::string&) { return {}; }
+#endif
+
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+void WritePng(const std::filesystem::path& path, const Image& image) {
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgb.size() != static_cast<size_t>(image.width) * image.height * 3) {
+    throw SimError("WritePng: image is empty or its buffer does not match its size");
+  }
+  FILE* file = std::fopen(path.string().c_str(), "wb");
+  if (file == nullptr) {
+    throw SimError("cannot open '" + path.string() + "' for writing");
+  }
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
+  if (png == nullptr || info == nullptr || setjmp(png_jmpbuf(png)) != 0) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(file);
+    throw SimError("libpng failed writing '" + path.string() + "'");
+  }
+  png_init_io(png, file);
+  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < image.height; ++y) {
+    png_write_row(png, image.rgb.data() + static_cast<size_t>(y) * image.width * 3);
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  std::fclose(file);
+}
+
+}  // namespace ecaif::sim

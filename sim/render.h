@@ -1,0 +1,48 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <mujoco/mujoco.h>
+
+namespace ecaif::sim {
+
+// An RGB image, rows top to bottom, 3 bytes per pixel: size width * height * 3.
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb;
+};
+
+// Offscreen renderer of one model through OSMesa (software OpenGL: no X server, EGL or GPU).
+// It creates and makes current an OSMesa context before mjr_makeContext, as MuJoCo 2.2.2
+// requires. The model must outlive the renderer; one renderer per thread. Movable, not copyable.
+class Renderer {
+ public:
+  // Creates a renderer of `width` x `height` pixels for `model`. Throws SimError when OSMesa is
+  // not available (built without ECAIF_WITH_OSMESA), the context cannot be created, or the size
+  // is not positive or exceeds the model's <visual><global offwidth/offheight>.
+  Renderer(const mjModel& model, int width, int height);
+  ~Renderer();
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Renders `data` (kinematics must be current) from the named fixed camera. Throws SimError
+  // when the model has no such camera.
+  Image Render(const mjData& data, const std::string& camera);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Writes an image as an 8-bit RGB PNG with libpng. Throws SimError when the file cannot be
+// written or the image is empty or inconsistent.
+void WritePng(const std::filesystem::path& path, const Image& image);
+
+}  // namespace ecaif::sim

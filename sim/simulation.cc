@@ -1,0 +1,361 @@
+#include "sim/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <csetjmp>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ecaif::sim {
+namespace {
+
+// per-thread error plumbing: where a MuJoCo error jumps to, and the messages recorded;
+// nothing here refers to a model or data
+thread_local std::jmp_buf* active_jump = nullptr;
+thread_local char last_error[1024] = {0};
+thread_local std::vector<std::string> recorded_messages;
+
+extern "C" void HandleMujocoError(const char* message) {
+  std::snprintf(last_error, sizeof(last_error), "%s", message);
+  if (active_jump != nullptr) {
+    std::longjmp(*active_jump, 1);
+  }
+  std::fprintf(stderr, "ecaif: MuJoCo error outside a guarded call: %s\n", message);
+  std::abort();
+}
+
+extern "C" void HandleMujocoWarning(const char* message) {
+  recorded_messages.emplace_back(message);
+}
+
+// The guarded frames below hold no object with a destructor: longjmp may leave them.
+using StepFunction = void (*)(const mjModel*, mjData*);
+
+bool GuardedStep(StepFunction function, const mjModel* model, mjData* data) {
+  std::jmp_buf jump;
+  std::jmp_buf* previous = active_jump;
+  active_jump = &jump;
+  if (setjmp(jump) != 0) {
+    active_jump = previous;
+    return false;
+  }
+  function(model, data);
+  active_jump = previous;
+  return true;
+}
+
+bool GuardedLoad(const char* path, char* error, int error_size, mjModel** model) {
+  std::jmp_buf jump;
+  std::jmp_buf* previous = active_jump;
+  active_jump = &jump;
+  if (setjmp(jump) != 0) {
+    active_jump = previous;
+    return false;
+  }
+  *model = mj_loadXML(path, nullptr, error, error_size);
+  active_jump = previous;
+  return true;
+}
+
+bool GuardedMakeData(const mjModel* model, mjData** data) {
+  std::jmp_buf jump;
+  std::jmp_buf* previous = active_jump;
+  active_jump = &jump;
+  if (setjmp(jump) != 0) {
+    active_jump = previous;
+    return false;
+  }
+  *data = mj_makeData(model);
+  active_jump = previous;
+  return true;
+}
+
+void CallOrThrow(StepFunction function, const mjModel* model, mjData* data, const char* what) {
+  if (!GuardedStep(function, model, data)) {
+    recorded_messages.emplace_back(last_error);
+    throw SimError(std::string("MuJoCo error in ") + what + ": " + last_error);
+  }
+}
+
+bool EndsWith(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string NameOf(const mjModel& model, mjtObj type, int id) {
+  const char* name = mj_id2name(&model, type, id);
+  return name != nullptr ? std::string(name) : "#" + std::to_string(id);
+}
+
+int IdOf(const mjModel& model, mjtObj type, const std::string& name) {
+  return mj_name2id(&model, type, name.c_str());
+}
+
+template <typename T>
+void CopyInto(std::vector<T>& destination, const T* source, int size) {
+  destination.assign(source, source + size);
+}
+
+void CheckedCopy(const std::vector<mjtNum>& source, mjtNum* destination, int size,
+                 const char* field) {
+  if (static_cast<int>(source.size()) != size) {
+    throw std::invalid_argument(std::string("RestoreState: ") + field + " has " +
+                                std::to_string(source.size()) + " entries, the model needs " +
+                                std::to_string(size));
+  }
+  std::copy(source.begin(), source.end(), destination);
+}
+
+}  // namespace
+
+void InstallMujocoHandlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_error = HandleMujocoError;
+    mju_user_warning = HandleMujocoWarning;
+  });
+}
+
+std::vector<std::string> TakeMujocoMessages() {
+  std::vector<std::string> messages;
+  messages.swap(recorded_messages);
+  return messages;
+}
+
+MjModelPtr LoadModel(const std::filesystem::path& mjcf) {
+  InstallMujocoHandlers();
+  char error[1024] = {0};
+  mjModel* raw = nullptr;
+  const std::string path = mjcf.string();
+  if (!GuardedLoad(path.c_str(), error, sizeof(error), &raw)) {
+    throw SimError("cannot load '" + path + "': " + last_error);
+  }
+  if (raw == nullptr) {
+    throw SimError("cannot load '" + path + "': " + error);
+  }
+  if (error[0] != '\0') {
+    recorded_messages.emplace_back(std::string("load warning in '") + path + "': " + error);
+  }
+  return MjModelPtr(raw);
+}
+
+const char* SimStatusName(SimStatus status) {
+  switch (status) {
+    case SimStatus::kOk:
+      return "ok";
+    case SimStatus::kWarning:
+      return "warning";
+    case SimStatus::kUnstable:
+      return "unstable";
+  }
+  return "unknown";
+}
+
+Simulation Simulation::Load(const std::filesystem::path& mjcf, const std::string& keyframe) {
+  MjModelPtr model = LoadModel(mjcf);
+  mjData* raw = nullptr;
+  if (!GuardedMakeData(model.get(), &raw) || raw == nullptr) {
+    throw SimError("cannot make data for '" + mjcf.string() + "': " + last_error);
+  }
+  Simulation simulation(std::move(model), MjDataPtr(raw));
+  if (!keyframe.empty()) {
+    simulation.ResetToKeyframe(keyframe);
+  }
+  return simulation;
+}
+
+Simulation::Simulation(MjModelPtr model, MjDataPtr data)
+    : model_(std::move(model)), data_(std::move(data)) {
+  const mjModel& m = *model_;
+  // gravity compensation on the joints of every "<joint>_servo" actuator
+  for (int i = 0; i < m.nu; ++i) {
+    if (m.actuator_trntype[i] == mjTRN_JOINT && EndsWith(NameOf(m, mjOBJ_ACTUATOR, i), "_servo")) {
+      compensated_dofs_.push_back(m.jnt_dofadr[m.actuator_trnid[2 * i]]);
+    }
+  }
+  // hands: every "<robot>_tcp" site
+  for (int i = 0; i < m.nsite; ++i) {
+    const std::string name = NameOf(m, mjOBJ_SITE, i);
+    if (!EndsWith(name, "_tcp")) {
+      continue;
+    }
+    const std::string robot = name.substr(0, name.size() - 4);
+    robots_.push_back(robot);
+    tcp_sites_.push_back(i);
+    finger_joints_.push_back(IdOf(m, mjOBJ_JOINT, robot + "_finger_left"));
+    left_pads_.push_back(IdOf(m, mjOBJ_GEOM, robot + "_pad_left"));
+    right_pads_.push_back(IdOf(m, mjOBJ_GEOM, robot + "_pad_right"));
+  }
+  object_body_ = IdOf(m, mjOBJ_BODY, "object");
+  object_geom_ = IdOf(m, mjOBJ_GEOM, "object_geom");
+  Forward();
+}
+
+void Simulation::Forward() { CallOrThrow(mj_forward, model_.get(), data_.get(), "mj_forward"); }
+
+void Simulation::ResetToKeyframe(const std::string& name) {
+  const int key = IdOf(*model_, mjOBJ_KEY, name);
+  if (key < 0) {
+    throw SimError("no keyframe '" + name + "' in the model");
+  }
+  mj_resetDataKeyframe(model_.get(), data_.get(), key);
+  Forward();
+}
+
+void Simulation::SetControl(int actuator_id, double value) {
+  if (actuator_id < 0 || actuator_id >= model_->nu) {
+    throw std::out_of_range("actuator id " + std::to_string(actuator_id) + " not in [0, " +
+                            std::to_string(model_->nu) + ")");
+  }
+  if (model_->actuator_ctrllimited[actuator_id]) {
+    const mjtNum* range = model_->actuator_ctrlrange + 2 * actuator_id;
+    value = std::min(std::max(value, range[0]), range[1]);
+  }
+  data_->ctrl[actuator_id] = value;
+}
+
+void Simulation::ApplyGravityCompensation() {
+  for (int dof : compensated_dofs_) {
+    data_->qfrc_applied[dof] = data_->qfrc_bias[dof];
+  }
+}
+
+SimStatus Simulation::Step(int steps) {
+  for (int i = 0; i < steps; ++i) {
+    // step1 computes qfrc_bias of the current state; compensate before integrating
+    CallOrThrow(mj_step1, model_.get(), data_.get(), "mj_step1");
+    ApplyGravityCompensation();
+    CallOrThrow(mj_step2, model_.get(), data_.get(), "mj_step2");
+    if (Status() == SimStatus::kUnstable) {
+      return SimStatus::kUnstable;
+    }
+  }
+  return Status();
+}
+
+SimStatus Simulation::Status() const {
+  const mjData& d = *data_;
+  for (int w : {mjWARN_BADQACC, mjWARN_BADQPOS, mjWARN_BADQVEL}) {
+    if (d.warning[w].number > 0) {
+      return SimStatus::kUnstable;
+    }
+  }
+  for (int i = 0; i < model_->nq; ++i) {
+    if (!std::isfinite(d.qpos[i])) {
+      return SimStatus::kUnstable;
+    }
+  }
+  for (int w = 0; w < mjNWARNING; ++w) {
+    if (d.warning[w].number > 0) {
+      return SimStatus::kWarning;
+    }
+  }
+  return SimStatus::kOk;
+}
+
+SimState Simulation::SaveState() const {
+  const mjModel& m = *model_;
+  const mjData& d = *data_;
+  SimState state;
+  state.time = d.time;
+  CopyInto(state.qpos, d.qpos, m.nq);
+  CopyInto(state.qvel, d.qvel, m.nv);
+  CopyInto(state.act, d.act, m.na);
+  CopyInto(state.ctrl, d.ctrl, m.nu);
+  CopyInto(state.mocap_pos, d.mocap_pos, 3 * m.nmocap);
+  CopyInto(state.mocap_quat, d.mocap_quat, 4 * m.nmocap);
+  CopyInto(state.qacc_warmstart, d.qacc_warmstart, m.nv);
+  CopyInto(state.qfrc_applied, d.qfrc_applied, m.nv);
+  return state;
+}
+
+void Simulation::RestoreState(const SimState& state) {
+  const mjModel& m = *model_;
+  mjData& d = *data_;
+  CheckedCopy(state.qpos, d.qpos, m.nq, "qpos");
+  CheckedCopy(state.qvel, d.qvel, m.nv, "qvel");
+  CheckedCopy(state.act, d.act, m.na, "act");
+  CheckedCopy(state.ctrl, d.ctrl, m.nu, "ctrl");
+  CheckedCopy(state.mocap_pos, d.mocap_pos, 3 * m.nmocap, "mocap_pos");
+  CheckedCopy(state.mocap_quat, d.mocap_quat, 4 * m.nmocap, "mocap_quat");
+  CheckedCopy(state.qacc_warmstart, d.qacc_warmstart, m.nv, "qacc_warmstart");
+  CheckedCopy(state.qfrc_applied, d.qfrc_applied, m.nv, "qfrc_applied");
+  d.time = state.time;
+  Forward();
+  // mj_forward overwrote the warm start with its own solution: put the saved one back
+  std::copy(state.qacc_warmstart.begin(), state.qacc_warmstart.end(), d.qacc_warmstart);
+}
+
+std::vector<ContactInfo> Simulation::Contacts() const {
+  const mjModel& m = *model_;
+  const mjData& d = *data_;
+  std::vector<ContactInfo> contacts;
+  contacts.reserve(d.ncon);
+  for (int i = 0; i < d.ncon; ++i) {
+    const mjContact& c = d.contact[i];
+    contacts.push_back({NameOf(m, mjOBJ_GEOM, c.geom1), NameOf(m, mjOBJ_GEOM, c.geom2),
+                        NameOf(m, mjOBJ_BODY, m.geom_bodyid[c.geom1]),
+                        NameOf(m, mjOBJ_BODY, m.geom_bodyid[c.geom2]), c.dist});
+  }
+  return contacts;
+}
+
+WorldSnapshot Simulation::Observe() const {
+  const mjModel& m = *model_;
+  const mjData& d = *data_;
+  WorldSnapshot snapshot;
+  snapshot.time = d.time;
+  if (object_body_ >= 0) {
+    const mjtNum* p = d.xpos + 3 * object_body_;
+    const mjtNum* q = d.xquat + 4 * object_body_;
+    snapshot.p_WO = Eigen::Vector3d(p[0], p[1], p[2]);
+    snapshot.R_WO = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+  }
+  // which pads touch the object
+  auto touches_object = [&](int pad) {
+    for (int i = 0; i < d.ncon; ++i) {
+      const mjContact& c = d.contact[i];
+      if ((c.geom1 == pad && c.geom2 == object_geom_) ||
+          (c.geom2 == pad && c.geom1 == object_geom_)) {
+        return true;
+      }
+    }
+    return false;
+  };
+  for (size_t h = 0; h < robots_.size(); ++h) {
+    HandSnapshot hand;
+    hand.robot = robots_[h];
+    const mjtNum* p = d.site_xpos + 3 * tcp_sites_[h];
+    hand.p_WT = Eigen::Vector3d(p[0], p[1], p[2]);
+    if (finger_joints_[h] >= 0) {
+      hand.gripper_opening = 2.0 * d.qpos[m.jnt_qposadr[finger_joints_[h]]];
+    }
+    hand.holding = object_geom_ >= 0 && left_pads_[h] >= 0 && right_pads_[h] >= 0 &&
+                   touches_object(left_pads_[h]) && touches_object(right_pads_[h]);
+    snapshot.hands.push_back(hand);
+  }
+  // contacts of interest: anything but the world's own geoms with the object at rest
+  const int table = IdOf(m, mjOBJ_GEOM, "table");
+  for (int i = 0; i < d.ncon; ++i) {
+    const mjContact& c = d.contact[i];
+    const bool world1 = m.geom_bodyid[c.geom1] == 0;
+    const bool world2 = m.geom_bodyid[c.geom2] == 0;
+    const bool object_on_table = (c.geom1 == object_geom_ && c.geom2 == table) ||
+                                 (c.geom2 == object_geom_ && c.geom1 == table);
+    if ((world1 && world2) || object_on_table) {
+      continue;
+    }
+    snapshot.contacts.push_back({NameOf(m, mjOBJ_GEOM, c.geom1), NameOf(m, mjOBJ_GEOM, c.geom2),
+                                 NameOf(m, mjOBJ_BODY, m.geom_bodyid[c.geom1]),
+                                 NameOf(m, mjOBJ_BODY, m.geom_bodyid[c.geom2]), c.dist});
+  }
+  return snapshot;
+}
+
+}  // namespace ecaif::sim

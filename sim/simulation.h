@@ -1,0 +1,163 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <mujoco/mujoco.h>
+
+namespace ecaif::sim {
+
+// Error of the MuJoCo adapter: a model that does not load, a MuJoCo error raised while stepping,
+// an unknown name. The message carries MuJoCo's own text and, for loads, the file.
+class SimError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Deleters that let std::unique_ptr own MuJoCo's C objects.
+struct MjModelDeleter {
+  void operator()(mjModel* model) const { mj_deleteModel(model); }
+};
+struct MjDataDeleter {
+  void operator()(mjData* data) const { mj_deleteData(data); }
+};
+using MjModelPtr = std::unique_ptr<mjModel, MjModelDeleter>;
+using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
+
+// Installs ecaif's mju_user_error and mju_user_warning handlers (idempotent, thread-safe). The
+// error handler never returns into MuJoCo: inside a guarded call it jumps back to the adapter,
+// which throws SimError; outside one it aborts with the message. The warning handler records
+// the message for TakeMujocoMessages(). Simulation::Load calls this before loading.
+void InstallMujocoHandlers();
+
+// Returns and clears the MuJoCo warning and error messages recorded on the calling thread since
+// the last call (oldest first). Empty when MuJoCo reported nothing.
+std::vector<std::string> TakeMujocoMessages();
+
+// Loads an MJCF file into a model. Throws SimError with MuJoCo's message and the file name when
+// the file does not load; load warnings are recorded like other MuJoCo warnings.
+MjModelPtr LoadModel(const std::filesystem::path& mjcf);
+
+// Health of the simulation after a step, worst first when several apply.
+enum class SimStatus {
+  // No warning, finite state.
+  kOk,
+  // MuJoCo raised a warning that does not make the state unusable (contact or constraint
+  // buffer full, bad inertia).
+  kWarning,
+  // The state is not usable: NaN or huge values in qpos, qvel or qacc (MuJoCo then resets the
+  // data, which the caller must treat as a failed episode).
+  kUnstable,
+};
+
+// Name of a status: "ok", "warning", "unstable".
+const char* SimStatusName(SimStatus status);
+
+// Everything that determines the future of a simulation (MuJoCo 2.2.2 has no mj_getState):
+// time, qpos, qvel, act, ctrl, mocap poses, qacc_warmstart, qfrc_applied. Sizes follow the model.
+struct SimState {
+  double time = 0.0;
+  std::vector<mjtNum> qpos, qvel, act, ctrl, mocap_pos, mocap_quat, qacc_warmstart, qfrc_applied;
+};
+
+// A contact in the world, named for reports and tests.
+struct ContactInfo {
+  // Geom names (MuJoCo ids written as "#id" for unnamed geoms) and the bodies they belong to.
+  std::string geom1, geom2, body1, body2;
+  // Signed distance, m: negative when the geoms overlap.
+  double dist = 0.0;
+};
+
+// One robot hand as observed: a tool site named "<robot>_tcp" and pads "<robot>_pad_left/right".
+struct HandSnapshot {
+  // Robot prefix of the model's names, e.g. "ur5e" or "cobotta".
+  std::string robot;
+  // Tool-site position in the world frame W, m.
+  Eigen::Vector3d p_WT = Eigen::Vector3d::Zero();
+  // Gap between the finger pads, m (twice the left finger slide, 0 when closed).
+  double gripper_opening = 0.0;
+  // True when both pads touch the object (the object is held by contact).
+  bool holding = false;
+};
+
+// A copy of what can be observed of the world at one instant; no pointers into MuJoCo.
+struct WorldSnapshot {
+  // Simulated time, s.
+  double time = 0.0;
+  // Object body pose in W: position (m) and orientation.
+  Eigen::Vector3d p_WO = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond R_WO = Eigen::Quaterniond::Identity();
+  // The hands in the order of the model's "<robot>_tcp" sites.
+  std::vector<HandSnapshot> hands;
+  // Contacts of interest: every contact that involves a robot geom or the object, except the
+  // object resting on the table.
+  std::vector<ContactInfo> contacts;
+};
+
+// The MuJoCo world of one episode: owns its mjModel and mjData, and is the only code that
+// writes them. Gravity is compensated on every joint driven by an actuator whose name ends in
+// "_servo" (qfrc_applied = qfrc_bias before each step). Movable, not copyable.
+class Simulation {
+ public:
+  // Loads the MJCF file and makes its data, reset to the keyframe `keyframe` when it is not
+  // empty. Throws SimError with MuJoCo's message and the file when loading fails, or when the
+  // keyframe does not exist.
+  static Simulation Load(const std::filesystem::path& mjcf, const std::string& keyframe = "");
+
+  // The model, read-only, valid as long as this object lives.
+  const mjModel& model() const { return *model_; }
+  // The live data, read-only (for IK seeds, planning worlds, observation).
+  const mjData& data() const { return *data_; }
+
+  // Resets the data to the named keyframe (qpos, qvel, act, ctrl, mocap, time) and runs
+  // mj_forward. Throws SimError when the keyframe does not exist.
+  void ResetToKeyframe(const std::string& name);
+
+  // Sets the control of actuator `actuator_id` (0 <= id < model.nu), clamped to its ctrlrange.
+  // Throws std::out_of_range for a bad id.
+  void SetControl(int actuator_id, double value);
+
+  // Advances the simulation by `steps` physics steps (>= 0) with gravity compensation. Stops
+  // early and returns kUnstable when the state becomes unusable; throws SimError when MuJoCo
+  // raises an error.
+  SimStatus Step(int steps = 1);
+
+  // Health of the current state: kUnstable on NaN/huge values or a bad-qacc warning count,
+  // kWarning on any other MuJoCo warning count, else kOk.
+  SimStatus Status() const;
+
+  // Copies the full dynamic state (see SimState).
+  SimState SaveState() const;
+  // Restores a state saved from a simulation of the same model and runs mj_forward. Throws
+  // std::invalid_argument when a size does not match the model.
+  void RestoreState(const SimState& state);
+
+  // Observes the world: object pose, hands, contacts of interest, time.
+  WorldSnapshot Observe() const;
+
+  // Every contact currently in the data, named.
+  std::vector<ContactInfo> Contacts() const;
+
+ private:
+  Simulation(MjModelPtr model, MjDataPtr data);
+  void ApplyGravityCompensation();
+  void Forward();
+
+  MjModelPtr model_;
+  MjDataPtr data_;
+  // dof addresses that receive gravity compensation
+  std::vector<int> compensated_dofs_;
+  // ids of the tool sites, left and right pads of every hand, and the object body and geom
+  std::vector<int> tcp_sites_, finger_joints_, left_pads_, right_pads_;
+  std::vector<std::string> robots_;
+  int object_body_ = -1;
+  int object_geom_ = -1;
+};
+
+}  // namespace ecaif::sim

@@ -1,0 +1,449 @@
+#include "sim/skills.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <utility>
+
+#include "sim/attached_object.h"
+#include "sim/ik.h"
+
+namespace ecaif::sim {
+
+struct SkillRunner::Robot {
+  RobotConfig config;
+  ArmSpec arm;
+  // actuator ids of the arm servos (joint order) and of the gripper
+  std::vector<int> servos;
+  int gripper = -1;
+  // bodies of the two pads (allowed to touch the object)
+  int left_pad_body = -1;
+  int right_pad_body = -1;
+  // index of this robot's hand in WorldSnapshot::hands
+  int hand = -1;
+  Eigen::VectorXd q_rest;
+  std::unique_ptr<MotionPlanner> planner;
+};
+
+namespace {
+
+int RequireId(const mjModel& model, mjtObj type, const std::string& name) {
+  const int id = mj_name2id(&model, type, name.c_str());
+  if (id < 0) {
+    throw std::invalid_argument("SkillRunner: the model has no '" + name + "'");
+  }
+  return id;
+}
+
+std::vector<std::string> JointNames(const std::string& prefix) {
+  if (prefix == "ur5e") {
+    return {"ur5e_shoulder_pan", "ur5e_shoulder_lift", "ur5e_elbow",
+            "ur5e_wrist_1",      "ur5e_wrist_2",       "ur5e_wrist_3"};
+  }
+  std::vector<std::string> names;
+  for (int i = 1; i <= 6; ++i) {
+    names.push_back(prefix + "_j" + std::to_string(i));
+  }
+  return names;
+}
+
+// splitmix64: independent seeds for the stages of one skill
+std::uint64_t Mix(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+// Joint-space straight line from a to b with at most `step` rad per joint between points.
+std::vector<Eigen::VectorXd> Interpolate(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                         double step) {
+  const double span = (b - a).cwiseAbs().maxCoeff();
+  const int n = std::max(1, static_cast<int>(std::ceil(span / step)));
+  std::vector<Eigen::VectorXd> path;
+  for (int i = 0; i <= n; ++i) {
+    path.push_back(a + (b - a) * (static_cast<double>(i) / n));
+  }
+  return path;
+}
+
+// Arc length (max-norm) reached at time t of a trapezoidal profile over length S.
+double TrapezoidArc(double t, double S, double v, double a) {
+  const double t_acc = v / a;
+  if (S <= v * t_acc) {
+    // triangular profile
+    const double t_half = std::sqrt(S / a);
+    if (t <= t_half) return 0.5 * a * t * t;
+    const double td = std::min(t, 2 * t_half) - t_half;
+    return 0.5 * S + a * t_half * td - 0.5 * a * td * td;
+  }
+  const double t_total = S / v + t_acc;
+  if (t <= t_acc) return 0.5 * a * t * t;
+  if (t <= t_total - t_acc) return 0.5 * v * t_acc + v * (t - t_acc);
+  const double td = std::min(t, t_total) - (t_total - t_acc);
+  return S - 0.5 * v * t_acc + v * td - 0.5 * a * td * td;
+}
+
+double TrapezoidDuration(double S, double v, double a) {
+  const double t_acc = v / a;
+  if (S <= v * t_acc) return 2 * std::sqrt(S / a);
+  return S / v + t_acc;
+}
+
+}  // namespace
+
+const char* SkillOutcomeName(SkillOutcome outcome) {
+  switch (outcome) {
+    case SkillOutcome::kOk:
+      return "ok";
+    case SkillOutcome::kNothingToGrasp:
+      return "nothing_to_grasp";
+    case SkillOutcome::kNoPath:
+      return "no_path";
+    case SkillOutcome::kIkFailed:
+      return "ik_failed";
+    case SkillOutcome::kOutsideSafetyZone:
+      return "outside_safety_zone";
+    case SkillOutcome::kGraspLost:
+      return "grasp_lost";
+    case SkillOutcome::kTimeout:
+      return "timeout";
+    case SkillOutcome::kUnstable:
+      return "unstable";
+  }
+  return "unknown";
+}
+
+SkillRunner::SkillRunner(Simulation& simulation, const std::vector<RobotConfig>& robots,
+                         const SkillOptions& options)
+    : simulation_(simulation), options_(options) {
+  const mjModel& model = simulation_.model();
+  if (options_.grasp_height < 0) {
+    const int id = RequireId(model, mjOBJ_NUMERIC, "ecaif_grasp_height");
+    options_.grasp_height = model.numeric_data[model.numeric_adr[id]];
+  }
+  object_body_ = RequireId(model, mjOBJ_BODY, "object");
+  const WorldSnapshot snapshot = simulation_.Observe();
+  for (const RobotConfig& config : robots) {
+    auto robot = std::make_unique<Robot>();
+    robot->config = config;
+    const std::vector<std::string> joints = JointNames(config.prefix);
+    robot->arm = MakeArmSpec(model, joints, config.prefix + "_tcp");
+    for (const std::string& joint : joints) {
+      robot->servos.push_back(RequireId(model, mjOBJ_ACTUATOR, joint + "_servo"));
+    }
+    robot->gripper = RequireId(model, mjOBJ_ACTUATOR, config.prefix + "_gripper");
+    robot->left_pad_body =
+        model.geom_bodyid[RequireId(model, mjOBJ_GEOM, config.prefix + "_pad_left")];
+    robot->right_pad_body =
+        model.geom_bodyid[RequireId(model, mjOBJ_GEOM, config.prefix + "_pad_right")];
+    for (size_t h = 0; h < snapshot.hands.size(); ++h) {
+      if (snapshot.hands[h].robot == config.prefix) robot->hand = static_cast<int>(h);
+    }
+    robot->q_rest = GetArmConfiguration(robot->arm, simulation_.data());
+    robot->planner = MakeMotionPlanner(options_.planner, model, robot->arm,
+                                       options_.planner_options);
+    robots_.push_back(std::move(robot));
+  }
+  scratch_.reset(mj_makeData(&model));
+}
+
+SkillRunner::~SkillRunner() = default;
+
+int SkillRunner::RobotIndex(const std::string& prefix) const {
+  for (size_t i = 0; i < robots_.size(); ++i) {
+    if (robots_[i]->config.prefix == prefix) return static_cast<int>(i);
+  }
+  throw std::invalid_argument("SkillRunner: no robot '" + prefix + "'");
+}
+
+const Eigen::VectorXd& SkillRunner::rest_configuration(int robot) const {
+  return robots_.at(robot)->q_rest;
+}
+
+Eigen::VectorXd SkillRunner::CurrentQ(const Robot& robot) const {
+  return GetArmConfiguration(robot.arm, simulation_.data());
+}
+
+bool SkillRunner::Holding(int robot) const {
+  const int hand = robots_.at(robot)->hand;
+  return hand >= 0 && simulation_.Observe().hands[hand].holding;
+}
+
+SkillOutcome SkillRunner::SolvePose(Robot& robot, const Eigen::Vector3d& p_WT,
+                                    const Eigen::VectorXd& seed_q, std::uint64_t seed,
+                                    Eigen::VectorXd* q, std::string* detail) {
+  const mjModel& model = simulation_.model();
+  // the scratch world is the live world, with this arm to be solved
+  std::copy_n(simulation_.data().qpos, model.nq, scratch_->qpos);
+  TopDownPose pose;
+  pose.p_WT = p_WT;
+  pose.yaw = robot.config.grasp_yaw;
+  IkOptions ik;
+  ik.max_restarts = options_.ik_restarts;
+  ik.allowed_contacts = {{robot.left_pad_body, object_body_}, {robot.right_pad_body, object_body_}};
+  std::mt19937_64 rng(seed);
+  const IkResult result = SolveTopDownIk(model, *scratch_, robot.arm, pose, seed_q, rng, ik);
+  *q = result.q;
+  switch (result.status) {
+    case IkStatus::kOk:
+      return SkillOutcome::kOk;
+    case IkStatus::kInCollision:
+      *detail = "target pose blocked: " + result.collision;
+      return SkillOutcome::kNoPath;
+    case IkStatus::kNotConverged:
+    case IkStatus::kOutOfLimits:
+      *detail = std::string("ik ") + IkStatusName(result.status);
+      return SkillOutcome::kIkFailed;
+  }
+  return SkillOutcome::kIkFailed;
+}
+
+void SkillRunner::RunGripper(Robot& robot, double ctrl) {
+  simulation_.SetControl(robot.gripper, ctrl);
+  const int steps = static_cast<int>(options_.grip_time / simulation_.model().opt.timestep);
+  simulation_.Step(steps);
+}
+
+SkillOutcome SkillRunner::Track(Robot& robot, const std::vector<Eigen::VectorXd>& path,
+                                double speed, std::string* detail) {
+  const mjModel& model = simulation_.model();
+  const double dt = model.opt.timestep;
+  // arc length (max-norm, rad) at every path point
+  std::vector<double> arc(path.size(), 0.0);
+  for (size_t i = 1; i < path.size(); ++i) {
+    arc[i] = arc[i - 1] + (path[i] - path[i - 1]).cwiseAbs().maxCoeff();
+  }
+  const double total = arc.back();
+  const double duration = TrapezoidDuration(total, speed, options_.acceleration);
+  // velocity feed-forward cancels the servo's damping lag: ctrl = q + (kv / kp) qdot
+  std::vector<double> lag(robot.servos.size());
+  for (size_t j = 0; j < robot.servos.size(); ++j) {
+    const mjtNum* bias = model.actuator_biasprm + mjNBIAS * robot.servos[j];
+    lag[j] = bias[1] != 0 ? bias[2] / bias[1] : 0.0;
+  }
+  size_t segment = 0;
+  const int steps = total > 0 ? static_cast<int>(std::ceil(duration / dt)) : 0;
+  for (int k = 1; k <= steps; ++k) {
+    const double t = k * dt;
+    const double s = TrapezoidArc(t, total, speed, options_.acceleration);
+    const double s_next = TrapezoidArc(t + dt, total, speed, options_.acceleration);
+    while (segment + 2 < path.size() && arc[segment + 1] < s) ++segment;
+    const double length = arc[segment + 1] - arc[segment];
+    const Eigen::VectorXd direction =
+        length > 0 ? Eigen::VectorXd((path[segment + 1] - path[segment]) / length)
+                   : Eigen::VectorXd::Zero(path[0].size());
+    const double along = std::clamp(s - arc[segment], 0.0, length);
+    const Eigen::VectorXd q_ref = path[segment] + direction * along;
+    const Eigen::VectorXd qdot_ref = direction * ((s_next - s) / dt);
+    for (size_t j = 0; j < robot.servos.size(); ++j) {
+      simulation_.SetControl(robot.servos[j], q_ref[j] + lag[j] * qdot_ref[j]);
+    }
+    if (simulation_.Step(1) == SimStatus::kUnstable) {
+      *detail = "simulation unstable while tracking";
+      return SkillOutcome::kUnstable;
+    }
+  }
+  // hold the goal until the arm settles
+  const Eigen::VectorXd& goal = path.back();
+  for (size_t j = 0; j < robot.servos.size(); ++j) {
+    simulation_.SetControl(robot.servos[j], goal[j]);
+  }
+  const int settle_steps = static_cast<int>(options_.settle_timeout / dt);
+  for (int k = 0; k < settle_steps; ++k) {
+    const Eigen::VectorXd q = CurrentQ(robot);
+    double speed_now = 0.0;
+    for (int j = 0; j < robot.arm.size(); ++j) {
+      speed_now = std::max(speed_now, std::abs(simulation_.data().qvel[robot.arm.dof_adr[j]]));
+    }
+    if ((q - goal).cwiseAbs().maxCoeff() < options_.settle_tolerance && speed_now < 0.05) {
+      return SkillOutcome::kOk;
+    }
+    if (simulation_.Step(1) == SimStatus::kUnstable) {
+      *detail = "simulation unstable while settling";
+      return SkillOutcome::kUnstable;
+    }
+  }
+  *detail = "arm did not settle on its goal";
+  return SkillOutcome::kTimeout;
+}
+
+SkillResult SkillRunner::PlanAndTrack(Robot& robot, const Eigen::VectorXd& q_goal, bool carrying,
+                                      double speed, std::uint64_t seed, SkillResult result) {
+  const mjModel& model = simulation_.model();
+  MotionPlanRequest request;
+  request.q_start = CurrentQ(robot);
+  request.q_goal = q_goal;
+  request.qpos_world = Eigen::Map<const Eigen::VectorXd>(simulation_.data().qpos, model.nq);
+  request.allowed_contacts = {{robot.left_pad_body, object_body_},
+                              {robot.right_pad_body, object_body_}};
+  if (carrying) {
+    request.carried = AttachObject(model, simulation_.data(), robot.arm, "object");
+  }
+  request.time_limit = options_.plan_time_limit;
+  request.seed = seed;
+  const MotionPlanResult plan = robot.planner->Plan(request);
+  result.planning_times.push_back(plan.planning_time + plan.simplify_time);
+  if (plan.status != PlanStatus::kSolved) {
+    result.outcome = SkillOutcome::kNoPath;
+    result.detail = std::string("plan ") + PlanStatusName(plan.status) + " " + plan.message;
+    return result;
+  }
+  result.outcome = Track(robot, plan.dense_path, speed, &result.detail);
+  return result;
+}
+
+SkillResult SkillRunner::GoTo(int index, const Eigen::Vector2d& p_W, std::uint64_t seed) {
+  Robot& robot = *robots_.at(index);
+  const double t0 = simulation_.data().time;
+  SkillResult result;
+  if (robot.config.safety_x_max && p_W.x() > *robot.config.safety_x_max) {
+    result.outcome = SkillOutcome::kOutsideSafetyZone;
+    result.detail = "target x beyond the safety zone";
+    return result;
+  }
+  const Eigen::Vector3d p_pre(p_W.x(), p_W.y(),
+                              options_.table_z + options_.grasp_height + options_.approach_height);
+  Eigen::VectorXd q_pre;
+  result.outcome = SolvePose(robot, p_pre, CurrentQ(robot), Mix(seed, 0), &q_pre, &result.detail);
+  if (result.outcome == SkillOutcome::kOk) {
+    result = PlanAndTrack(robot, q_pre, Holding(index),
+                          Holding(index) ? robot.config.carry_speed : robot.config.free_speed,
+                          Mix(seed, 1), result);
+  }
+  result.sim_time = simulation_.data().time - t0;
+  return result;
+}
+
+SkillResult SkillRunner::Pick(int index, const Eigen::Vector2d& p_W, std::uint64_t seed) {
+  Robot& robot = *robots_.at(index);
+  const double t0 = simulation_.data().time;
+  const double step = options_.planner_options.max_joint_step;
+  SkillResult result;
+  // both poses first: a blocked or unreachable target moves nothing
+  if (robot.config.safety_x_max && p_W.x() > *robot.config.safety_x_max) {
+    result.outcome = SkillOutcome::kOutsideSafetyZone;
+    result.detail = "target x beyond the safety zone";
+    return result;
+  }
+  const double z_grasp = options_.table_z + options_.grasp_height;
+  Eigen::VectorXd q_pre, q_grasp;
+  result.outcome = SolvePose(robot, {p_W.x(), p_W.y(), z_grasp + options_.approach_height},
+                             CurrentQ(robot), Mix(seed, 0), &q_pre, &result.detail);
+  if (result.outcome == SkillOutcome::kOk) {
+    result.outcome = SolvePose(robot, {p_W.x(), p_W.y(), z_grasp}, q_pre, Mix(seed, 1), &q_grasp,
+                               &result.detail);
+  }
+  if (result.outcome != SkillOutcome::kOk) {
+    result.sim_time = simulation_.data().time - t0;
+    return result;
+  }
+  // approach with the gripper open, descend, close
+  simulation_.SetControl(robot.gripper, robot.config.gripper_open);
+  result = PlanAndTrack(robot, q_pre, false, robot.config.free_speed, Mix(seed, 2), result);
+  if (result.outcome == SkillOutcome::kOk) {
+    result.outcome = Track(robot, Interpolate(q_pre, q_grasp, step), robot.config.approach_speed,
+                           &result.detail);
+  }
+  if (result.outcome != SkillOutcome::kOk) {
+    result.sim_time = simulation_.data().time - t0;
+    return result;
+  }
+  RunGripper(robot, 0.0);
+  const HandSnapshot hand = simulation_.Observe().hands[robot.hand];
+  const bool grasped = hand.holding && hand.gripper_opening > options_.min_grasp_opening;
+  if (!grasped) {
+    // nothing between the fingers: reopen, lift, go back to rest (SPEC.md rule 5)
+    RunGripper(robot, robot.config.gripper_open);
+  }
+  result.outcome = Track(robot, Interpolate(q_grasp, q_pre, step), robot.config.approach_speed,
+                         &result.detail);
+  if (result.outcome != SkillOutcome::kOk) {
+    result.sim_time = simulation_.data().time - t0;
+    return result;
+  }
+  if (!grasped) {
+    result = PlanAndTrack(robot, robot.q_rest, false, robot.config.free_speed, Mix(seed, 3),
+                          result);
+    if (result.outcome == SkillOutcome::kOk) result.outcome = SkillOutcome::kNothingToGrasp;
+  } else if (!Holding(index)) {
+    result.outcome = SkillOutcome::kGraspLost;
+    result.detail = "object slipped while lifting";
+  }
+  result.sim_time = simulation_.data().time - t0;
+  return result;
+}
+
+SkillResult SkillRunner::Place(int index, const Eigen::Vector2d& p_W, std::uint64_t seed) {
+  Robot& robot = *robots_.at(index);
+  const double t0 = simulation_.data().time;
+  const double step = options_.planner_options.max_joint_step;
+  SkillResult result;
+  if (robot.config.safety_x_max && p_W.x() > *robot.config.safety_x_max) {
+    result.outcome = SkillOutcome::kOutsideSafetyZone;
+    result.detail = "target x beyond the safety zone";
+    return result;
+  }
+  const double z_place = options_.table_z + options_.grasp_height + options_.place_clearance;
+  Eigen::VectorXd q_pre, q_place;
+  result.outcome = SolvePose(robot, {p_W.x(), p_W.y(), z_place + options_.approach_height},
+                             CurrentQ(robot), Mix(seed, 0), &q_pre, &result.detail);
+  if (result.outcome == SkillOutcome::kOk) {
+    result.outcome = SolvePose(robot, {p_W.x(), p_W.y(), z_place}, q_pre, Mix(seed, 1), &q_place,
+                               &result.detail);
+  }
+  if (result.outcome != SkillOutcome::kOk) {
+    result.sim_time = simulation_.data().time - t0;
+    return result;
+  }
+  // carry gently, set down, release, lift, rest
+  result = PlanAndTrack(robot, q_pre, true, robot.config.carry_speed, Mix(seed, 2), result);
+  if (result.outcome == SkillOutcome::kOk && !Holding(index)) {
+    result.outcome = SkillOutcome::kGraspLost;
+    result.detail = "object slipped while carrying";
+  }
+  if (result.outcome == SkillOutcome::kOk) {
+    result.outcome = Track(robot, Interpolate(q_pre, q_place, step), robot.config.approach_speed,
+                           &result.detail);
+  }
+  if (result.outcome != SkillOutcome::kOk) {
+    result.sim_time = simulation_.data().time - t0;
+    return result;
+  }
+  RunGripper(robot, robot.config.gripper_open);
+  result.outcome = Track(robot, Interpolate(q_place, q_pre, step), robot.config.approach_speed,
+                         &result.detail);
+  if (result.outcome == SkillOutcome::kOk) {
+    result = PlanAndTrack(robot, robot.q_rest, false, robot.config.free_speed, Mix(seed, 3),
+                          result);
+  }
+  result.sim_time = simulation_.data().time - t0;
+  return result;
+}
+
+SkillResult SkillRunner::Move(int index, const Eigen::Vector2d& p_W, std::uint64_t seed) {
+  return Holding(index) ? Place(index, p_W, seed) : Pick(index, p_W, seed);
+}
+
+SkillResult SkillRunner::ReturnToRest(int index, std::uint64_t seed) {
+  Robot& robot = *robots_.at(index);
+  const double t0 = simulation_.data().time;
+  SkillResult result = PlanAndTrack(robot, robot.q_rest, Holding(index), robot.config.free_speed,
+                                    Mix(seed, 0), SkillResult{});
+  result.sim_time = simulation_.data().time - t0;
+  return result;
+}
+
+SkillResult SkillRunner::SetRestPosture(int index, const Eigen::VectorXd& q_rest,
+                                        std::uint64_t seed) {
+  Robot& robot = *robots_.at(index);
+  if (q_rest.size() != robot.arm.size()) {
+    throw std::invalid_argument("SetRestPosture: expected " + std::to_string(robot.arm.size()) +
+                                " joint values, got " + std::to_string(q_rest.size()));
+  }
+  robot.q_rest = q_rest;
+  return ReturnToRest(index, seed);
+}
+
+}  // namespace ecaif::sim

@@ -1,0 +1,166 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sim/arm.h"
+#include "sim/motion_planner.h"
+#include "sim/simulation.h"
+
+namespace ecaif::sim {
+
+// How a skill ended. Every skill returns one of these; none exits or throws on an expected
+// failure.
+enum class SkillOutcome {
+  // The skill did what was asked (grasped and lifted, placed and released, reached rest).
+  kOk,
+  // The hand closed on nothing at the target (SPEC.md rule 5); it reopened and went back to rest.
+  kNothingToGrasp,
+  // The target pose is blocked (the IK solution collides) or no collision-free path was found.
+  kNoPath,
+  // No joint configuration reaches the target pose (beyond reach or joint limits).
+  kIkFailed,
+  // The target lies outside the robot's configured safety zone; nothing moved.
+  kOutsideSafetyZone,
+  // The object slipped out of the hand while lifting or carrying.
+  kGraspLost,
+  // The arm did not settle on its goal in the allotted simulated time.
+  kTimeout,
+  // The simulation became unstable (NaN or bad qacc); the state must not be used further.
+  kUnstable,
+};
+
+// Name of an outcome: "ok", "nothing_to_grasp", "no_path", "ik_failed", "outside_safety_zone",
+// "grasp_lost", "timeout", "unstable".
+const char* SkillOutcomeName(SkillOutcome outcome);
+
+// What a skill reports besides its outcome.
+struct SkillResult {
+  SkillOutcome outcome = SkillOutcome::kOk;
+  // Human-readable detail of a failure (the IK or planner status, the offending contact).
+  std::string detail;
+  // Wall time of each motion plan of the skill, s, in order.
+  std::vector<double> planning_times;
+  // Simulated time the skill took, s.
+  double sim_time = 0.0;
+};
+
+// One robot as the skills drive it. Names follow docs/models.md: joints/servos/site/gripper are
+// found from the robot prefix ("ur5e", "cobotta").
+struct RobotConfig {
+  // Prefix of the robot's names in the model.
+  std::string prefix;
+  // Safety zone of the tool: targets with x > x_max (W, m) are refused; nullopt = no zone.
+  std::optional<double> safety_x_max;
+  // Gripper ctrl (left finger target, m) used to approach and release; 0 closes.
+  double gripper_open = 0.025;
+  // Largest joint speed, rad/s, of a free move and of a move carrying the object (gentle: the
+  // held object creeps along the pads with speed).
+  double free_speed = 1.0;
+  double carry_speed = 0.4;
+  // Joint speed, rad/s, of the vertical descents and lifts near the table.
+  double approach_speed = 0.25;
+  // Yaw of the top-down grasp, rad (TopDownPose::yaw; the gripper is symmetric under +pi).
+  double grasp_yaw = 1.5707963267948966;
+};
+
+// Parameters shared by every skill.
+struct SkillOptions {
+  // Height of the table top in W, m.
+  double table_z = 0.0;
+  // Height of the tool site above the table in a grasp, m; < 0 reads the model's custom numeric
+  // `ecaif_grasp_height` (0.024 in models/scene.xml).
+  double grasp_height = -1.0;
+  // Extra height of the tool when placing, m (the object is set down, not pushed in).
+  double place_clearance = 0.004;
+  // Height of the pre-grasp / pre-place pose above the grasp pose, m.
+  double approach_height = 0.10;
+  // Joint acceleration of the time parameterisation, rad/s^2.
+  double acceleration = 2.0;
+  // Simulated time to close or open the gripper, s.
+  double grip_time = 0.6;
+  // A move has settled when every joint is within this of its goal, rad.
+  double settle_tolerance = 0.01;
+  // Simulated time allowed after a trajectory ends to settle on its goal, s.
+  double settle_timeout = 1.5;
+  // A closed gripper narrower than this (pad gap, m) holds nothing.
+  double min_grasp_opening = 0.008;
+  // Name and wall-time limit (s) of the motion planner (MakeMotionPlanner), and its options.
+  std::string planner = "rrt_connect";
+  double plan_time_limit = 2.0;
+  MotionPlannerOptions planner_options;
+  // IK restarts (IkOptions::max_restarts).
+  int ik_restarts = 20;
+};
+
+// The skills a Move action becomes (SPEC.md section 3), executed on a Simulation by tracking
+// planned joint paths with the robots' position servos; grasps are contact and actuator force
+// only. The simulation (and its model) must outlive the runner. Each robot's rest
+// configuration is its configuration when the runner is made, until SetRestPosture changes it.
+// Randomness (IK restarts, planning) comes only from the seed passed to each skill, so the same
+// state and seed give the same motion, bit for bit.
+class SkillRunner {
+ public:
+  // Builds the runner for the given robots. Throws std::invalid_argument when a robot's joints,
+  // servos, site or gripper are missing, or the planner name is unknown.
+  SkillRunner(Simulation& simulation, const std::vector<RobotConfig>& robots,
+              const SkillOptions& options = {});
+  ~SkillRunner();
+  SkillRunner(const SkillRunner&) = delete;
+  SkillRunner& operator=(const SkillRunner&) = delete;
+
+  // Index of the robot with this prefix; throws std::invalid_argument when unknown.
+  int RobotIndex(const std::string& prefix) const;
+
+  // The Move action: if the robot holds the object it carries it to the grid point p_W = (x, y)
+  // (W, m) and places it (Place); otherwise it goes there and grasps (Pick), which returns
+  // kNothingToGrasp, back at rest, when there is nothing between the fingers.
+  SkillResult Move(int robot, const Eigen::Vector2d& p_W, std::uint64_t seed);
+
+  // Goes above p_W, descends, closes the gripper and lifts; the robot then holds the object
+  // above p_W (kOk) or, with nothing grasped, reopens and returns to rest (kNothingToGrasp).
+  SkillResult Pick(int robot, const Eigen::Vector2d& p_W, std::uint64_t seed);
+
+  // Carries the held object above p_W, descends, opens, lifts and returns to rest.
+  SkillResult Place(int robot, const Eigen::Vector2d& p_W, std::uint64_t seed);
+
+  // Goes to the pre-grasp pose above p_W and stays there (no grasp).
+  SkillResult GoTo(int robot, const Eigen::Vector2d& p_W, std::uint64_t seed);
+
+  // Plans and tracks a path back to the robot's rest configuration.
+  SkillResult ReturnToRest(int robot, std::uint64_t seed);
+
+  // Posture change: makes q_rest (rad, size 6) the robot's rest configuration and moves there
+  // (COBOTTA's rest posture turning toward a point). Throws std::invalid_argument on a bad size.
+  SkillResult SetRestPosture(int robot, const Eigen::VectorXd& q_rest, std::uint64_t seed);
+
+  // True when both pads of the robot's gripper touch the object.
+  bool Holding(int robot) const;
+
+  // The rest configuration of a robot, rad.
+  const Eigen::VectorXd& rest_configuration(int robot) const;
+
+ private:
+  struct Robot;
+  SkillResult PlanAndTrack(Robot& robot, const Eigen::VectorXd& q_goal, bool carrying,
+                           double speed, std::uint64_t seed, SkillResult result);
+  SkillOutcome Track(Robot& robot, const std::vector<Eigen::VectorXd>& path, double speed,
+                     std::string* detail);
+  void RunGripper(Robot& robot, double ctrl);
+  SkillOutcome SolvePose(Robot& robot, const Eigen::Vector3d& p_WT, const Eigen::VectorXd& seed_q,
+                         std::uint64_t seed, Eigen::VectorXd* q, std::string* detail);
+  Eigen::VectorXd CurrentQ(const Robot& robot) const;
+
+  Simulation& simulation_;
+  SkillOptions options_;
+  std::vector<std::unique_ptr<Robot>> robots_;
+  MjDataPtr scratch_;
+  int object_body_ = -1;
+};
+
+}  // namespace ecaif::sim

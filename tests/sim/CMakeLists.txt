@@ -1,0 +1,9 @@
+# Tests of ecaif_sim.
+ecaif_add_test(ecaif_ik_test SOURCES ik_test.cc LIBS ecaif::sim LABELS sim)
+ecaif_add_test(ecaif_motion_planner_test SOURCES motion_planner_test.cc LIBS ecaif::sim LABELS sim)
+ecaif_add_test(ecaif_reach_test SOURCES reach_test.cc LIBS ecaif::sim yaml-cpp LABELS sim)
+ecaif_add_test(ecaif_skills_test SOURCES skills_test.cc LIBS ecaif::sim yaml-cpp LABELS sim)
+ecaif_add_test(ecaif_simulation_test SOURCES simulation_test.cc LIBS ecaif::sim LABELS sim)
+ecaif_add_test(ecaif_scene_test SOURCES scene_test.cc LIBS ecaif::sim yaml-cpp LABELS sim)
+ecaif_add_test(ecaif_observer_test SOURCES observer_test.cc LIBS ecaif::sim LABELS sim)
+ecaif_add_test(ecaif_render_test SOURCES render_test.cc LIBS ecaif::sim LABELS sim)
