@@ -1,12 +1,16 @@
 # ecaif_bench: the `ecaif` command line, model-file reader, batch runner and reporters.
 add_library(ecaif_bench
+  figures.cc
   infer_command.cc
   model_file.cc
+  output_files.cc
+  run_command.cc
+  statistics.cc
 )
 add_library(ecaif::bench ALIAS ecaif_bench)
 target_link_libraries(ecaif_bench
-  PUBLIC ecaif_core nlohmann_json::nlohmann_json CLI11::CLI11
-  PRIVATE ecaif_options)
+  PUBLIC ecaif_core ecaif_scenarios nlohmann_json::nlohmann_json CLI11::CLI11
+  PRIVATE ecaif_options PkgConfig::CAIRO)
 
 add_executable(ecaif main.cc)
 target_link_libraries(ecaif PRIVATE ecaif_bench ecaif_options)

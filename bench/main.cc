@@ -3,12 +3,14 @@
 #include <CLI/CLI.hpp>
 
 #include "bench/infer_command.h"
+#include "bench/run_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"ecaif: Environment-Centric Active Inference benchmark harness"};
   app.set_version_flag("--version", std::string("ecaif ") + ECAIF_VERSION);
   app.require_subcommand(1);
   ecaif::bench::AddInferCommand(app);
+  ecaif::bench::AddRunCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,6 +1,8 @@
 ecaif_add_test(ecaif_bench_tests
   SOURCES
+    figures_test.cc
     model_file_test.cc
-  LIBS ecaif_bench)
+    run_command_test.cc
+  LIBS ecaif_bench PkgConfig::CAIRO)
 target_compile_definitions(ecaif_bench_tests PRIVATE ECAIF_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(ecaif_bench_tests ecaif)

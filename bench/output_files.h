@@ -1,0 +1,22 @@
+#pragma once
+
+// Writing result files so that nothing a user ran is lost or left half written.
+
+#include <filesystem>
+#include <string>
+
+namespace ecaif::bench {
+
+// Writes `content` to `path` atomically: into a temporary file beside it, flushed to disk, then
+// renamed over `path`. A reader sees the old file or the new one, never a part. Throws
+// std::runtime_error naming the path and the system's reason when any step fails (the
+// temporary file is removed).
+void WriteFileAtomically(const std::filesystem::path& path, const std::string& content);
+
+// Returns a temporary path beside `path` for a file that will be renamed onto it.
+std::filesystem::path TemporaryPathFor(const std::filesystem::path& path);
+
+// Renames `from` onto `to` atomically; throws std::runtime_error naming both on failure.
+void RenameAtomically(const std::filesystem::path& from, const std::filesystem::path& to);
+
+}  // namespace ecaif::bench

@@ -1,0 +1,77 @@
+// Benchmarks of the scenario layer on the paper's cell (scenarios/data/paper.yaml):
+//  - BM_EcaifDecision/H: one EC-AIF decision (infer states, infer policies with the tree
+//    planner, select) at the first timestep of S1b, on the model the builder makes, horizon H.
+//    Targets (issue 3): H = 4 <= 1 ms median, H = 8 <= 20 ms on the 2-core machine.
+//  - BM_SymbolicEpisode/case/agent: whole Algorithm-1 episodes on the symbolic world, default
+//    settings; items_per_second is episodes per second.
+// Run from the repository root (the scenario path is relative), e.g.
+//   build/bin/ecaif_scenario_benchmark --benchmark_repetitions=5 --benchmark_report_aggregates_only
+
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "core/agent.h"
+#include "scenarios/episode_runner.h"
+#include "scenarios/model_builder.h"
+#include "scenarios/rules.h"
+#include "scenarios/scenario.h"
+#include "scenarios/symbolic_world.h"
+
+namespace ecaif::scenarios {
+namespace {
+
+constexpr char kPaper[] = "scenarios/data/paper.yaml";
+
+const Scenario& Paper() {
+  static const Scenario scenario = LoadScenario(kPaper);
+  return scenario;
+}
+
+void BM_EcaifDecision(benchmark::State& state) {
+  const Scenario& s = Paper();
+  const Case& c = FindCase(s, "S1b");
+  const ControllerModel cm = BuildEcaifModel(s, c, 0);
+  core::AgentOptions options = MakeAgentOptions(s.agent);
+  options.planner.policy_len = static_cast<int>(state.range(0));
+  SymbolicWorld world(s);
+  world.Reset(c, 0);
+  const core::Observation obs = ToModelObservation(cm, world.Observe());
+  const core::AgentBeliefs beliefs;
+  core::Rng rng(0);
+  std::size_t nodes = 0;
+  for (auto _ : state) {
+    const core::Decision d = core::Decide(cm.model, options, beliefs, obs, rng);
+    nodes = d.policies.nodes_evaluated;
+    benchmark::DoNotOptimize(d.action);
+  }
+  state.counters["nodes"] = static_cast<double>(nodes);
+}
+BENCHMARK(BM_EcaifDecision)->DenseRange(1, 8)->Unit(benchmark::kMicrosecond);
+
+void BM_SymbolicEpisode(benchmark::State& state, const char* case_name, AgentKind kind) {
+  const Scenario& s = Paper();
+  const Case& c = FindCase(s, case_name);
+  const CaseModels models = BuildCaseModels(s, c, kind);
+  SymbolicWorld world(s);
+  std::uint64_t seed = 0;
+  int successes = 0;
+  for (auto _ : state) {
+    const EpisodeResult r = RunEpisode(s, c, models, seed++, world);
+    successes += r.episode.success;
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["success_rate"] =
+      static_cast<double>(successes) / static_cast<double>(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_SymbolicEpisode, S1a_ecaif, "S1a", AgentKind::kEcaif)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SymbolicEpisode, S1b_ecaif, "S1b", AgentKind::kEcaif)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SymbolicEpisode, S2c_ecaif, "S2c", AgentKind::kEcaif)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SymbolicEpisode, S1a_aif, "S1a", AgentKind::kBaseline)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SymbolicEpisode, S1b_aif, "S1b", AgentKind::kBaseline)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace ecaif::scenarios
+
+BENCHMARK_MAIN();

@@ -1,0 +1,284 @@
+#include "scenarios/model_builder.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/SparseCore>
+
+#include "core/check.h"
+
+namespace ecaif::scenarios {
+namespace {
+
+constexpr long kMaxJointStates = 10'000'000;
+
+std::vector<int> AllPoints(const Grid& grid) {
+  std::vector<int> points(grid.points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) points[i] = static_cast<int>(i);
+  return points;
+}
+
+std::string ComponentName(const Scenario& s, const StateComponent& c) {
+  switch (c.what) {
+    case StateComponent::What::kHand: return "hand(" + s.robots[c.index].name + ")";
+    case StateComponent::What::kObject: return s.objects[c.index].name;
+    case StateComponent::What::kPosture: return "posture(" + s.robots[c.index].name + ")";
+  }
+  return "";
+}
+
+// the size of each component, slowest first
+std::vector<int> Sizes(const std::vector<StateComponent>& components) {
+  std::vector<int> sizes;
+  for (const StateComponent& c : components) sizes.push_back(static_cast<int>(c.values.size()));
+  return sizes;
+}
+
+// the world state a joint index stands for; absent robots keep kNoPoint, postures not in the
+// state keep the case's
+DiscreteState Decode(const Scenario& s, const Case& c, const std::vector<StateComponent>& comps,
+                     long flat) {
+  DiscreteState state;
+  state.hands.assign(s.robots.size(), kNoPoint);
+  state.objects.assign(s.objects.size(), kNoPoint);
+  state.postures = c.postures;
+  for (int m = static_cast<int>(comps.size()) - 1; m >= 0; --m) {
+    const StateComponent& comp = comps[m];
+    const long n = static_cast<long>(comp.values.size());
+    const int value = comp.values[static_cast<std::size_t>(flat % n)];
+    flat /= n;
+    switch (comp.what) {
+      case StateComponent::What::kHand: state.hands[comp.index] = value; break;
+      case StateComponent::What::kObject: state.objects[comp.index] = value; break;
+      case StateComponent::What::kPosture: state.postures[comp.index] = value; break;
+    }
+  }
+  return state;
+}
+
+// the value of a component in a state
+int ValueOf(const StateComponent& comp, const DiscreteState& state) {
+  switch (comp.what) {
+    case StateComponent::What::kHand: return state.hands[comp.index];
+    case StateComponent::What::kObject: return state.objects[comp.index];
+    case StateComponent::What::kPosture: return state.postures[comp.index];
+  }
+  return kNoPoint;
+}
+
+// index of `value` among the component's values, or -1
+int IndexOf(const StateComponent& comp, int value) {
+  const auto it = std::find(comp.values.begin(), comp.values.end(), value);
+  return it == comp.values.end() ? -1 : static_cast<int>(it - comp.values.begin());
+}
+
+void SetPreference(const Scenario& s, int target, ControllerModel* cm) {
+  for (Eigen::VectorXd& c : cm->model.C) c.setZero();
+  const StateComponent& comp = cm->components[static_cast<std::size_t>(cm->target_modality)];
+  const int k = IndexOf(comp, target);
+  // a target the modality cannot represent (outside the baseline's reach) leaves C flat
+  if (k >= 0 && target != kNoPoint) cm->model.C[cm->target_modality](k) = s.agent.c_value;
+}
+
+// fills A, B, C, D and the names from the components and controls
+void Assemble(const Scenario& s, const Case& c, ControllerModel* cm) {
+  core::GenerativeModel& model = cm->model;
+  const std::vector<int> sizes = Sizes(cm->components);
+  long n = 1;
+  for (int size : sizes) {
+    n *= size;
+    if (n > kMaxJointStates) {
+      throw std::invalid_argument("BuildModel: the joint state has more than " +
+                                  std::to_string(kMaxJointStates) + " states");
+    }
+  }
+  model.num_states = {static_cast<int>(n)};
+  model.num_obs = sizes;
+  model.factor_names = {"joint"};
+
+  // the state each joint index stands for
+  std::vector<DiscreteState> states;
+  states.reserve(static_cast<std::size_t>(n));
+  for (long flat = 0; flat < n; ++flat) states.push_back(Decode(s, c, cm->components, flat));
+
+  // A: identity per modality, with optional noise (eq. 1: one modality per what)
+  const double noise = s.agent.a_noise;
+  model.A.clear();
+  for (std::size_t m = 0; m < cm->components.size(); ++m) {
+    const StateComponent& comp = cm->components[m];
+    const int num_obs = sizes[m];
+    std::vector<Eigen::Triplet<double>> triplets;
+    for (long flat = 0; flat < n; ++flat) {
+      const int k = IndexOf(comp, ValueOf(comp, states[flat]));
+      ECAIF_DEMAND(k >= 0);
+      if (noise == 0.0 || num_obs == 1) {
+        triplets.emplace_back(k, flat, 1.0);
+        continue;
+      }
+      for (int o = 0; o < num_obs; ++o) {
+        triplets.emplace_back(o, flat, o == k ? 1.0 - noise : noise / (num_obs - 1));
+      }
+    }
+    core::SparseMatrix A(num_obs, n);
+    A.setFromTriplets(triplets.begin(), triplets.end());
+    model.A.push_back(std::move(A));
+    model.modality_names.push_back(ComponentName(s, comp));
+  }
+
+  // B: rules 1-5 per control (eq. 3: Move/Stop per controller)
+  model.B.assign(1, {});
+  model.control_names.assign(1, {});
+  for (const RobotAction& action : cm->controls) {
+    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.reserve(static_cast<std::size_t>(n));
+    for (long flat = 0; flat < n; ++flat) {
+      const Transition t = ApplyRules(s, states[flat], action);
+      const long next = JointIndex(*cm, t.next);
+      ECAIF_DEMAND(next >= 0);
+      triplets.emplace_back(next, flat, 1.0);
+    }
+    core::SparseMatrix B(n, n);
+    B.setFromTriplets(triplets.begin(), triplets.end());
+    model.B[0].push_back(std::move(B));
+    model.control_names[0].push_back(ActionName(s, action));
+  }
+
+  // C: the target preference; D: uniform; E: uniform (empty)
+  model.C.clear();
+  for (int size : sizes) model.C.push_back(Eigen::VectorXd::Zero(size));
+  SetPreference(s, c.target, cm);
+  model.D = {Eigen::VectorXd::Constant(n, 1.0 / static_cast<double>(n))};
+  model.E.resize(0);
+}
+
+void CheckRobot(const Scenario& s, int robot, const char* who) {
+  if (robot < 0 || robot >= static_cast<int>(s.robots.size())) {
+    throw std::invalid_argument(std::string(who) + ": expected a robot index in [0, " +
+                                std::to_string(s.robots.size()) + "), found " +
+                                std::to_string(robot));
+  }
+}
+
+}  // namespace
+
+std::vector<int> CasePostures(const Case& c, int robot) {
+  std::vector<int> postures = {c.postures[static_cast<std::size_t>(robot)]};
+  for (const Event& e : c.events) {
+    if (e.kind == EventKind::kSetPosture && e.robot == robot) postures.push_back(e.posture);
+  }
+  std::sort(postures.begin(), postures.end());
+  postures.erase(std::unique(postures.begin(), postures.end()), postures.end());
+  return postures;
+}
+
+const char* AgentKindName(AgentKind kind) {
+  return kind == AgentKind::kEcaif ? "ecaif" : "aif";
+}
+
+AgentKind ParseAgentKind(const std::string& name) {
+  if (name == "ecaif") return AgentKind::kEcaif;
+  if (name == "aif") return AgentKind::kBaseline;
+  throw std::invalid_argument("expected agent kind ecaif or aif, found '" + name + "'");
+}
+
+ControllerModel BuildEcaifModel(const Scenario& s, const Case& c, int controller) {
+  CheckRobot(s, controller, "BuildEcaifModel");
+  ControllerModel cm;
+  cm.kind = AgentKind::kEcaif;
+  cm.controller = controller;
+  // eq. 2: every combination of the wheres of all whats (and the observable postures)
+  const std::vector<int> all = AllPoints(s.grid);
+  for (std::size_t r = 0; r < s.robots.size(); ++r) {
+    cm.components.push_back({StateComponent::What::kHand, static_cast<int>(r), all});
+  }
+  cm.target_modality = static_cast<int>(cm.components.size());
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    cm.components.push_back({StateComponent::What::kObject, static_cast<int>(i), all});
+  }
+  for (std::size_t r = 0; r < s.robots.size(); ++r) {
+    // a posture the case never changes adds nothing (it is folded into B's keep-outs)
+    const std::vector<int> postures = CasePostures(c, static_cast<int>(r));
+    if (postures.size() < 2) continue;
+    cm.components.push_back({StateComponent::What::kPosture, static_cast<int>(r), postures});
+  }
+  // eq. 3: Move(r, w) for w in reach(r), then Stop(r), robot by robot
+  for (std::size_t r = 0; r < s.robots.size(); ++r) {
+    for (int w : s.robots[r].reach) cm.controls.push_back({static_cast<int>(r), w});
+    cm.controls.push_back({static_cast<int>(r), -1});
+  }
+  Assemble(s, c, &cm);
+  return cm;
+}
+
+ControllerModel BuildBaselineModel(const Scenario& s, const Case& c, int robot) {
+  CheckRobot(s, robot, "BuildBaselineModel");
+  ControllerModel cm;
+  cm.kind = AgentKind::kBaseline;
+  cm.controller = robot;
+  const std::vector<int>& reach = s.robots[robot].reach;
+  // its own hand, fully known, over its reach; each object over its reach plus "outside"
+  cm.components.push_back({StateComponent::What::kHand, robot, reach});
+  cm.target_modality = 1;
+  std::vector<int> object_values = reach;
+  object_values.push_back(kNoPoint);
+  for (std::size_t i = 0; i < s.objects.size(); ++i) {
+    cm.components.push_back({StateComponent::What::kObject, static_cast<int>(i), object_values});
+  }
+  for (int w : reach) cm.controls.push_back({robot, w});
+  cm.controls.push_back({robot, -1});
+  Assemble(s, c, &cm);
+  return cm;
+}
+
+ControllerModel BuildControllerModel(const Scenario& s, const Case& c, AgentKind kind,
+                                     int controller) {
+  return kind == AgentKind::kEcaif ? BuildEcaifModel(s, c, controller)
+                                   : BuildBaselineModel(s, c, controller);
+}
+
+void SetTarget(const Scenario& s, int target, ControllerModel* model) {
+  SetPreference(s, target, model);
+}
+
+core::Observation ToModelObservation(const ControllerModel& cm, const WorldObservation& obs) {
+  core::Observation out;
+  for (const StateComponent& comp : cm.components) {
+    std::optional<int> value;
+    switch (comp.what) {
+      case StateComponent::What::kHand: value = obs.hands[comp.index]; break;
+      case StateComponent::What::kObject: value = obs.objects[comp.index]; break;
+      case StateComponent::What::kPosture: value = obs.postures[comp.index]; break;
+    }
+    int k = value ? IndexOf(comp, *value) : -1;
+    // a point the agent-centric model does not represent is its "outside"
+    if (value && k < 0 && comp.what == StateComponent::What::kObject) k = IndexOf(comp, kNoPoint);
+    out.push_back(k >= 0 ? k : core::kMissingObservation);
+  }
+  return out;
+}
+
+long JointIndex(const ControllerModel& cm, const DiscreteState& state) {
+  long flat = 0;
+  for (const StateComponent& comp : cm.components) {
+    const int k = IndexOf(comp, ValueOf(comp, state));
+    if (k < 0) return -1;
+    flat = flat * static_cast<long>(comp.values.size()) + k;
+  }
+  return flat;
+}
+
+core::AgentOptions MakeAgentOptions(const AgentSettings& settings) {
+  core::AgentOptions options;
+  options.planner.policy_len = settings.policy_len;
+  options.planner.gamma = settings.gamma;
+  options.planner.use_utility = settings.use_utility;
+  options.planner.use_states_info_gain = settings.use_states_info_gain;
+  options.planner.kind = settings.planner;
+  options.selection = settings.selection;
+  options.alpha = settings.alpha;
+  return options;
+}
+
+}  // namespace ecaif::scenarios

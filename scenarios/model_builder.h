@@ -1,0 +1,112 @@
+#pragma once
+
+// The generative models of a scenario case (no MuJoCo):
+//  - EC-AIF (paper Eq. 1-3): the Markov blanket drawn around the environment. One hidden-state
+//    factor, the joint `where` of every `what` (each robot's hand over all grid points, each
+//    object over all grid points, plus the posture of every robot that can take more than one
+//    posture during the case (a robot whose posture cannot change during the case, because it has one posture or no
+//    event changes it, adds no component: its posture is a constant folded into B's keep-outs);
+//    one modality per component, observing it through an identity A; one control factor
+//    with Move(r, w) for w in reach(r) in grid order, then Stop(r), for each robot in order.
+//    B follows SPEC.md rules 1-5 (scenarios/rules.h). For the paper's cell this is the
+//    3375-state, 3-modality, 20-control model of the world_ecaif_* fixtures.
+//  - Agent-centric (the baseline): the blanket drawn around one robot r. One factor, r's hand
+//    over reach(r) times the object over reach(r) plus one "outside" value (last); two
+//    modalities; controls Move(r, w) for w in reach(r), then Stop(r). The other robots do not
+//    exist in it (rule 2 is absent). For UR5e this is the 132-state model of the
+//    world_baseline_* fixtures.
+// In both, the flat joint index is C order over the components, the first slowest: for the
+// paper's EC-AIF model s = u * 225 + c * 15 + o (UR5e hand u, COBOTTA hand c, object o), and
+// in S2c, where COBOTTA can take two postures, s = (u * 225 + c * 15 + o) * 2 + p.
+
+#include <string>
+#include <vector>
+
+#include "core/agent.h"
+#include "core/generative_model.h"
+#include "scenarios/rules.h"
+#include "scenarios/scenario.h"
+#include "scenarios/world.h"
+
+namespace ecaif::scenarios {
+
+// Which Markov blanket a controller's model draws.
+enum class AgentKind {
+  kEcaif,     // environment-centric (paper Eq. 1-3)
+  kBaseline,  // agent-centric ("normal AIF")
+};
+
+// Returns "ecaif" or "aif".
+const char* AgentKindName(AgentKind kind);
+
+// Parses "ecaif" or "aif"; throws std::invalid_argument otherwise.
+AgentKind ParseAgentKind(const std::string& name);
+
+// One component of a model's joint hidden state, observed by the modality of the same index.
+struct StateComponent {
+  enum class What { kHand, kObject, kPosture };
+  What what = What::kHand;
+  // Robot index (kHand, kPosture) or object index (kObject).
+  int index = 0;
+  // values[k]: what state value k means: a grid index for kHand and kObject (kNoPoint for the
+  // agent-centric model's "outside", always last), a posture index for kPosture.
+  std::vector<int> values;
+};
+
+// A controller's generative model and how it maps to the world.
+struct ControllerModel {
+  AgentKind kind = AgentKind::kEcaif;
+  // Robot index of the controller that owns this copy of the model.
+  int controller = 0;
+  // One hidden-state factor (num_states[0] = product of the components' sizes), one modality
+  // per component, one control factor; E empty (uniform).
+  core::GenerativeModel model;
+  // The joint state's components, slowest-varying first; modality m observes component m.
+  std::vector<StateComponent> components;
+  // controls[u]: the robot action of control u of factor 0.
+  std::vector<RobotAction> controls;
+  // Index of the modality that carries the preference (object 0's `where`).
+  int target_modality = 0;
+};
+
+// Returns the posture indices robot `robot` can be in during case `c` (its initial posture and
+// those of set_posture events for it), sorted and distinct. The EC-AIF model has a posture
+// component for the robot exactly when there are two or more.
+std::vector<int> CasePostures(const Case& c, int robot);
+
+// Builds the EC-AIF model of case `c` for controller `controller` (every controller gets an
+// identical copy; the index is recorded). A is the identity, or with agent.a_noise = e > 0 puts
+// 1 - e on the true value and e / (n - 1) on each other value of an n-valued modality. C is
+// agent.c_value on the case's target in the object-0 modality, 0 elsewhere. D is uniform.
+// Throws std::invalid_argument when `controller` is out of range or the joint state would
+// exceed 10 million states.
+ControllerModel BuildEcaifModel(const Scenario& scenario, const Case& c, int controller);
+
+// Builds the agent-centric model of robot `robot` for case `c`: states and controls as described
+// at the top of this file, B from rules 1, 3, 4, 5 with no other robot, identity (or noisy) A,
+// C = agent.c_value on the target when it lies in reach(robot) and flat (all 0) otherwise,
+// D uniform. Throws std::invalid_argument when `robot` is out of range.
+ControllerModel BuildBaselineModel(const Scenario& scenario, const Case& c, int robot);
+
+// Builds the model of `kind` (EC-AIF or baseline) for `controller`.
+ControllerModel BuildControllerModel(const Scenario& scenario, const Case& c, AgentKind kind,
+                                     int controller);
+
+// Rewrites the preference of `model` for a new target grid point (a set_target event), with the
+// same rule as the builders (the agent-centric model's C turns flat when the target leaves its
+// reach).
+void SetTarget(const Scenario& scenario, int target, ControllerModel* model);
+
+// Returns the model's observation of `obs`: per modality the index of the observed value; the
+// agent-centric object modality maps a point outside reach to "outside"; a `what` observed as
+// none, or a value the modality cannot represent, is core::kMissingObservation.
+core::Observation ToModelObservation(const ControllerModel& model, const WorldObservation& obs);
+
+// Returns the flat joint state index of `state` in `model`, or -1 when some component's value is
+// not representable. Used by tests and by the symbolic world cross-checks.
+long JointIndex(const ControllerModel& model, const DiscreteState& state);
+
+// Returns the core agent options of the scenario's agent settings.
+core::AgentOptions MakeAgentOptions(const AgentSettings& settings);
+
+}  // namespace ecaif::scenarios

@@ -1,0 +1,62 @@
+#pragma once
+
+// The discrete transition semantics of SPEC.md section 2 (rules 1-5), written once and used by
+// both the generative models' B (scenarios/model_builder.h) and the symbolic world
+// (scenarios/symbolic_world.h), so that the generative model and the generative process agree
+// by construction.
+
+#include <string>
+#include <vector>
+
+#include "scenarios/scenario.h"
+#include "scenarios/world.h"
+
+namespace ecaif::scenarios {
+
+// A `where` that is not a grid point of the state: a robot absent from the state (the
+// agent-centric model knows only its own robot) or an object outside the modelled points.
+inline constexpr int kNoPoint = -1;
+
+// A discrete world state.
+struct DiscreteState {
+  // hands[r]: grid index of robot r's hand, or kNoPoint when robot r is absent. One per robot.
+  std::vector<int> hands;
+  // objects[i]: grid index of object i, or kNoPoint when it is outside the modelled points.
+  std::vector<int> objects;
+  // postures[r]: posture index of robot r. One per robot.
+  std::vector<int> postures;
+
+  bool operator==(const DiscreteState& other) const {
+    return hands == other.hands && objects == other.objects && postures == other.postures;
+  }
+};
+
+// The effect of one action on a DiscreteState.
+struct Transition {
+  DiscreteState next;
+  Outcome outcome = Outcome::kNothing;
+  std::string text;
+};
+
+// Returns the initial state of case `c`: hands at home, objects at their start, the case's
+// postures.
+DiscreteState InitialState(const Scenario& scenario, const Case& c);
+
+// True when robot r holds an object: its hand is away from home, at an object's point
+// (SPEC.md: a hand away from home at the object's `where` holds it).
+bool Holds(const Scenario& scenario, const DiscreteState& state, int robot);
+
+// Applies `action` to `state` (SPEC.md section 2), checking in order:
+//  1. the point is outside reach(r): nothing changes (kInfeasible);
+//  2. another present robot's hand is at the point, or the point lies in the keep-out that
+//     another present robot's posture casts on r: nothing changes (kBlocked);
+//  3. r holds an object: every object at r's hand is carried to the point and released, r's hand
+//     returns home (kPlaced);
+//  4. an object is at the point: r's hand goes there and grasps it (kGrasped);
+//  5. otherwise nothing lasting changes (kMoved).
+// Stop changes nothing (kNothing). Robots with hands[q] == kNoPoint take no part in rule 2.
+// Precondition: the acting robot is present and indices are in range.
+Transition ApplyRules(const Scenario& scenario, const DiscreteState& state,
+                      const RobotAction& action);
+
+}  // namespace ecaif::scenarios

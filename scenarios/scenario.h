@@ -1,0 +1,239 @@
+#pragma once
+
+// The scenario: every fact of a cell and its test cases, read from a YAML file
+// (docs/scenarios.md documents the format). A plain struct filled by LoadScenario from defaults,
+// then the file, then command-line overrides, and written back by SaveScenario into every run's
+// output (Drake examples/hardware_sim/scenario.h).
+//
+// Grid points, robots, postures and cases are referred to by index everywhere after loading:
+// a point index is its position in Grid::points (the `where` index of the models), a robot
+// index its position in Scenario::robots (the action order), a posture index its position in
+// Robot::postures.
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/action_selection.h"
+#include "core/planner.h"
+
+namespace ecaif::scenarios {
+
+// Thrown for every problem with a scenario file or override. what() is
+// "FILE:LINE:COLUMN: what was expected, what was found" (line and column 1-based); for an
+// override the FILE part is `override "KEY=VALUE"`.
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The value of the `format` key every scenario file must carry.
+inline constexpr std::string_view kScenarioFormat = "ecaif-scenario/1";
+
+// One `where` of the grid.
+struct GridPoint {
+  // Unique name, e.g. "P2"; no spaces, commas or parentheses (it appears inside action names).
+  std::string name;
+  // Optional second unique name, e.g. "UO"; empty when none. Output uses it (see PointLabel).
+  std::string alias;
+  // Position of the point on the table in the world frame, metres (x, y).
+  std::array<double, 2> xy{0.0, 0.0};
+};
+
+// The observable space cut into points.
+struct Grid {
+  // Height of the table top in the world frame, metres.
+  double table_z = 0.0;
+  // A position within this x-y distance of a point (metres, > 0) is at that point.
+  double tolerance = 0.03;
+  // The points in grid order; at least one.
+  std::vector<GridPoint> points;
+};
+
+// Bounds on the x-y position of a robot's tool, world frame, metres, as real cells configure
+// safety zones (they can keep points the arm could touch out of its reach set). Each bound is
+// optional: an absent one is -inf (min) or +inf (max). Used only by the physical world.
+struct SafetyZone {
+  // False when the file gives no safety_zone.
+  bool enabled = false;
+  double x_min = -std::numeric_limits<double>::infinity();
+  double x_max = std::numeric_limits<double>::infinity();
+  double y_min = -std::numeric_limits<double>::infinity();
+  double y_max = std::numeric_limits<double>::infinity();
+};
+
+// A rest posture of a robot. Postures change only by scenario events.
+struct Posture {
+  // Unique among the robot's postures.
+  std::string name;
+  // Grid index of the point the posture faces, or -1 when none.
+  int face = -1;
+  // keep_out[r]: the grid indices (sorted, grid order) that this posture makes unreachable for
+  // robot r (SPEC.md rule 2). Robots without an entry are not affected. Never contains the
+  // robot's own index.
+  std::map<int, std::vector<int>> keep_out;
+  // Optional joint configuration of the posture for the physical world, radians, one entry per
+  // arm joint (base to tool); empty when the file gives none.
+  std::vector<double> q;
+};
+
+// A controlled `what`.
+struct Robot {
+  // Unique among robots; no spaces, commas or parentheses.
+  std::string name;
+  // Optional MJCF file of the robot, as an absolute path (resolved against the scenario
+  // file's folder); empty when none.
+  std::string model;
+  // Optional base pose of the robot in the world frame for the physical world: position
+  // (metres) and roll-pitch-yaw (radians, the MJCF euler="xyz" convention). has_base is false
+  // when the file gives none.
+  bool has_base = false;
+  std::array<double, 3> base_xyz{0.0, 0.0, 0.0};
+  std::array<double, 3> base_rpy{0.0, 0.0, 0.0};
+  // Optional safety zone for the physical world.
+  SafetyZone safety_zone;
+  // Grid index of the hand's rest point; an element of reach.
+  int home = 0;
+  // Grid indices the hand can reach, sorted in grid order, non-empty, no duplicates.
+  std::vector<int> reach;
+  // At least one posture.
+  std::vector<Posture> postures;
+  // Index of the default posture in postures (cases may override it).
+  int posture = 0;
+};
+
+// A non-controlled `what`.
+struct Object {
+  // Unique among objects and robots.
+  std::string name;
+  // Grid index where the object starts every episode.
+  int start = 0;
+};
+
+// What a scenario event does.
+enum class EventKind {
+  kSetTarget,   // the preference moves to `point`
+  kSetPosture,  // robot `robot` takes posture `posture`
+};
+
+// A timed change during an episode.
+struct Event {
+  // The event fires before the decisions of timestep `at`; 1 <= at <= T - 1.
+  int at = 1;
+  EventKind kind = EventKind::kSetTarget;
+  // kSetTarget: grid index of the new target; else -1.
+  int point = -1;
+  // kSetPosture: robot index and posture index; else -1.
+  int robot = -1;
+  int posture = -1;
+};
+
+// One test case of the scenario.
+struct Case {
+  // Unique among cases, e.g. "S1b".
+  std::string name;
+  // Free text, may be empty.
+  std::string description;
+  // Grid index of the initial target: the preference C over the object's `where`.
+  int target = 0;
+  // Initial posture index per robot (one entry per robot, in robot order): the robot's default
+  // unless the case names another.
+  std::vector<int> postures;
+  // Events in the order they are listed (several may share a timestep: they fire in order).
+  std::vector<Event> events;
+  // Number of timesteps, >= 1: the episode runs tau = 0 .. T-1 at most.
+  int T = 12;
+  // Success: the object rests within this x-y distance (metres, > 0) of the target point,
+  // released. The symbolic world, which has no positions, ignores it.
+  double success_tolerance = 0.02;
+};
+
+// The agents' settings, shared by every controller. The defaults reproduce the paper
+// (SPEC.md section 2: pymdp's defaults and policy_len 4).
+struct AgentSettings {
+  // Planning horizon in timesteps (pymdp policy_len), >= 1.
+  int policy_len = 4;
+  // Policy precision (pymdp gamma), finite and > 0.
+  double gamma = 16.0;
+  // Action precision of stochastic selection (pymdp alpha), finite and > 0.
+  double alpha = 16.0;
+  core::SelectionMode selection = core::SelectionMode::kDeterministic;
+  core::PlannerKind planner = core::PlannerKind::kTree;
+  // Expected-free-energy terms (pymdp use_utility, use_states_info_gain).
+  bool use_utility = true;
+  bool use_states_info_gain = true;
+  // Observation noise of the identity A: each column puts 1 - a_noise on the true value and
+  // spreads a_noise evenly over the others; 0 <= a_noise < 1.
+  double a_noise = 0.0;
+  // Log-preference on the target point of the object modality (0 elsewhere), finite.
+  double c_value = 1.0;
+};
+
+// A resolved scenario.
+struct Scenario {
+  // Always kScenarioFormat after loading.
+  std::string format{kScenarioFormat};
+  std::string name;
+  std::string description;
+  // Absolute path of the scenario file it was loaded from (empty for a struct built in code).
+  std::string source;
+  // Optional MJCF scene, as an absolute path (resolved against the scenario file's folder).
+  std::string scene;
+  Grid grid;
+  // The controlled whats, in action order; at least one.
+  std::vector<Robot> robots;
+  // The non-controlled whats; at least one.
+  std::vector<Object> objects;
+  // At least one case.
+  std::vector<Case> cases;
+  AgentSettings agent;
+  // Seed of the first episode (a run with N seeds uses seed .. seed + N - 1).
+  std::uint64_t seed = 0;
+};
+
+// Loads the scenario at `path`: the defaults of the structs above, then the file, then each
+// override in order. An override is "KEY=VALUE" where KEY is a dotted path (`seed`,
+// `agent.policy_len`, `grid.tolerance`, `robots.COBOTTA.posture`, `cases.S1b.T`; list elements
+// are selected by name) and VALUE is YAML (`3`, `P5`, `[P1, UO]`). Throws ScenarioError on any
+// problem: unreadable file, YAML syntax, unknown or duplicate key, missing key, wrong type,
+// NaN or infinite number, value out of range, unknown or duplicate point/robot/posture/case
+// name, empty reach set, home outside the reach set, an event outside 1..T-1, a keep-out on
+// the robot itself.
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// Parses a scenario from YAML text; `label` names it in error messages and relative paths are
+// resolved against `base_dir`. Otherwise as LoadScenario.
+Scenario ParseScenario(const std::string& yaml, const std::string& label,
+                       const std::string& base_dir,
+                       const std::vector<std::string>& overrides = {});
+
+// Returns the resolved scenario as YAML text in the file format (every default written out,
+// paths absolute); ParseScenario of it gives back an equal scenario.
+std::string SaveScenario(const Scenario& scenario);
+
+// Returns the grid index of the point whose name or alias is `name`, or -1 when there is none.
+int FindPoint(const Grid& grid, std::string_view name);
+
+// Returns the label output uses for a point: its alias when it has one (UO, Int, CO), else its
+// name. Precondition: 0 <= index < grid.points.size().
+const std::string& PointLabel(const Grid& grid, int index);
+
+// Returns the index of the robot named `name`, or -1.
+int FindRobot(const Scenario& scenario, std::string_view name);
+
+// Returns the index of the posture of `robot` named `name`, or -1.
+int FindPosture(const Robot& robot, std::string_view name);
+
+// Returns the case named `name`; throws ScenarioError (listing the case names) when there is
+// none.
+const Case& FindCase(const Scenario& scenario, std::string_view name);
+
+// Returns true when the sorted grid-index list `points` contains `point`.
+bool Contains(const std::vector<int>& points, int point);
+
+}  // namespace ecaif::scenarios

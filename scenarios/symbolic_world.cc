@@ -1,0 +1,63 @@
+#include "scenarios/symbolic_world.h"
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace ecaif::scenarios {
+
+SymbolicWorld::SymbolicWorld(Scenario scenario) : scenario_(std::move(scenario)) {
+  if (scenario_.cases.empty()) throw std::invalid_argument("SymbolicWorld: the scenario has no case");
+  Reset(scenario_.cases.front(), 0);
+}
+
+void SymbolicWorld::Reset(const Case& c, std::uint64_t /*seed*/) {
+  if (c.postures.size() != scenario_.robots.size()) {
+    throw std::invalid_argument("SymbolicWorld::Reset: expected one posture per robot (" +
+                                std::to_string(scenario_.robots.size()) + "), found " +
+                                std::to_string(c.postures.size()));
+  }
+  state_ = InitialState(scenario_, c);
+}
+
+WorldObservation SymbolicWorld::Observe() const {
+  WorldObservation obs;
+  for (int h : state_.hands) obs.hands.emplace_back(h);
+  for (int o : state_.objects) obs.objects.emplace_back(o);
+  obs.postures = state_.postures;
+  return obs;
+}
+
+ActionResult SymbolicWorld::Apply(const RobotAction& action) {
+  const int num_robots = static_cast<int>(scenario_.robots.size());
+  const int num_points = static_cast<int>(scenario_.grid.points.size());
+  if (action.robot < 0 || action.robot >= num_robots || action.point >= num_points) {
+    throw std::invalid_argument("SymbolicWorld::Apply: expected robot in [0, " +
+                                std::to_string(num_robots) + ") and point < " +
+                                std::to_string(num_points) + ", found robot " +
+                                std::to_string(action.robot) + " point " +
+                                std::to_string(action.point));
+  }
+  Transition t = ApplyRules(scenario_, state_, action);
+  state_ = std::move(t.next);
+  return {t.outcome, std::move(t.text)};
+}
+
+void SymbolicWorld::SetPosture(int robot, int posture) {
+  if (robot < 0 || robot >= static_cast<int>(scenario_.robots.size()) || posture < 0 ||
+      posture >= static_cast<int>(scenario_.robots[robot].postures.size())) {
+    throw std::invalid_argument("SymbolicWorld::SetPosture: robot " + std::to_string(robot) +
+                                " posture " + std::to_string(posture) + " out of range");
+  }
+  state_.postures[robot] = posture;
+}
+
+bool SymbolicWorld::IsSuccess(int target) const {
+  if (state_.objects.empty() || state_.objects[0] != target) return false;
+  for (std::size_t r = 0; r < scenario_.robots.size(); ++r) {
+    if (state_.hands[r] == target && state_.hands[r] != scenario_.robots[r].home) return false;
+  }
+  return true;
+}
+
+}  // namespace ecaif::scenarios

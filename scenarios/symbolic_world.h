@@ -1,0 +1,48 @@
+#pragma once
+
+// The symbolic world: SPEC.md section 2's discrete semantics with no physics, the same rules
+// (scenarios/rules.h) that the EC-AIF model's B is built from. Fast: thousands of episodes per
+// second, and every decision can be checked against pymdp.
+
+#include <cstdint>
+
+#include "scenarios/rules.h"
+#include "scenarios/scenario.h"
+#include "scenarios/world.h"
+
+namespace ecaif::scenarios {
+
+class SymbolicWorld final : public World {
+ public:
+  // Keeps a copy of `scenario`; the world starts in the initial state of its first case.
+  explicit SymbolicWorld(Scenario scenario);
+
+  // Every hand at home, every object at its start, the case's postures; `seed` is unused (the
+  // symbolic world has no randomness). Throws std::invalid_argument when the case's posture
+  // list does not have one entry per robot.
+  void Reset(const Case& c, std::uint64_t seed) override;
+
+  // Every what is always on the grid: no entry is std::nullopt.
+  WorldObservation Observe() const override;
+
+  // Applies rules 1-5 (ApplyRules). Throws std::invalid_argument for indices out of range.
+  ActionResult Apply(const RobotAction& action) override;
+
+  // Throws std::invalid_argument for indices out of range.
+  void SetPosture(int robot, int posture) override;
+
+  // Object 0 at `target` and not held (no hand away from home at it).
+  bool IsSuccess(int target) const override;
+
+  // Always 0: there is no physics.
+  double sim_time() const override { return 0.0; }
+
+  // The current discrete state.
+  const DiscreteState& state() const { return state_; }
+
+ private:
+  Scenario scenario_;
+  DiscreteState state_;
+};
+
+}  // namespace ecaif::scenarios

@@ -1,0 +1,95 @@
+#pragma once
+
+// The world an episode runs in: the interface both the symbolic world (SPEC.md section 2, no
+// physics; scenarios/symbolic_world.h) and the MuJoCo world implement. The episode runner
+// (scenarios/episode_runner.h) sees the world only through it.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scenarios/scenario.h"
+
+namespace ecaif::scenarios {
+
+// One robot action of the paper's policy space (Eq. 3): Move(robot, point) or Stop(robot).
+struct RobotAction {
+  // Robot index (Scenario::robots).
+  int robot = 0;
+  // Grid index of the Move's target point; -1 for Stop.
+  int point = -1;
+
+  // True for Stop(robot).
+  bool is_stop() const { return point < 0; }
+};
+
+// Returns the action as output writes it: "Move(UR5e,P7)" or "Stop(COBOTTA)", with the point's
+// label (its alias when it has one: UO, Int, CO; see PointLabel).
+std::string ActionName(const Scenario& scenario, const RobotAction& action);
+
+// What happened when an action was applied.
+enum class Outcome {
+  kMoved,       // the hand went to the point, found nothing to grasp and returned to rest (rule 5)
+  kGrasped,     // the hand went to the object's point and holds it (rule 4)
+  kPlaced,      // the held object was carried to the point and released; the hand rests (rule 3)
+  kInfeasible,  // the point is outside the robot's reach: nothing changed (rule 1)
+  kBlocked,     // another hand is at the point or it lies in a keep-out: nothing changed (rule 2)
+  kNothing,     // Stop: nothing changed
+  kFailed,      // physical worlds only: planning, grasp or tracking failed part way
+};
+
+// Returns the lowercase name of an outcome: "moved", "grasped", "placed", "infeasible",
+// "blocked", "nothing", "failed".
+const char* OutcomeName(Outcome outcome);
+
+// The result of World::Apply.
+struct ActionResult {
+  Outcome outcome = Outcome::kNothing;
+  // One human-readable sentence on what happened, e.g. "P14 lies in the keep-out of COBOTTA's
+  // posture toward_P14".
+  std::string text;
+};
+
+// An observation of the world: the grid point of every `what`, or none (std::nullopt) when it
+// is off the grid (dropped between points, fallen off the table; physical worlds only).
+struct WorldObservation {
+  // hands[r]: grid index of robot r's hand (a held object is at the point under the hand).
+  std::vector<std::optional<int>> hands;
+  // objects[i]: grid index of object i.
+  std::vector<std::optional<int>> objects;
+  // postures[r]: posture index of robot r (always known).
+  std::vector<int> postures;
+};
+
+// A world. Not thread-safe; one per episode at a time.
+class World {
+ public:
+  virtual ~World() = default;
+
+  // Puts the world in the initial state of `c`: every hand at its robot's home, every object at
+  // its start, every robot in the case's initial posture; `seed` drives whatever randomness the
+  // world has (the symbolic world has none).
+  virtual void Reset(const Case& c, std::uint64_t seed) = 0;
+
+  // Returns what is observable now.
+  virtual WorldObservation Observe() const = 0;
+
+  // Executes one action (SPEC.md rules 1-5 in the symbolic world; physics in MuJoCo) and
+  // returns its outcome. Stop returns kNothing. Throws std::invalid_argument for a robot or
+  // point index out of range.
+  virtual ActionResult Apply(const RobotAction& action) = 0;
+
+  // Changes robot `robot`'s posture (a scenario event). Throws std::invalid_argument for
+  // indices out of range.
+  virtual void SetPosture(int robot, int posture) = 0;
+
+  // True when object 0 rests at grid point `target`, released by every hand (within the case's
+  // success tolerance in physical worlds).
+  virtual bool IsSuccess(int target) const = 0;
+
+  // Simulated time since Reset, seconds (0 in the symbolic world, which has no physics).
+  virtual double sim_time() const = 0;
+};
+
+}  // namespace ecaif::scenarios

@@ -1,0 +1,122 @@
+// Figures, statistics and atomic output files.
+
+#include "bench/figures.h"
+
+#include <cairo.h>
+
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "bench/output_files.h"
+#include "bench/statistics.h"
+
+namespace ecaif::bench {
+namespace {
+
+// Returns the share of pixels of a PNG that are not white; -1 when it cannot be read.
+double InkShare(const std::filesystem::path& path, int* width = nullptr) {
+  cairo_surface_t* image = cairo_image_surface_create_from_png(path.c_str());
+  if (cairo_surface_status(image) != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(image);
+    return -1.0;
+  }
+  const int w = cairo_image_surface_get_width(image);
+  const int h = cairo_image_surface_get_height(image);
+  const int stride = cairo_image_surface_get_stride(image);
+  const unsigned char* data = cairo_image_surface_get_data(image);
+  long ink = 0;
+  for (int y = 0; y < h; ++y) {
+    const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<long>(y) * stride);
+    for (int x = 0; x < w; ++x) ink += (row[x] & 0x00ffffffU) != 0x00ffffffU;
+  }
+  cairo_surface_destroy(image);
+  if (width != nullptr) *width = w;
+  return static_cast<double>(ink) / (static_cast<double>(w) * h);
+}
+
+std::vector<GridCell> PaperLikeGrid() {
+  std::vector<GridCell> cells;
+  const char* labels[] = {"P1", "UO",  "Int", "CO",  "P5",  "P6",  "P7", "P8",
+                          "P9", "P10", "P11", "P12", "P13", "P14", "P15"};
+  const double xs[] = {-0.45, -0.30, -0.10, 0.10, 0.24};
+  const double ys[] = {0.14, 0.0, -0.14};
+  for (int i = 0; i < 15; ++i) cells.push_back({labels[i], xs[i % 5], ys[i / 5]});
+  return cells;
+}
+
+TEST(StatisticsTest, WilsonIntervalMatchesTheFormula) {
+  const Proportion p = WilsonInterval(8, 10);
+  EXPECT_DOUBLE_EQ(p.rate, 0.8);
+  EXPECT_NEAR(p.low, 0.4902, 1e-4);
+  EXPECT_NEAR(p.high, 0.9433, 1e-4);
+  const Proportion all = WilsonInterval(100, 100);
+  EXPECT_DOUBLE_EQ(all.high, 1.0);
+  EXPECT_NEAR(all.low, 0.963, 1e-3);
+  const Proportion none = WilsonInterval(0, 0);
+  EXPECT_EQ(none.low, 0.0);
+  EXPECT_EQ(none.high, 1.0);
+}
+
+TEST(OutputFilesTest, AtomicWriteReplacesAndLeavesNoTemporary) {
+  const std::filesystem::path dir = testing::TempDir() + "/ecaif_atomic";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "summary.csv";
+  WriteFileAtomically(file, "old\n");
+  WriteFileAtomically(file, "new\n");
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), "new\n");
+  int entries = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1);
+}
+
+TEST(OutputFilesTest, UnwritableFolderNamesThePath) {
+  try {
+    WriteFileAtomically("/nonexistent-folder/summary.csv", "x");
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent-folder/summary.csv: cannot be written", 0),
+              0u)
+        << e.what();
+  }
+}
+
+TEST(FiguresTest, HeatmapTraceAndChartAreDrawn) {
+  const std::filesystem::path dir = testing::TempDir() + "/ecaif_figures";
+  std::filesystem::create_directories(dir);
+
+  HeatmapFigure heatmap{"S1b EC-AIF", PaperLikeGrid(), std::vector<int>(15, 0), 4};
+  heatmap.counts[6] = 100;  // P7
+  heatmap.counts[2] = 100;  // Int
+  heatmap.counts[4] = 100;  // P5
+  WriteHeatmap(heatmap, dir / "heatmap.png");
+  int width = 0;
+  const double heat_ink = InkShare(dir / "heatmap.png", &width);
+  EXPECT_GT(heat_ink, 0.05);
+  EXPECT_EQ(width, 40 * 2 + 96 * 5);
+
+  ActionTraceFigure trace{
+      "S1b EC-AIF", {"Move(UR5e,P7)", "Move(UR5e,Int)", "Stop(UR5e)"}, {{10, 0, 0}, {0, 9, 1}}, 10};
+  WriteActionTrace(trace, dir / "trace.png");
+  EXPECT_GT(InkShare(dir / "trace.png"), 0.01);
+
+  WriteSuccessChart("success",
+                    {{"S1a", "AIF", 1.0, 0.96, 1.0},
+                     {"S1a", "EC-AIF", 1.0, 0.96, 1.0},
+                     {"S1b", "AIF", 0.0, 0.0, 0.04},
+                     {"S1b", "EC-AIF", 0.97, 0.92, 0.99}},
+                    dir / "success.png");
+  EXPECT_GT(InkShare(dir / "success.png"), 0.02);
+
+  // a mismatched heatmap is refused, not drawn
+  heatmap.counts.pop_back();
+  EXPECT_THROW(WriteHeatmap(heatmap, dir / "bad.png"), std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad.png"));
+}
+
+}  // namespace
+}  // namespace ecaif::bench

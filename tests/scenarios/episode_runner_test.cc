@@ -1,0 +1,168 @@
+#include "scenarios/episode_runner.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "scenarios/scenario.h"
+#include "scenarios/symbolic_world.h"
+
+namespace ecaif::scenarios {
+namespace {
+
+constexpr char kPaper[] = "scenarios/data/paper.yaml";
+
+// the sent actions of an episode, as "UR5e->P7" (the paper's notation)
+std::vector<std::string> SentTrace(const Scenario& s, const EpisodeResult& r) {
+  std::vector<std::string> trace;
+  for (const DecisionRecord& d : r.decisions) {
+    if (d.sent) trace.push_back(s.robots[d.action.robot].name + "->" + PointLabel(s.grid, d.action.point));
+  }
+  return trace;
+}
+
+std::string Join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& item : items) out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
+
+EpisodeResult RunCase(const Scenario& s, const std::string& case_name, AgentKind kind,
+                  std::uint64_t seed = 0) {
+  const Case& c = FindCase(s, case_name);
+  SymbolicWorld world(s);
+  return RunEpisode(s, c, BuildCaseModels(s, c, kind), seed, world);
+}
+
+class EpisodeRunnerTest : public ::testing::Test {
+ protected:
+  Scenario scenario_ = LoadScenario(kPaper);
+};
+
+using Trace = std::vector<std::string>;
+
+TEST_F(EpisodeRunnerTest, EcaifReproducesThePaperDeterministically) {
+  const std::map<std::string, Trace> expected = {
+      {"S1a", {"UR5e->P7", "UR5e->P12"}},
+      {"S1b", {"UR5e->P7", "UR5e->Int", "COBOTTA->Int", "COBOTTA->P5"}},
+      {"S2a", {"UR5e->P7", "UR5e->P14"}},
+      {"S2b", {"UR5e->P7", "UR5e->Int", "COBOTTA->Int", "COBOTTA->P14"}},
+  };
+  for (const auto& [name, trace] : expected) {
+    const EpisodeResult r = RunCase(scenario_, name, AgentKind::kEcaif);
+    EXPECT_EQ(SentTrace(scenario_, r), trace) << name << ": " << Join(SentTrace(scenario_, r));
+    EXPECT_TRUE(r.episode.success) << name;
+    EXPECT_EQ(r.episode.timesteps, static_cast<int>(trace.size())) << name;
+    EXPECT_EQ(r.episode.object_route.back(), FindCase(scenario_, name).target) << name;
+  }
+}
+
+TEST_F(EpisodeRunnerTest, EcaifSucceedsAfterTheEvents) {
+  // S1c: the target moves from P12 to P5 at tau = 1, after UR5e grasped the object at P7
+  const EpisodeResult s1c = RunCase(scenario_, "S1c", AgentKind::kEcaif);
+  EXPECT_TRUE(s1c.episode.success);
+  EXPECT_EQ(s1c.episode.final_target, FindPoint(scenario_.grid, "P5"));
+  EXPECT_EQ(s1c.episode.object_route.back(), FindPoint(scenario_.grid, "P5"));
+  EXPECT_GT(s1c.episode.timesteps, 1);
+  // S2c: COBOTTA turns toward P14 at tau = 1; UR5e no longer goes to P14 itself
+  const EpisodeResult s2c = RunCase(scenario_, "S2c", AgentKind::kEcaif);
+  EXPECT_TRUE(s2c.episode.success);
+  EXPECT_EQ(s2c.episode.object_route.back(), FindPoint(scenario_.grid, "P14"));
+  for (const DecisionRecord& d : s2c.decisions) {
+    EXPECT_NE(d.outcome, Outcome::kBlocked) << "tau " << d.timestep;
+  }
+  const Trace trace = SentTrace(scenario_, s2c);
+  ASSERT_FALSE(trace.empty());
+  EXPECT_EQ(trace.front(), "UR5e->P7");
+  EXPECT_EQ(trace.back(), "COBOTTA->P14");
+}
+
+TEST_F(EpisodeRunnerTest, BaselineSolvesOneRobotCasesAndFailsTheHandover) {
+  for (const char* name : {"S1a", "S2a"}) {
+    const EpisodeResult r = RunCase(scenario_, name, AgentKind::kBaseline);
+    EXPECT_TRUE(r.episode.success) << name;
+    EXPECT_EQ(SentTrace(scenario_, r).size(), 2u) << name;
+  }
+  const EpisodeResult s1b = RunCase(scenario_, "S1b", AgentKind::kBaseline);
+  EXPECT_FALSE(s1b.episode.success);
+  EXPECT_EQ(s1b.episode.timesteps, FindCase(scenario_, "S1b").T);
+  EXPECT_EQ(s1b.episode.object_route, std::vector<int>{FindPoint(scenario_.grid, "P7")});
+  // S2b: UR5e holds the object and keeps trying P14, which COBOTTA's posture blocks
+  const EpisodeResult s2b = RunCase(scenario_, "S2b", AgentKind::kBaseline);
+  EXPECT_FALSE(s2b.episode.success);
+  int blocked = 0;
+  for (const DecisionRecord& d : s2b.decisions) blocked += d.sent && d.outcome == Outcome::kBlocked;
+  EXPECT_GT(blocked, 0);
+}
+
+TEST_F(EpisodeRunnerTest, DecisionsFollowAlgorithmOne) {
+  const EpisodeResult r = RunCase(scenario_, "S1b", AgentKind::kEcaif);
+  std::map<int, int> sent_per_timestep;
+  for (const DecisionRecord& d : r.decisions) {
+    EXPECT_GE(d.probability, 0.0);
+    EXPECT_LE(d.probability, 1.0 + 1e-12);
+    EXPECT_GE(d.latency_us, 0.0);
+    sent_per_timestep[d.timestep] += d.sent;
+    // sent exactly when the action moves the deciding controller
+    EXPECT_EQ(d.sent, d.action.robot == d.controller && !d.action.is_stop());
+    EXPECT_EQ(DecisionOutcomeName(d), d.sent ? OutcomeName(d.outcome) : "not_sent");
+  }
+  for (const auto& [tau, n] : sent_per_timestep) EXPECT_LE(n, 1) << "tau " << tau;
+  // the handover: UR5e's model chooses COBOTTA's move, sends nothing, and COBOTTA makes it
+  ASSERT_EQ(r.decisions.size(), 6u);
+  EXPECT_EQ(r.decisions[2].controller, 0);
+  EXPECT_EQ(ActionName(scenario_, r.decisions[2].action), "Move(COBOTTA,Int)");
+  EXPECT_FALSE(r.decisions[2].sent);
+  EXPECT_EQ(r.decisions[3].controller, 1);
+  EXPECT_TRUE(r.decisions[3].sent);
+  EXPECT_EQ(r.decisions[3].outcome, Outcome::kGrasped);
+  EXPECT_EQ(r.episode.placements.size(), 2u);
+}
+
+TEST_F(EpisodeRunnerTest, ShortHorizonFailsTheHandover) {
+  // SPEC.md: S1b needs four moves; with policy_len 3 no policy reaches P5
+  const Scenario s = LoadScenario(kPaper, {"agent.policy_len=3", "cases.S1b.T=6"});
+  const EpisodeResult r = RunCase(s, "S1b", AgentKind::kEcaif);
+  EXPECT_FALSE(r.episode.success);
+}
+
+TEST_F(EpisodeRunnerTest, SameSeedSameEpisode) {
+  const Scenario s = LoadScenario(kPaper, {"agent.selection=stochastic"});
+  const EpisodeResult a = RunCase(s, "S1b", AgentKind::kEcaif, 11);
+  const EpisodeResult b = RunCase(s, "S1b", AgentKind::kEcaif, 11);
+  ASSERT_EQ(a.decisions.size(), b.decisions.size());
+  for (std::size_t i = 0; i < a.decisions.size(); ++i) {
+    EXPECT_EQ(ActionName(s, a.decisions[i].action), ActionName(s, b.decisions[i].action));
+    EXPECT_EQ(a.decisions[i].probability, b.decisions[i].probability);
+  }
+  EXPECT_EQ(a.episode.object_route, b.episode.object_route);
+}
+
+// success rate of `n` stochastic episodes (seeds 0..n-1)
+double SuccessRate(const Scenario& s, const std::string& name, AgentKind kind, int n) {
+  const Case& c = FindCase(s, name);
+  const CaseModels models = BuildCaseModels(s, c, kind);
+  SymbolicWorld world(s);
+  int ok = 0;
+  for (int seed = 0; seed < n; ++seed) ok += RunEpisode(s, c, models, seed, world).episode.success;
+  return static_cast<double>(ok) / n;
+}
+
+TEST_F(EpisodeRunnerTest, StochasticSelectionKeepsTheSameStory) {
+  // measured over 200 seeds (docs/method.md): EC-AIF 100% in every case; baseline S1a, S2a
+  // 100%, S1b 0.5%, S1c 3.5%, S2b and S2c 0%. Thresholds leave room for other seeds.
+  const Scenario s = LoadScenario(kPaper, {"agent.selection=stochastic"});
+  constexpr int kSeeds = 30;
+  for (const char* name : {"S1a", "S1b", "S1c", "S2a", "S2b", "S2c"}) {
+    EXPECT_GE(SuccessRate(s, name, AgentKind::kEcaif, kSeeds), 0.9) << name;
+  }
+  EXPECT_GE(SuccessRate(s, "S1a", AgentKind::kBaseline, kSeeds), 0.9);
+  EXPECT_GE(SuccessRate(s, "S2a", AgentKind::kBaseline, kSeeds), 0.9);
+  EXPECT_LE(SuccessRate(s, "S1b", AgentKind::kBaseline, kSeeds), 0.2);
+  EXPECT_LE(SuccessRate(s, "S2b", AgentKind::kBaseline, kSeeds), 0.2);
+}
+
+}  // namespace
+}  // namespace ecaif::scenarios

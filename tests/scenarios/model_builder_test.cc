@@ -1,0 +1,179 @@
+#include "scenarios/model_builder.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "bench/model_file.h"
+#include "core/agent.h"
+#include "core/generative_model.h"
+#include "scenarios/rules.h"
+#include "scenarios/scenario.h"
+
+namespace ecaif::scenarios {
+namespace {
+
+constexpr char kPaper[] = "scenarios/data/paper.yaml";
+constexpr char kEcaifFixture[] = "tests/testdata/pymdp/world_ecaif_P5_L1.json";
+constexpr char kBaselineFixture[] = "tests/testdata/pymdp/world_baseline_ur5e_P12_L2.json";
+constexpr double kTolerance = 1e-9;
+
+// largest absolute entry difference of two sparse matrices of equal shape
+double MaxDifference(const core::SparseMatrix& a, const core::SparseMatrix& b) {
+  EXPECT_EQ(a.rows(), b.rows());
+  EXPECT_EQ(a.cols(), b.cols());
+  const core::SparseMatrix d = a - b;
+  double worst = 0.0;
+  for (int k = 0; k < d.outerSize(); ++k) {
+    for (core::SparseMatrix::InnerIterator it(d, k); it; ++it) worst = std::max(worst, std::abs(it.value()));
+  }
+  return worst;
+}
+
+void ExpectSameModel(const core::GenerativeModel& built, const core::GenerativeModel& fixture) {
+  ASSERT_EQ(built.num_states, fixture.num_states);
+  ASSERT_EQ(built.num_obs, fixture.num_obs);
+  ASSERT_EQ(built.A.size(), fixture.A.size());
+  for (std::size_t m = 0; m < built.A.size(); ++m) {
+    EXPECT_EQ(MaxDifference(built.A[m], fixture.A[m]), 0.0) << "A[" << m << "]";
+  }
+  ASSERT_EQ(built.B.size(), 1u);
+  ASSERT_EQ(built.B[0].size(), fixture.B[0].size());
+  for (std::size_t u = 0; u < built.B[0].size(); ++u) {
+    EXPECT_EQ(MaxDifference(built.B[0][u], fixture.B[0][u]), 0.0)
+        << "B[0][" << u << "] " << built.control_names[0][u];
+  }
+  ASSERT_EQ(built.C.size(), fixture.C.size());
+  for (std::size_t m = 0; m < built.C.size(); ++m) {
+    EXPECT_EQ((built.C[m] - fixture.C[m]).cwiseAbs().maxCoeff(), 0.0) << "C[" << m << "]";
+  }
+  EXPECT_LE((built.D[0] - fixture.D[0]).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_EQ(built.E.size(), 0);
+  EXPECT_NO_THROW(core::ValidateModel(built));
+}
+
+// runs the fixture's steps on the built model and compares every number pymdp computed
+void ExpectSameDecisions(const ControllerModel& cm, const bench::ModelFile& file,
+                         core::PlannerKind planner) {
+  core::AgentOptions options = file.options;
+  options.planner.kind = planner;
+  core::AgentBeliefs beliefs;
+  core::Rng rng(0);
+  for (std::size_t k = 0; k < file.steps.size(); ++k) {
+    const bench::ModelFileStep& step = file.steps[k];
+    const core::Decision d = core::Decide(cm.model, options, beliefs, step.obs, rng);
+    ASSERT_TRUE(step.qs && step.G && step.q_pi && step.action);
+    EXPECT_LE((d.qs[0] - (*step.qs)[0]).cwiseAbs().maxCoeff(), kTolerance) << "step " << k;
+    ASSERT_EQ(d.policies.G.size(), step.G->size());
+    EXPECT_LE((d.policies.G - *step.G).cwiseAbs().maxCoeff(), kTolerance) << "step " << k;
+    EXPECT_LE((d.policies.q_pi - *step.q_pi).cwiseAbs().maxCoeff(), kTolerance) << "step " << k;
+    EXPECT_EQ(d.action, *step.action) << "step " << k;
+    // the fixture's names ("UR5e->P7") and the builder's ("Move(UR5e,P7)") name the same action
+    const RobotAction& a = cm.controls[static_cast<std::size_t>(d.action[0])];
+    EXPECT_NE(step.action_name.find(a.is_stop() ? "Stop(" : "->"), std::string::npos);
+    beliefs = core::Remember(d, d.action);
+  }
+}
+
+class ModelBuilderTest : public ::testing::Test {
+ protected:
+  Scenario scenario_ = LoadScenario(kPaper);
+};
+
+TEST_F(ModelBuilderTest, EcaifModelEqualsThePymdpFixture) {
+  const bench::ModelFile file = bench::LoadModelFile(kEcaifFixture);
+  // the fixture: target P5, each robot with one posture during the case: S1b
+  const Case& c = FindCase(scenario_, "S1b");
+  const ControllerModel cm = BuildEcaifModel(scenario_, c, 0);
+  ExpectSameModel(cm.model, file.model);
+  // its first observation is the case's initial state
+  WorldObservation obs;
+  const DiscreteState initial = InitialState(scenario_, c);
+  for (int h : initial.hands) obs.hands.push_back(h);
+  for (int o : initial.objects) obs.objects.push_back(o);
+  obs.postures = initial.postures;
+  EXPECT_EQ(ToModelObservation(cm, obs), file.steps[0].obs);
+  EXPECT_EQ(JointIndex(cm, initial), 1 * 225 + 3 * 15 + 6);
+}
+
+TEST_F(ModelBuilderTest, BaselineModelEqualsThePymdpFixture) {
+  const bench::ModelFile file = bench::LoadModelFile(kBaselineFixture);
+  const ControllerModel cm = BuildBaselineModel(scenario_, FindCase(scenario_, "S1a"), 0);
+  ExpectSameModel(cm.model, file.model);
+}
+
+TEST_F(ModelBuilderTest, EcaifDecisionsEqualPymdp) {
+  const bench::ModelFile file = bench::LoadModelFile(kEcaifFixture);
+  const ControllerModel cm = BuildEcaifModel(scenario_, FindCase(scenario_, "S1b"), 1);
+  ExpectSameDecisions(cm, file, core::PlannerKind::kTree);
+  ExpectSameDecisions(cm, file, core::PlannerKind::kEnumerate);
+}
+
+TEST_F(ModelBuilderTest, BaselineDecisionsEqualPymdp) {
+  const bench::ModelFile file = bench::LoadModelFile(kBaselineFixture);
+  const ControllerModel cm = BuildBaselineModel(scenario_, FindCase(scenario_, "S1a"), 0);
+  ExpectSameDecisions(cm, file, core::PlannerKind::kTree);
+  ExpectSameDecisions(cm, file, core::PlannerKind::kEnumerate);
+}
+
+TEST_F(ModelBuilderTest, ControlsFollowReachOrderThenStop) {
+  const ControllerModel cm = BuildEcaifModel(scenario_, FindCase(scenario_, "S1a"), 0);
+  ASSERT_EQ(cm.controls.size(), 20u);
+  EXPECT_EQ(cm.model.control_names[0][0], "Move(UR5e,P1)");
+  EXPECT_EQ(cm.model.control_names[0][2], "Move(UR5e,Int)");
+  EXPECT_EQ(cm.model.control_names[0][11], "Stop(UR5e)");
+  EXPECT_EQ(cm.model.control_names[0][12], "Move(COBOTTA,Int)");
+  EXPECT_EQ(cm.model.control_names[0][19], "Stop(COBOTTA)");
+}
+
+TEST_F(ModelBuilderTest, PostureBecomesObservedStateOnlyWhenItCanChange) {
+  // S2b: COBOTTA rests toward P14 all episode: no posture component, but the keep-out is in B
+  const ControllerModel s2b = BuildEcaifModel(scenario_, FindCase(scenario_, "S2b"), 0);
+  EXPECT_EQ(s2b.model.num_states[0], 3375);
+  const int ur5e_p14 = 10;  // control index of Move(UR5e,P14)
+  ASSERT_EQ(s2b.model.control_names[0][ur5e_p14], "Move(UR5e,P14)");
+  const int holding_at_p7 = 6 * 225 + 3 * 15 + 6;  // UR5e holds the object at P7
+  EXPECT_EQ(s2b.model.B[0][ur5e_p14].coeff(holding_at_p7, holding_at_p7), 1.0);  // blocked
+  const ControllerModel s2a = BuildEcaifModel(scenario_, FindCase(scenario_, "S2a"), 0);
+  EXPECT_EQ(s2a.model.B[0][ur5e_p14].coeff(1 * 225 + 3 * 15 + 13, holding_at_p7), 1.0);  // placed
+  // S2c: COBOTTA turns during the episode: the posture is observed state and a 4th modality
+  const ControllerModel s2c = BuildEcaifModel(scenario_, FindCase(scenario_, "S2c"), 0);
+  EXPECT_EQ(s2c.model.num_states[0], 6750);
+  ASSERT_EQ(s2c.model.num_obs, (std::vector<int>{15, 15, 15, 2}));
+  EXPECT_NO_THROW(core::ValidateModel(s2c.model));
+  const int away = 2 * holding_at_p7, toward = 2 * holding_at_p7 + 1;
+  EXPECT_EQ(s2c.model.B[0][ur5e_p14].coeff(2 * (1 * 225 + 3 * 15 + 13), away), 1.0);
+  EXPECT_EQ(s2c.model.B[0][ur5e_p14].coeff(toward, toward), 1.0);
+  EXPECT_EQ(s2c.model.A[3].coeff(1, toward), 1.0);
+}
+
+TEST_F(ModelBuilderTest, NoiseAndPreferenceFollowTheSettings) {
+  Scenario noisy = LoadScenario(kPaper, {"agent.a_noise=0.1", "agent.c_value=2.5"});
+  const ControllerModel cm = BuildEcaifModel(noisy, FindCase(noisy, "S1a"), 0);
+  EXPECT_NO_THROW(core::ValidateModel(cm.model));
+  EXPECT_NEAR(cm.model.A[2].coeff(6, 6), 0.9, 1e-15);
+  EXPECT_NEAR(cm.model.A[2].coeff(7, 6), 0.1 / 14, 1e-15);
+  EXPECT_EQ(cm.model.C[2](FindPoint(noisy.grid, "P12")), 2.5);
+  EXPECT_EQ(cm.model.C[2].sum(), 2.5);
+  // the baseline's preference is flat when the target is outside its reach
+  ControllerModel baseline = BuildBaselineModel(noisy, FindCase(noisy, "S1b"), 0);
+  EXPECT_EQ(baseline.model.C[1].cwiseAbs().sum(), 0.0);
+  SetTarget(noisy, FindPoint(noisy.grid, "P12"), &baseline);
+  EXPECT_EQ(baseline.model.C[1](8), 2.5);  // P12 is UR5e's 9th reachable point
+  const ControllerModel cobotta = BuildBaselineModel(noisy, FindCase(noisy, "S1b"), 1);
+  EXPECT_EQ(cobotta.model.num_states[0], 7 * 8);
+  EXPECT_EQ(cobotta.model.C[1](2), 2.5);  // P5 is COBOTTA's 3rd reachable point
+}
+
+TEST_F(ModelBuilderTest, BaselineSeesPointsOutsideItsReachAsOutside) {
+  const ControllerModel cm = BuildBaselineModel(scenario_, FindCase(scenario_, "S1b"), 1);
+  WorldObservation obs{{1, 3}, {6}, {0, 0}};  // object at P7, outside COBOTTA's reach
+  EXPECT_EQ(ToModelObservation(cm, obs), (core::Observation{1, 7}));
+  obs.objects[0] = std::nullopt;
+  EXPECT_EQ(ToModelObservation(cm, obs), (core::Observation{1, core::kMissingObservation}));
+}
+
+}  // namespace
+}  // namespace ecaif::scenarios

@@ -1,0 +1,255 @@
+#include "scenarios/scenario.h"
+
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace ecaif::scenarios {
+namespace {
+
+constexpr char kPaper[] = "scenarios/data/paper.yaml";
+
+// a small valid scenario; tests replace one line at a time to make it invalid
+std::string Tiny() {
+  return R"(format: ecaif-scenario/1
+name: tiny
+grid:
+  tolerance: 0.03
+  points:
+    - {name: A, xy: [0, 0]}
+    - {name: B, alias: Hb, xy: [1, 0]}
+    - {name: C, xy: [2, 0]}
+robots:
+  - name: R1
+    home: A
+    reach: [B, A]
+    postures:
+      - {name: rest}
+  - name: R2
+    home: C
+    reach: [B, C]
+    postures:
+      - {name: away}
+      - {name: toward, face: B, keep_out: {R1: [B]}}
+    posture: away
+objects:
+  - {name: box, start: A}
+cases:
+  - name: K1
+    target: C
+    events:
+      - {at: 2, set_posture: {robot: R2, posture: toward}}
+    T: 5
+    success_tolerance: 0.02
+)";
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// the message of the ScenarioError that parsing `text` throws
+std::string ErrorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    ParseScenario(text, "t.yaml", "/base", overrides);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ScenarioTest, LoadsThePaperScenario) {
+  const Scenario s = LoadScenario(kPaper);
+  ASSERT_EQ(s.grid.points.size(), 15u);
+  EXPECT_EQ(FindPoint(s.grid, "UO"), 1);
+  EXPECT_EQ(FindPoint(s.grid, "P3"), FindPoint(s.grid, "Int"));
+  EXPECT_EQ(PointLabel(s.grid, 3), "CO");
+  EXPECT_EQ(PointLabel(s.grid, 14), "P15");
+  ASSERT_EQ(s.robots.size(), 2u);
+  const Robot& ur5e = s.robots[0];
+  const Robot& cobotta = s.robots[1];
+  EXPECT_EQ(ur5e.name, "UR5e");
+  EXPECT_EQ(ur5e.home, FindPoint(s.grid, "UO"));
+  // SPEC.md: UR5e reaches P1, UO, P6, P7, P8, P11, P12, P13, Int, P9, P14, stored in grid order
+  std::vector<std::string> reach;
+  for (int p : ur5e.reach) reach.push_back(PointLabel(s.grid, p));
+  EXPECT_EQ(reach, (std::vector<std::string>{"P1", "UO", "Int", "P6", "P7", "P8", "P9", "P11",
+                                             "P12", "P13", "P14"}));
+  reach.clear();
+  for (int p : cobotta.reach) reach.push_back(PointLabel(s.grid, p));
+  EXPECT_EQ(reach, (std::vector<std::string>{"Int", "CO", "P5", "P9", "P10", "P14", "P15"}));
+  ASSERT_EQ(cobotta.postures.size(), 2u);
+  const Posture& toward = cobotta.postures[FindPosture(cobotta, "toward_P14")];
+  ASSERT_EQ(toward.keep_out.count(0), 1u);
+  EXPECT_EQ(toward.keep_out.at(0), std::vector<int>{FindPoint(s.grid, "P14")});
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_EQ(s.objects[0].start, FindPoint(s.grid, "P7"));
+  EXPECT_EQ(s.agent.policy_len, 4);
+  EXPECT_EQ(s.agent.selection, core::SelectionMode::kDeterministic);
+  for (const char* name : {"S1a", "S1b", "S1c", "S2a", "S2b", "S2c"}) {
+    const Case& c = FindCase(s, name);
+    EXPECT_GE(c.T, 10) << name;
+    EXPECT_GT(c.success_tolerance, 0.0) << name;
+  }
+  EXPECT_EQ(FindCase(s, "S1c").events.size(), 1u);
+  EXPECT_EQ(FindCase(s, "S1c").events[0].kind, EventKind::kSetTarget);
+  EXPECT_EQ(FindCase(s, "S1c").events[0].point, FindPoint(s.grid, "P5"));
+  EXPECT_EQ(FindCase(s, "S2b").postures[1], FindPosture(cobotta, "toward_P14"));
+  EXPECT_EQ(FindCase(s, "S2a").postures[1], FindPosture(cobotta, "away"));
+  EXPECT_EQ(FindCase(s, "S2c").events[0].kind, EventKind::kSetPosture);
+  EXPECT_THROW(FindCase(s, "S9"), ScenarioError);
+}
+
+TEST(ScenarioTest, OverridesApplyAfterTheFile) {
+  const Scenario s = LoadScenario(
+      kPaper, {"agent.policy_len=3", "seed=7", "cases.S1b.T=6", "robots.COBOTTA.posture=toward_P14",
+               "agent.selection=stochastic", "robots.UR5e.reach=[P1, UO, P7]"});
+  EXPECT_EQ(s.agent.policy_len, 3);
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(FindCase(s, "S1b").T, 6);
+  EXPECT_EQ(s.agent.selection, core::SelectionMode::kStochastic);
+  EXPECT_EQ(s.robots[0].reach.size(), 3u);
+  // a case without its own posture takes the (overridden) default; S2a names its own
+  EXPECT_EQ(FindCase(s, "S1a").postures[1], 1);
+  EXPECT_EQ(FindCase(s, "S2a").postures[1], 0);
+}
+
+TEST(ScenarioTest, SaveGivesBackTheSameScenario) {
+  const Scenario s = LoadScenario(kPaper, {"agent.gamma=8.5"});
+  const std::string text = SaveScenario(s);
+  const Scenario again = ParseScenario(text, "saved.yaml", "/");
+  EXPECT_EQ(SaveScenario(again), text);
+  EXPECT_EQ(again.agent.gamma, 8.5);
+  EXPECT_EQ(again.scene, s.scene);
+  EXPECT_EQ(again.grid.points[2].xy, s.grid.points[2].xy);
+  EXPECT_EQ(FindCase(again, "S2c").events[0].posture, 1);
+}
+
+TEST(ScenarioTest, KeepsThePhysicalKeys) {
+  const std::string text = Replace(
+      Replace(Tiny(), "  - name: R1\n",
+              "  - name: R1\n    model: arms/r1.xml\n    base: {xyz: [0.1, 0.2, 0.3], rpy: [0, 0, 1.5]}\n"
+              "    safety_zone: {x_max: 0.01}\n"),
+      "{name: rest}", "{name: rest, q: [0.5, -1.0]}");
+  const Scenario s = ParseScenario(text, "t.yaml", "/base");
+  const Robot& r = s.robots[0];
+  EXPECT_EQ(r.model, "/base/arms/r1.xml");
+  EXPECT_TRUE(r.has_base);
+  EXPECT_EQ(r.base_xyz, (std::array<double, 3>{0.1, 0.2, 0.3}));
+  EXPECT_EQ(r.base_rpy[2], 1.5);
+  EXPECT_TRUE(r.safety_zone.enabled);
+  EXPECT_EQ(r.safety_zone.x_max, 0.01);
+  EXPECT_TRUE(std::isinf(r.safety_zone.x_min));
+  EXPECT_EQ(r.postures[0].q, (std::vector<double>{0.5, -1.0}));
+  EXPECT_FALSE(s.robots[1].has_base);
+  // and writes them back
+  const Scenario again = ParseScenario(SaveScenario(s), "saved.yaml", "/");
+  EXPECT_EQ(again.robots[0].safety_zone.x_max, 0.01);
+  EXPECT_EQ(again.robots[0].base_rpy, r.base_rpy);
+  EXPECT_EQ(ErrorOf(Replace(text, "{x_max: 0.01}", "{x_top: 0.01}")),
+            "t.yaml:13:19: expected one of x_min, x_max, y_min, y_max in robots[0].safety_zone, "
+            "found unknown key 'x_top'");
+}
+
+TEST(ScenarioTest, TinyScenarioParses) {
+  const Scenario s = ParseScenario(Tiny(), "t.yaml", "/base");
+  EXPECT_EQ(s.robots[0].reach, (std::vector<int>{0, 1}));
+  EXPECT_EQ(s.cases[0].postures, (std::vector<int>{0, 0}));
+  EXPECT_EQ(s.agent.policy_len, 4);  // default
+}
+
+struct BadCase {
+  const char* from;
+  const char* to;
+  const char* message;  // the expected what(), exactly
+};
+
+TEST(ScenarioTest, ErrorsNameFileLineColumnExpectedAndFound) {
+  const std::vector<BadCase> cases = {
+      {"  tolerance: 0.03", "  tolerance: abc",
+       "t.yaml:4:14: expected a number for grid.tolerance, found 'abc'"},
+      {"  tolerance: 0.03", "  tolerance: .nan",
+       "t.yaml:4:14: expected a finite number for grid.tolerance, found '.nan'"},
+      {"  tolerance: 0.03", "  tolerance: .inf",
+       "t.yaml:4:14: expected a finite number for grid.tolerance, found '.inf'"},
+      {"  tolerance: 0.03", "  tolerance: 0.03\n  colour: red",
+       "t.yaml:5:3: expected one of table_z, tolerance, points in grid, found unknown key 'colour'"},
+      {"{name: C, xy: [2, 0]}", "{name: B, xy: [2, 0]}",
+       "t.yaml:8:14: expected a unique point name or alias, found 'B' again"},
+      {"{name: C, xy: [2, 0]}", "{name: Hb, xy: [2, 0]}",
+       "t.yaml:8:14: expected a unique point name or alias, found 'Hb' again"},
+      {"reach: [B, A]", "reach: [B, Q]",
+       "t.yaml:12:16: expected a grid point (A, B/Hb, C) for robots[0].reach[1], found 'Q'"},
+      {"reach: [B, A]", "reach: []",
+       "t.yaml:12:12: expected a non-empty list of grid points for robots[0].reach, found an empty list"},
+      {"reach: [B, A]", "reach: [B, C]",
+       "t.yaml:11:11: expected the home point of R1 in its reach set, found A outside it"},
+      {"reach: [B, A]", "reach: [B, A, B]",
+       "t.yaml:12:19: expected each point once in robots[0].reach, found B twice"},
+      {"keep_out: {R1: [B]}", "keep_out: {R3: [B]}",
+       "t.yaml:20:44: expected a robot name (R1, R2) in robots[1].postures[1].keep_out, found 'R3'"},
+      {"keep_out: {R1: [B]}", "keep_out: {R2: [B]}",
+       "t.yaml:20:44: expected another robot in robots[1].postures[1].keep_out, found the robot itself ('R2')"},
+      {"    posture: away", "    posture: asleep",
+       "t.yaml:21:14: expected a posture of R2 (away, toward) for robots[1].posture, found 'asleep'"},
+      {"{at: 2, set_posture", "{at: 5, set_posture",
+       "t.yaml:28:14: expected every event of K1 at a timestep in [1, T-1] = [1, 4], found an event at 5"},
+      {"{at: 2, set_posture", "{at: 0, set_posture",
+       "t.yaml:28:14: expected an integer in [1, 1073741824] for cases[0].events[0].at, found '0'"},
+      {"posture: toward}}", "posture: sideways}}",
+       "t.yaml:28:51: expected a posture of R2 for cases[0].events[0].set_posture.posture, found 'sideways'"},
+      {"{robot: R2,", "{robot: R9,",
+       "t.yaml:28:38: expected a robot name for cases[0].events[0].set_posture.robot, found 'R9'"},
+      {"    T: 5", "    T: 5.5",
+       "t.yaml:29:8: expected an integer for cases[0].T, found '5.5'"},
+      {"    T: 5", "    T: [5]",
+       "t.yaml:29:8: expected an integer for cases[0].T, found a list"},
+      {"    target: C", "    target: C\n    target: A",
+       "t.yaml:27:5: expected each key once in cases[0], found 'target' twice"},
+      {"    success_tolerance: 0.02\n", "",
+       "t.yaml:25:5: expected key 'success_tolerance' in cases[0], found none"},
+      {"format: ecaif-scenario/1", "format: ecaif-scenario/2",
+       "t.yaml:1:9: expected format ecaif-scenario/1, found 'ecaif-scenario/2'"},
+      {"name: tiny", "name: [tiny",
+       "t.yaml:3:5: expected valid YAML, found a syntax error: end of sequence flow not found"},
+  };
+  for (const BadCase& c : cases) {
+    EXPECT_EQ(ErrorOf(Replace(Tiny(), c.from, c.to)), c.message) << c.to;
+  }
+}
+
+TEST(ScenarioTest, OverrideErrorsNameTheOverride) {
+  EXPECT_EQ(ErrorOf(Tiny(), {"agent.policy_len=abc"}),
+            "override \"agent.policy_len=abc\":1:18: expected an integer for agent.policy_len, "
+            "found 'abc'");
+  EXPECT_EQ(ErrorOf(Tiny(), {"agent.horizon=3"}),
+            "override \"agent.horizon=3\":1:1: expected one of policy_len, gamma, alpha, selection, "
+            "planner, use_utility, use_states_info_gain, a_noise, c_value in agent, found unknown "
+            "key 'horizon'");
+  EXPECT_EQ(ErrorOf(Tiny(), {"cases.K1.T=2"}),
+            "override \"cases.K1.T=2\":1:12: expected every event of K1 at a timestep in [1, T-1] "
+            "= [1, 1], found an event at 2");
+  EXPECT_EQ(ErrorOf(Tiny(), {"cases.K9.T=2"}),
+            "override \"cases.K9.T=2\":1:1: expected a case name, found 'K9'");
+  EXPECT_EQ(ErrorOf(Tiny(), {"policy_len"}),
+            "override \"policy_len\":1:1: expected KEY=VALUE (e.g. agent.policy_len=3), found no '='");
+  EXPECT_EQ(ErrorOf(Tiny(), {"robots.R1.home=C"}),
+            "override \"robots.R1.home=C\":1:16: expected the home point of R1 in its reach set, "
+            "found C outside it");
+  EXPECT_EQ(ErrorOf(Tiny(), {"agent.a_noise=1"}),
+            "override \"agent.a_noise=1\":1:15: expected a number in [0, 1) for agent.a_noise, "
+            "found '1'");
+}
+
+TEST(ScenarioTest, MissingFileIsAnError) {
+  EXPECT_THROW(LoadScenario("tests/testdata/no_such_scenario.yaml"), ScenarioError);
+}
+
+}  // namespace
+}  // namespace ecaif::scenarios

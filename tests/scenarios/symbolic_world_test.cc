@@ -1,0 +1,70 @@
+#include "scenarios/symbolic_world.h"
+
+#include <gtest/gtest.h>
+
+#include "scenarios/rules.h"
+#include "scenarios/scenario.h"
+
+namespace ecaif::scenarios {
+namespace {
+
+class SymbolicWorldTest : public ::testing::Test {
+ protected:
+  int P(const char* name) const { return FindPoint(scenario_.grid, name); }
+  ActionResult Move(SymbolicWorld& w, int robot, const char* point) {
+    return w.Apply({robot, P(point)});
+  }
+  Scenario scenario_ = LoadScenario("scenarios/data/paper.yaml");
+};
+
+TEST_F(SymbolicWorldTest, RulesOneToFive) {
+  SymbolicWorld w(scenario_);
+  w.Reset(FindCase(scenario_, "S1b"), 0);
+  EXPECT_EQ(w.Observe().objects[0], P("P7"));
+  // rule 1: P5 is outside UR5e's reach
+  EXPECT_EQ(Move(w, 0, "P5").outcome, Outcome::kInfeasible);
+  // rule 5: nothing to grasp at P1
+  EXPECT_EQ(Move(w, 0, "P1").outcome, Outcome::kMoved);
+  EXPECT_EQ(w.Observe().hands[0], P("UO"));
+  // rule 4: grasp at P7
+  EXPECT_EQ(Move(w, 0, "P7").outcome, Outcome::kGrasped);
+  EXPECT_TRUE(Holds(scenario_, w.state(), 0));
+  EXPECT_FALSE(w.IsSuccess(P("P7")));  // held, not released
+  // rule 3: carry to Int, release, rest
+  EXPECT_EQ(Move(w, 0, "Int").outcome, Outcome::kPlaced);
+  EXPECT_EQ(w.Observe().hands[0], P("UO"));
+  EXPECT_EQ(w.Observe().objects[0], P("Int"));
+  // COBOTTA grasps at Int; then UR5e's move to Int is blocked by COBOTTA's hand (rule 2)
+  EXPECT_EQ(Move(w, 1, "Int").outcome, Outcome::kGrasped);
+  EXPECT_EQ(Move(w, 0, "Int").outcome, Outcome::kBlocked);
+  EXPECT_EQ(Move(w, 1, "P5").outcome, Outcome::kPlaced);
+  EXPECT_TRUE(w.IsSuccess(P("P5")));
+  EXPECT_EQ(w.Apply({1, -1}).outcome, Outcome::kNothing);
+  EXPECT_THROW(w.Apply({2, -1}), std::invalid_argument);
+}
+
+TEST_F(SymbolicWorldTest, KeepOutFollowsThePosture) {
+  SymbolicWorld w(scenario_);
+  w.Reset(FindCase(scenario_, "S2a"), 0);
+  EXPECT_EQ(Move(w, 0, "P7").outcome, Outcome::kGrasped);
+  w.SetPosture(1, FindPosture(scenario_.robots[1], "toward_P14"));
+  const ActionResult blocked = Move(w, 0, "P14");
+  EXPECT_EQ(blocked.outcome, Outcome::kBlocked);
+  EXPECT_NE(blocked.text.find("keep-out"), std::string::npos);
+  EXPECT_TRUE(Holds(scenario_, w.state(), 0));  // nothing changed
+  // COBOTTA's own posture does not keep COBOTTA out of P14
+  w.SetPosture(1, FindPosture(scenario_.robots[1], "away"));
+  EXPECT_EQ(Move(w, 0, "P14").outcome, Outcome::kPlaced);
+  w.SetPosture(1, FindPosture(scenario_.robots[1], "toward_P14"));
+  EXPECT_EQ(Move(w, 1, "P14").outcome, Outcome::kGrasped);
+  EXPECT_THROW(w.SetPosture(1, 5), std::invalid_argument);
+}
+
+TEST_F(SymbolicWorldTest, ActionNamesUseAliases) {
+  EXPECT_EQ(ActionName(scenario_, {0, P("P3")}), "Move(UR5e,Int)");
+  EXPECT_EQ(ActionName(scenario_, {1, -1}), "Stop(COBOTTA)");
+  EXPECT_STREQ(OutcomeName(Outcome::kBlocked), "blocked");
+}
+
+}  // namespace
+}  // namespace ecaif::scenarios
