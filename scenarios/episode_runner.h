@@ -33,6 +33,7 @@ namespace ecaif::scenarios {
 
 // The models of every controller for one case and agent kind; build once, reuse across seeds.
 struct CaseModels {
+  // The blanket every model draws.
   AgentKind kind = AgentKind::kEcaif;
   // controllers[r]: the model of robot r (EC-AIF: identical copies; baseline: r's own model).
   std::vector<ControllerModel> controllers;
@@ -69,6 +70,7 @@ std::string DecisionOutcomeName(const DecisionRecord& decision);
 
 // One episode.
 struct EpisodeRecord {
+  // The case, the agent kind and the seed the episode ran with.
   std::string case_name;
   AgentKind agent = AgentKind::kEcaif;
   std::uint64_t seed = 0;
@@ -93,7 +95,9 @@ struct EpisodeRecord {
 
 // An episode and its decisions.
 struct EpisodeResult {
+  // The episode's summary.
   EpisodeRecord episode;
+  // Every decision of every controller, in the order they were made.
   std::vector<DecisionRecord> decisions;
 };
 

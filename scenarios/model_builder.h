@@ -44,6 +44,7 @@ AgentKind ParseAgentKind(const std::string& name);
 
 // One component of a model's joint hidden state, observed by the modality of the same index.
 struct StateComponent {
+  // A robot's hand `where`, an object's `where`, or a robot's posture.
   enum class What { kHand, kObject, kPosture };
   What what = What::kHand;
   // Robot index (kHand, kPosture) or object index (kObject).
@@ -55,6 +56,7 @@ struct StateComponent {
 
 // A controller's generative model and how it maps to the world.
 struct ControllerModel {
+  // The blanket this model draws.
   AgentKind kind = AgentKind::kEcaif;
   // Robot index of the controller that owns this copy of the model.
   int controller = 0;

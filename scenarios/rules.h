@@ -26,6 +26,7 @@ struct DiscreteState {
   // postures[r]: posture index of robot r. One per robot.
   std::vector<int> postures;
 
+  // True when every hand, object and posture is equal.
   bool operator==(const DiscreteState& other) const {
     return hands == other.hands && objects == other.objects && postures == other.postures;
   }
@@ -33,8 +34,11 @@ struct DiscreteState {
 
 // The effect of one action on a DiscreteState.
 struct Transition {
+  // The state after the action (equal to the input when nothing changed).
   DiscreteState next;
+  // Which rule applied.
   Outcome outcome = Outcome::kNothing;
+  // One sentence on what happened, for logs and the world's ActionResult.
   std::string text;
 };
 

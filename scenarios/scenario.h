@@ -109,7 +109,7 @@ struct Robot {
 
 // A non-controlled `what`.
 struct Object {
-  // Unique among objects and robots.
+  // Unique among objects and robots; a name as above.
   std::string name;
   // Grid index where the object starts every episode.
   int start = 0;
@@ -125,6 +125,7 @@ enum class EventKind {
 struct Event {
   // The event fires before the decisions of timestep `at`; 1 <= at <= T - 1.
   int at = 1;
+  // What the event does; the fields below that it does not use are -1.
   EventKind kind = EventKind::kSetTarget;
   // kSetTarget: grid index of the new target; else -1.
   int point = -1;
@@ -162,7 +163,9 @@ struct AgentSettings {
   double gamma = 16.0;
   // Action precision of stochastic selection (pymdp alpha), finite and > 0.
   double alpha = 16.0;
+  // pymdp's action selection: argmax (first on ties) or a sample at precision alpha.
   core::SelectionMode selection = core::SelectionMode::kDeterministic;
+  // Policy inference: the tree planner or pymdp's enumeration (the same numbers).
   core::PlannerKind planner = core::PlannerKind::kTree;
   // Expected-free-energy terms (pymdp use_utility, use_states_info_gain).
   bool use_utility = true;
@@ -178,12 +181,15 @@ struct AgentSettings {
 struct Scenario {
   // Always kScenarioFormat after loading.
   std::string format{kScenarioFormat};
+  // The scenario's name (a name: no spaces, commas, dots, quotes, '=' or parentheses).
   std::string name;
+  // Free text; may be empty.
   std::string description;
   // Absolute path of the scenario file it was loaded from (empty for a struct built in code).
   std::string source;
   // Optional MJCF scene, as an absolute path (resolved against the scenario file's folder).
   std::string scene;
+  // The observable space.
   Grid grid;
   // The controlled whats, in action order; at least one.
   std::vector<Robot> robots;
@@ -191,6 +197,7 @@ struct Scenario {
   std::vector<Object> objects;
   // At least one case.
   std::vector<Case> cases;
+  // Settings shared by every controller.
   AgentSettings agent;
   // Seed of the first episode (a run with N seeds uses seed .. seed + N - 1).
   std::uint64_t seed = 0;

@@ -12,6 +12,7 @@
 
 namespace ecaif::scenarios {
 
+// A World whose state is a DiscreteState changed only by ApplyRules and SetPosture.
 class SymbolicWorld final : public World {
  public:
   // Keeps a copy of `scenario`; the world starts in the initial state of its first case.
