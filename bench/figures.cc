@@ -59,6 +59,15 @@ class Canvas {
     cairo_show_text(cr_, text.c_str());
   }
 
+  // Draws a thin light guide line at height y from x0 to x1.
+  void GuideLine(double y, double x0, double x1) const {
+    SetColour(kGridLine);
+    cairo_set_line_width(cr_, 1.0);
+    cairo_move_to(cr_, x0, y);
+    cairo_line_to(cr_, x1, y);
+    cairo_stroke(cr_);
+  }
+
   // Writes the picture to `path` through a temporary file renamed into place.
   void Save(const std::filesystem::path& path) const {
     cairo_surface_flush(surface_);
@@ -168,11 +177,7 @@ void WriteActionTrace(const ActionTraceFigure& figure, const std::filesystem::pa
   // rows: one per action, with light guide lines
   for (int a = 0; a < num_actions; ++a) {
     const double y = top + row_height * (a + 0.5);
-    canvas.SetColour(kGridLine);
-    cairo_set_line_width(cr, 1.0);
-    cairo_move_to(cr, label_width, y);
-    cairo_line_to(cr, width - 20.0, y);
-    cairo_stroke(cr);
+    canvas.GuideLine(y, label_width, width - 20.0);
     canvas.SetColour(kInk);
     canvas.Text(figure.actions[static_cast<std::size_t>(a)], label_width - 8, y, 11, 1.0);
   }
@@ -221,11 +226,7 @@ void WriteSuccessChart(const std::string& title, const std::vector<RateBar>& bar
   // axis with 0, 25, 50, 75, 100 %
   for (int tick = 0; tick <= 4; ++tick) {
     const double y = top + plot_height * (1.0 - tick / 4.0);
-    canvas.SetColour(kGridLine);
-    cairo_set_line_width(cr, 1.0);
-    cairo_move_to(cr, left, y);
-    cairo_line_to(cr, width - 20.0, y);
-    cairo_stroke(cr);
+    canvas.GuideLine(y, left, width - 20.0);
     canvas.SetColour(kInk);
     canvas.Text(std::to_string(tick * 25) + "%", left - 6, y, 11, 1.0);
   }
