@@ -11,6 +11,7 @@
 
 #include "bench/output_files.h"
 #include "scenarios/model_builder.h"
+#include "scenarios/mujoco_world.h"
 #include "scenarios/symbolic_world.h"
 
 namespace ecaif::bench {
@@ -163,12 +164,27 @@ int RunScenarios(const RunRequest& request, std::ostream& out, std::ostream& err
   }
   if (request.agent == "ecaif" || request.agent == "both") kinds.push_back(scenarios::AgentKind::kEcaif);
   if (request.agent == "aif" || request.agent == "both") kinds.push_back(scenarios::AgentKind::kBaseline);
-  if (kinds.empty() || request.backend != "symbolic" || request.seeds < 1) {
-    err << "ecaif run: expected --agent ecaif|aif|both, --backend symbolic and --seeds >= 1, found "
+  if (kinds.empty() || (request.backend != "symbolic" && request.backend != "mujoco") ||
+      request.seeds < 1) {
+    err << "ecaif run: expected --agent ecaif|aif|both, --backend symbolic|mujoco and --seeds >= 1, "
+           "found "
         << request.agent << ", " << request.backend << ", " << request.seeds << "\n";
     return 2;
   }
   const std::uint64_t first_seed = request.seed.value_or(scenario.seed);
+  // the world: the symbolic rules, or the scenario's MuJoCo scene (a scene that does not load is
+  // bad input)
+  std::unique_ptr<scenarios::World> world;
+  try {
+    if (request.backend == "mujoco") {
+      world = std::make_unique<scenarios::MujocoWorld>(scenario);
+    } else {
+      world = std::make_unique<scenarios::SymbolicWorld>(scenario);
+    }
+  } catch (const std::exception& e) {
+    err << "ecaif run: " << e.what() << "\n";
+    return 2;
+  }
 
   std::vector<std::unique_ptr<RunReporter>> reporters;
   reporters.push_back(std::make_unique<ConsoleRunReporter>(out, request.verbose || request.seeds == 1));
@@ -177,7 +193,6 @@ int RunScenarios(const RunRequest& request, std::ostream& out, std::ostream& err
 
   // the batch: a failing episode is a failed row, and the batch goes on
   int exit_code = 0;
-  scenarios::SymbolicWorld world(scenario);
   for (const scenarios::Case* c : cases) {
     for (scenarios::AgentKind kind : kinds) {
       const scenarios::CaseModels models = scenarios::BuildCaseModels(scenario, *c, kind);
@@ -186,7 +201,7 @@ int RunScenarios(const RunRequest& request, std::ostream& out, std::ostream& err
         EpisodeResult result;
         std::string error;
         try {
-          result = scenarios::RunEpisode(scenario, *c, models, seed, world);
+          result = scenarios::RunEpisode(scenario, *c, models, seed, *world);
         } catch (const std::exception& e) {
           result = EpisodeResult{};
           result.episode.case_name = c->name;
@@ -217,8 +232,8 @@ void AddRunCommand(CLI::App& app) {
   command->add_option("--case", request->cases, "Case(s) to run (default: all)");
   command->add_option("--agent", request->agent, "ecaif, aif or both (default)")
       ->check(CLI::IsMember({"ecaif", "aif", "both"}));
-  command->add_option("--backend", request->backend, "World backend: symbolic (default)")
-      ->check(CLI::IsMember({"symbolic"}));
+  command->add_option("--backend", request->backend, "World backend: symbolic (default) or mujoco")
+      ->check(CLI::IsMember({"symbolic", "mujoco"}));
   CLI::Option* seed_option =
       command->add_option("--seed", *seed, "First seed (default: the scenario's seed)");
   command->add_option("--seeds", request->seeds, "Number of seeds: seed .. seed+N-1 (default 1)")

@@ -27,7 +27,7 @@ struct RunRequest {
   std::vector<std::string> cases;
   // "ecaif", "aif" or "both" (EC-AIF first).
   std::string agent = "both";
-  // World backend; only "symbolic" exists so far.
+  // World backend: "symbolic" (scenarios/symbolic_world.h) or "mujoco" (scenarios/mujoco_world.h).
   std::string backend = "symbolic";
   // First seed; unset takes the scenario's `seed`.
   std::optional<std::uint64_t> seed;

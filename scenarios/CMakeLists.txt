@@ -3,13 +3,14 @@
 add_library(ecaif_scenarios
   episode_runner.cc
   model_builder.cc
+  mujoco_world.cc
   rules.cc
   scenario.cc
   symbolic_world.cc
 )
 add_library(ecaif::scenarios ALIAS ecaif_scenarios)
 target_link_libraries(ecaif_scenarios
-  PUBLIC ecaif_core
+  PUBLIC ecaif_core ecaif_sim
   PRIVATE yaml-cpp ecaif_options)
 
 if(ECAIF_BUILD_BENCHMARKS)
