@@ -117,14 +117,27 @@ void WriteHeatmap(const HeatmapFigure& figure, const std::filesystem::path& path
     throw std::invalid_argument("heatmap: " + std::to_string(figure.cells.size()) + " cells but " +
                                 std::to_string(figure.counts.size()) + " counts");
   }
-  std::vector<double> xs, ys;
-  for (const GridCell& cell : figure.cells) {
-    xs.push_back(cell.x);
-    ys.push_back(cell.y);
-  }
-  int columns = 0, rows = 0;
-  const std::vector<int> column = Ranks(xs, columns);
+  // rows by y; within a row, columns by x (a grid whose rows are offset, like the paper's,
+  // keeps its 5 columns instead of one column per distinct x)
+  std::vector<double> ys;
+  for (const GridCell& cell : figure.cells) ys.push_back(cell.y);
+  int rows = 0;
   const std::vector<int> row = Ranks(ys, rows);
+  std::vector<int> column(figure.cells.size(), 0);
+  int columns = 0;
+  for (int r = 0; r < rows; ++r) {
+    std::vector<double> xs;
+    std::vector<std::size_t> members;
+    for (std::size_t i = 0; i < figure.cells.size(); ++i) {
+      if (row[i] != r) continue;
+      xs.push_back(figure.cells[i].x);
+      members.push_back(i);
+    }
+    int distinct = 0;
+    const std::vector<int> ranks = Ranks(xs, distinct);
+    for (std::size_t k = 0; k < members.size(); ++k) column[members[k]] = ranks[k];
+    columns = std::max(columns, distinct);
+  }
   const double cell_size = 96.0, left = 40.0, top = 56.0;
   const int width = static_cast<int>(left * 2 + cell_size * columns);
   const int height = static_cast<int>(top + cell_size * rows + 40);
@@ -246,7 +259,8 @@ void WriteSuccessChart(const std::string& title, const std::vector<RateBar>& bar
     const auto s = static_cast<std::size_t>(std::find(series.begin(), series.end(), bar.series) -
                                             series.begin());
     const double x = left + 12 + group_width * g + bar_width * static_cast<double>(s);
-    const double y = top + plot_height * (1.0 - bar.rate);
+    // a 0% bar keeps a 2 px stub in its series colour, so that it can still be told apart
+    const double y = std::min(top + plot_height * (1.0 - bar.rate), top + plot_height - 2.0);
     canvas.SetColour(kSeries[s % 5]);
     cairo_rectangle(cr, x + 2, y, bar_width - 4, top + plot_height - y);
     cairo_fill(cr);

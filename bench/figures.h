@@ -18,8 +18,9 @@ struct GridCell {
   double y = 0.0;
 };
 
-// A heatmap: counts[i] for cells[i] (same length), drawn at the cells' column and row, with
-// columns ordered by x and rows by y (largest y on top), so uneven spacing keeps grid order.
+// A heatmap: counts[i] for cells[i] (same length), drawn at the cells' column and row: rows are
+// the distinct y values (largest y on top), and within a row the cells are ordered by x, so
+// uneven spacing, and rows offset against each other, keep the grid's columns.
 struct HeatmapFigure {
   std::string title;
   std::vector<GridCell> cells;

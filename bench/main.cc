@@ -2,7 +2,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/check_command.h"
+#include "bench/doctor_command.h"
 #include "bench/infer_command.h"
+#include "bench/report_command.h"
 #include "bench/run_command.h"
 
 int main(int argc, char** argv) {
@@ -11,6 +14,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   ecaif::bench::AddInferCommand(app);
   ecaif::bench::AddRunCommand(app);
+  ecaif::bench::AddBenchCommand(app);
+  ecaif::bench::AddReportCommand(app);
+  ecaif::bench::AddCheckCommand(app);
+  ecaif::bench::AddDoctorCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -11,6 +11,14 @@ namespace {
 
 using nlohmann::json;
 
+// Largest array (dense or sparse) a model file may declare, in entries: the paper's joint B is
+// 3375 x 3375 x 20 = 2.3e8. The bound keeps index arithmetic far from overflow.
+constexpr std::size_t kMaxTensorEntries = 10'000'000'000;
+// Largest number of joint hidden states (prod of num_states).
+constexpr std::size_t kMaxJointStates = 10'000'000;
+// Largest number of controls of one factor.
+constexpr std::size_t kMaxControls = 100'000;
+
 // Reads JSON values with messages that name the file and the JSON path of the value.
 class Reader {
  public:
@@ -104,6 +112,12 @@ class Reader {
       const long n = Integer(shape[d], path + ".shape[" + std::to_string(d) + "]");
       if (n < 1)
         Fail(path + ".shape[" + std::to_string(d) + "]", "expected a size >= 1, found ", n);
+      // both factors are at most kMaxTensorEntries, so the product cannot overflow
+      if (static_cast<std::size_t>(n) > kMaxTensorEntries ||
+          tensor.size() * static_cast<std::size_t>(n) > kMaxTensorEntries) {
+        Fail(path + ".shape", "expected at most ", kMaxTensorEntries, " entries, found shape ",
+             shape.dump());
+      }
       tensor.shape.push_back(n);
     }
     const bool dense = value.contains("data");
@@ -171,6 +185,15 @@ void ReadLikelihoods(const Reader& reader, const json& list, core::GenerativeMod
   for (std::size_t m = 0; m < a.size(); ++m) {
     const std::string path = "model.A[" + std::to_string(m) + "]";
     const Reader::Tensor t = reader.ReadTensor(a[m], path);
+    std::size_t joint_states = 1;
+    for (std::size_t d = 0; d < t.shape.size(); ++d) {
+      if (d > 0) joint_states *= static_cast<std::size_t>(t.shape[d]);
+      if (static_cast<std::size_t>(t.shape[d]) > kMaxJointStates ||
+          joint_states > kMaxJointStates) {
+        reader.Fail(path + ".shape", "expected at most ", kMaxJointStates,
+                    " observations and joint hidden states");
+      }
+    }
     std::vector<int> num_states(t.shape.begin() + 1, t.shape.end());
     if (m == 0) {
       model.num_states = num_states;
@@ -206,6 +229,10 @@ void ReadTransitions(const Reader& reader, const json& list, core::GenerativeMod
       reader.Fail(path + ".shape", "expected [", n, ", ", n, ", num_controls]");
     }
     const auto controls = static_cast<std::size_t>(t.shape[2]);
+    if (controls > kMaxControls) {
+      reader.Fail(path + ".shape[2]", "expected at most ", kMaxControls, " controls, found ",
+                  controls);
+    }
     std::vector<std::vector<Eigen::Triplet<double>>> triplets(controls);
     for (const auto& [flat, value] : t.entries) {
       const std::size_t u = flat % controls;
@@ -291,6 +318,9 @@ ModelFile ParseModelFile(const std::string& text, const std::string& source_name
   } catch (const json::parse_error& e) {
     throw ModelFileError(source_name + ":" + LineColumn(text, e.byte == 0 ? 0 : e.byte - 1) +
                          ": not valid JSON (" + e.what() + ")");
+  } catch (const json::exception& e) {
+    // e.g. a number too large for a double: nlohmann reports no position
+    throw ModelFileError(source_name + ": not valid JSON (" + e.what() + ")");
   }
   if (!root.is_object()) reader.Fail("(top level)", "expected an object, found ", root.type_name());
   const std::string format = reader.String(reader.Field(root, "(top level)", "format"), "format");

@@ -65,11 +65,16 @@ void BM_SymbolicEpisode(benchmark::State& state, const char* case_name, AgentKin
   state.counters["success_rate"] =
       static_cast<double>(successes) / static_cast<double>(state.iterations());
 }
-BENCHMARK_CAPTURE(BM_SymbolicEpisode, S1a_ecaif, "S1a", AgentKind::kEcaif)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SymbolicEpisode, S1b_ecaif, "S1b", AgentKind::kEcaif)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SymbolicEpisode, S2c_ecaif, "S2c", AgentKind::kEcaif)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SymbolicEpisode, S1a_aif, "S1a", AgentKind::kBaseline)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SymbolicEpisode, S1b_aif, "S1b", AgentKind::kBaseline)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SymbolicEpisode, S1a_ecaif, "S1a", AgentKind::kEcaif)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SymbolicEpisode, S1b_ecaif, "S1b", AgentKind::kEcaif)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SymbolicEpisode, S2c_ecaif, "S2c", AgentKind::kEcaif)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SymbolicEpisode, S1a_aif, "S1a", AgentKind::kBaseline)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SymbolicEpisode, S1b_aif, "S1b", AgentKind::kBaseline)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace ecaif::scenarios

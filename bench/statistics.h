@@ -12,7 +12,8 @@ struct Proportion {
 };
 
 // Returns successes / runs with the Wilson score interval at normal quantile `z` (1.96: 95%).
-// With runs == 0 the rate is 0 and the interval is [0, 1]. Precondition: 0 <= successes <= runs.
+// With runs == 0 the rate is 0 and the interval is [0, 1]; with no success the low end is exactly
+// 0, with no failure the high end exactly 1. Precondition: 0 <= successes <= runs.
 Proportion WilsonInterval(int successes, int runs, double z = 1.959963984540054);
 
 }  // namespace ecaif::bench

@@ -8,6 +8,15 @@ find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# OpenSSL's libcrypto (Debian libssl-dev): SHA-256 of the resolved scenario in manifest.json.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+
+# libcsv (Debian libcsv-dev): an RFC 4180 CSV parser, for reading result files back.
+find_path(CSV_INCLUDE_DIR csv.h REQUIRED)
+find_library(CSV_LIBRARY csv REQUIRED)
+add_library(ecaif_csv INTERFACE)
+target_include_directories(ecaif_csv SYSTEM INTERFACE ${CSV_INCLUDE_DIR})
+target_link_libraries(ecaif_csv INTERFACE ${CSV_LIBRARY})
 
 # OMPL 1.5.2 has no imported target and its OMPL_LIBRARIES names boost libraries that
 # libompl-dev does not install: link libompl.so alone (NOTES.md).

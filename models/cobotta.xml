@@ -9,7 +9,7 @@
      Collision groups: bit 1 table/object, bit 2 UR5e, bit 4 COBOTTA. -->
 <mujoco model="cobotta">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.002" integrator="implicit" cone="elliptic" impratio="10"/>
+  <option timestep="0.004" integrator="implicit" cone="elliptic" impratio="10"/>
 
   <default>
     <default class="cobotta">

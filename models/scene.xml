@@ -4,7 +4,7 @@
      Site positions must equal the scenario's grid (tests/sim/scene_test.cc checks them). -->
 <mujoco model="ecaif_cell">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.002" integrator="implicit" cone="elliptic" impratio="10"/>
+  <option timestep="0.004" integrator="implicit" cone="elliptic" impratio="10"/>
   <size nconmax="200" njmax="600"/>
   <visual>
     <global offwidth="1280" offheight="960"/>

@@ -10,7 +10,7 @@
      itself, but with the table, the object and the other arm. -->
 <mujoco model="ur5e">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.002" integrator="implicit" cone="elliptic" impratio="10"/>
+  <option timestep="0.004" integrator="implicit" cone="elliptic" impratio="10"/>
 
   <default>
     <default class="ur5e">

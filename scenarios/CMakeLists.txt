@@ -18,4 +18,8 @@ if(ECAIF_BUILD_BENCHMARKS)
   add_executable(ecaif_scenario_benchmark ${PROJECT_SOURCE_DIR}/bench/scenario_benchmark.cc)
   target_link_libraries(ecaif_scenario_benchmark
     PRIVATE ecaif_scenarios ecaif_options benchmark::benchmark)
+  # wall and simulated time per MuJoCo episode and per action, current vs legacy settings
+  add_executable(ecaif_mujoco_benchmark ${PROJECT_SOURCE_DIR}/bench/mujoco_benchmark.cc)
+  target_link_libraries(ecaif_mujoco_benchmark
+    PRIVATE ecaif_scenarios ecaif_options benchmark::benchmark)
 endif()

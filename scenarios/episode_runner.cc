@@ -108,7 +108,8 @@ EpisodeResult RunEpisode(const Scenario& scenario, const Case& c, const CaseMode
       if (rec.sent) {
         if (rec.outcome == Outcome::kPlaced) {
           const WorldObservation after = world.Observe();
-          if (!after.objects.empty() && after.objects[0]) ep.placements.push_back(*after.objects[0]);
+          if (!after.objects.empty() && after.objects[0])
+            ep.placements.push_back(*after.objects[0]);
         }
         break;
       }

@@ -22,9 +22,12 @@ std::vector<int> AllPoints(const Grid& grid) {
 
 std::string ComponentName(const Scenario& s, const StateComponent& c) {
   switch (c.what) {
-    case StateComponent::What::kHand: return "hand(" + s.robots[c.index].name + ")";
-    case StateComponent::What::kObject: return s.objects[c.index].name;
-    case StateComponent::What::kPosture: return "posture(" + s.robots[c.index].name + ")";
+    case StateComponent::What::kHand:
+      return "hand(" + s.robots[c.index].name + ")";
+    case StateComponent::What::kObject:
+      return s.objects[c.index].name;
+    case StateComponent::What::kPosture:
+      return "posture(" + s.robots[c.index].name + ")";
   }
   return "";
 }
@@ -50,9 +53,15 @@ DiscreteState Decode(const Scenario& s, const Case& c, const std::vector<StateCo
     const int value = comp.values[static_cast<std::size_t>(flat % n)];
     flat /= n;
     switch (comp.what) {
-      case StateComponent::What::kHand: state.hands[comp.index] = value; break;
-      case StateComponent::What::kObject: state.objects[comp.index] = value; break;
-      case StateComponent::What::kPosture: state.postures[comp.index] = value; break;
+      case StateComponent::What::kHand:
+        state.hands[comp.index] = value;
+        break;
+      case StateComponent::What::kObject:
+        state.objects[comp.index] = value;
+        break;
+      case StateComponent::What::kPosture:
+        state.postures[comp.index] = value;
+        break;
     }
   }
   return state;
@@ -61,9 +70,12 @@ DiscreteState Decode(const Scenario& s, const Case& c, const std::vector<StateCo
 // the value of a component in a state
 int ValueOf(const StateComponent& comp, const DiscreteState& state) {
   switch (comp.what) {
-    case StateComponent::What::kHand: return state.hands[comp.index];
-    case StateComponent::What::kObject: return state.objects[comp.index];
-    case StateComponent::What::kPosture: return state.postures[comp.index];
+    case StateComponent::What::kHand:
+      return state.hands[comp.index];
+    case StateComponent::What::kObject:
+      return state.objects[comp.index];
+    case StateComponent::What::kPosture:
+      return state.postures[comp.index];
   }
   return kNoPoint;
 }
@@ -173,9 +185,7 @@ std::vector<int> CasePostures(const Case& c, int robot) {
   return postures;
 }
 
-const char* AgentKindName(AgentKind kind) {
-  return kind == AgentKind::kEcaif ? "ecaif" : "aif";
-}
+const char* AgentKindName(AgentKind kind) { return kind == AgentKind::kEcaif ? "ecaif" : "aif"; }
 
 AgentKind ParseAgentKind(const std::string& name) {
   if (name == "ecaif") return AgentKind::kEcaif;
@@ -247,9 +257,15 @@ core::Observation ToModelObservation(const ControllerModel& cm, const WorldObser
   for (const StateComponent& comp : cm.components) {
     std::optional<int> value;
     switch (comp.what) {
-      case StateComponent::What::kHand: value = obs.hands[comp.index]; break;
-      case StateComponent::What::kObject: value = obs.objects[comp.index]; break;
-      case StateComponent::What::kPosture: value = obs.postures[comp.index]; break;
+      case StateComponent::What::kHand:
+        value = obs.hands[comp.index];
+        break;
+      case StateComponent::What::kObject:
+        value = obs.objects[comp.index];
+        break;
+      case StateComponent::What::kPosture:
+        value = obs.postures[comp.index];
+        break;
     }
     int k = value ? IndexOf(comp, *value) : -1;
     // a point the agent-centric model does not represent is its "outside"

@@ -4,10 +4,10 @@
 //  - EC-AIF (paper Eq. 1-3): the Markov blanket drawn around the environment. One hidden-state
 //    factor, the joint `where` of every `what` (each robot's hand over all grid points, each
 //    object over all grid points, plus the posture of every robot that can take more than one
-//    posture during the case (a robot whose posture cannot change during the case, because it has one posture or no
-//    event changes it, adds no component: its posture is a constant folded into B's keep-outs);
-//    one modality per component, observing it through an identity A; one control factor
-//    with Move(r, w) for w in reach(r) in grid order, then Stop(r), for each robot in order.
+//    posture during the case (a robot whose posture cannot change during the case, because it has
+//    one posture or no event changes it, adds no component: its posture is a constant folded into
+//    B's keep-outs); one modality per component, observing it through an identity A; one control
+//    factor with Move(r, w) for w in reach(r) in grid order, then Stop(r), for each robot in order.
 //    B follows SPEC.md rules 1-5 (scenarios/rules.h). For the paper's cell this is the
 //    3375-state, 3-modality, 20-control model of the world_ecaif_* fixtures.
 //  - Agent-centric (the baseline): the blanket drawn around one robot r. One factor, r's hand

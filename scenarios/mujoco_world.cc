@@ -8,8 +8,8 @@
 #include <string>
 #include <utility>
 
-#include <Eigen/Geometry>
 #include <mujoco/mujoco.h>
+#include <Eigen/Geometry>
 
 #include "sim/arm.h"
 
@@ -44,9 +44,8 @@ std::vector<std::string> ArmJointNames(const std::string& prefix) {
 }
 
 std::string RobotPrefix(const Robot& robot) {
-  std::string prefix = robot.model.empty()
-                           ? robot.name
-                           : std::filesystem::path(robot.model).stem().string();
+  std::string prefix =
+      robot.model.empty() ? robot.name : std::filesystem::path(robot.model).stem().string();
   std::transform(prefix.begin(), prefix.end(), prefix.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return prefix;
@@ -68,26 +67,20 @@ bool InsideZone(const SafetyZone& zone, double x, double y) {
 }  // namespace
 
 std::map<std::string, sim::RobotConfig> MujocoWorldOptions::DefaultRobotConfigs() {
-  sim::RobotConfig cobotta;
-  cobotta.prefix = "cobotta";
-  cobotta.gripper_open = 0.015;
-  cobotta.free_speed = 0.8;
-  sim::RobotConfig ur5e;
-  ur5e.prefix = "ur5e";
-  return {{"cobotta", cobotta}, {"ur5e", ur5e}};
+  return {{"cobotta", sim::DefaultRobotConfig("cobotta")},
+          {"ur5e", sim::DefaultRobotConfig("ur5e")}};
 }
 
 MujocoWorld::MujocoWorld(Scenario scenario, const MujocoWorldOptions& options)
     : scenario_(std::move(scenario)), options_(options) {
   if (scenario_.scene.empty()) {
-    throw std::invalid_argument("MujocoWorld: the scenario '" + scenario_.name +
-                                "' has no scene");
+    throw std::invalid_argument("MujocoWorld: the scenario '" + scenario_.name + "' has no scene");
   }
   if (scenario_.cases.empty()) {
     throw std::invalid_argument("MujocoWorld: the scenario has no case");
   }
-  simulation_ = std::make_unique<sim::Simulation>(
-      sim::Simulation::Load(scenario_.scene, options_.keyframe));
+  simulation_ =
+      std::make_unique<sim::Simulation>(sim::Simulation::Load(scenario_.scene, options_.keyframe));
   const mjModel& model = simulation_->model();
   const sim::WorldSnapshot snapshot = simulation_->Observe();
 
@@ -96,6 +89,27 @@ MujocoWorld::MujocoWorld(Scenario scenario, const MujocoWorldOptions& options)
     throw std::invalid_argument("MujocoWorld: the scene has no free joint 'object_free'");
   }
   object_qpos_ = model.jnt_qposadr[object_joint];
+  if (!(options_.friction_jitter >= 0.0 && options_.friction_jitter < 1.0)) {
+    throw std::invalid_argument("MujocoWorld: expected friction_jitter in [0, 1), got " +
+                                std::to_string(options_.friction_jitter));
+  }
+  // the friction groups: the object, then each robot's pads (nominal values of the model)
+  auto friction_group = [&](const std::vector<std::string>& geoms) {
+    std::vector<std::pair<int, Eigen::Vector3d>> group;
+    for (const std::string& name : geoms) {
+      const int id = mj_name2id(&model, mjOBJ_GEOM, name.c_str());
+      if (id < 0) {
+        throw std::invalid_argument("MujocoWorld: the model has no geom '" + name + "'");
+      }
+      group.emplace_back(id, simulation_->GeomFriction(id));
+    }
+    friction_groups_.push_back(std::move(group));
+  };
+  friction_group({"object_geom"});
+  for (const Robot& robot : scenario_.robots) {
+    const std::string prefix = RobotPrefix(robot);
+    friction_group({prefix + "_pad_left", prefix + "_pad_right"});
+  }
 
   for (const GridPoint& p : scenario_.grid.points) grid_.push_back({p.name, p.xy[0], p.xy[1]});
   observer_.tolerance = scenario_.grid.tolerance;
@@ -122,8 +136,7 @@ MujocoWorld::MujocoWorld(Scenario scenario, const MujocoWorldOptions& options)
     for (const std::string& joint : binding.arm.joint_names) {
       const int id = mj_name2id(&model, mjOBJ_ACTUATOR, (joint + "_servo").c_str());
       if (id < 0) {
-        throw std::invalid_argument("MujocoWorld: the model has no actuator '" + joint +
-                                    "_servo'");
+        throw std::invalid_argument("MujocoWorld: the model has no actuator '" + joint + "_servo'");
       }
       binding.servos.push_back(id);
     }
@@ -150,8 +163,8 @@ MujocoWorld::MujocoWorld(Scenario scenario, const MujocoWorldOptions& options)
       Eigen::VectorXd q;
       if (!posture.q.empty()) {
         if (static_cast<int>(posture.q.size()) != binding.arm.size()) {
-          throw std::invalid_argument("MujocoWorld: posture " + posture.name + " of " +
-                                      robot.name + " has " + std::to_string(posture.q.size()) +
+          throw std::invalid_argument("MujocoWorld: posture " + posture.name + " of " + robot.name +
+                                      " has " + std::to_string(posture.q.size()) +
                                       " joint values, expected " +
                                       std::to_string(binding.arm.size()));
         }
@@ -197,9 +210,8 @@ void MujocoWorld::Reset(const Case& c, std::uint64_t seed) {
   for (int r = 0; r < num_robots; ++r) {
     if (c.postures[r] < 0 ||
         c.postures[r] >= static_cast<int>(scenario_.robots[r].postures.size())) {
-      throw std::invalid_argument("MujocoWorld::Reset: posture " +
-                                  std::to_string(c.postures[r]) + " of robot " +
-                                  scenario_.robots[r].name + " out of range");
+      throw std::invalid_argument("MujocoWorld::Reset: posture " + std::to_string(c.postures[r]) +
+                                  " of robot " + scenario_.robots[r].name + " out of range");
     }
   }
   case_ = c;
@@ -241,6 +253,12 @@ void MujocoWorld::Reset(const Case& c, std::uint64_t seed) {
   state.qpos[object_qpos_ + 4] = q1.x();
   state.qpos[object_qpos_ + 5] = q1.y();
   state.qpos[object_qpos_ + 6] = q1.z();
+  // one friction factor per group, from its own stream of the seed
+  std::mt19937_64 friction_rng(Mix(seed, 2));
+  for (const auto& group : friction_groups_) {
+    const double factor = 1.0 + options_.friction_jitter * unit(friction_rng);
+    for (const auto& [geom, nominal] : group) simulation_->SetGeomFriction(geom, factor * nominal);
+  }
   std::fill(state.qacc_warmstart.begin(), state.qacc_warmstart.end(), 0.0);
   simulation_->RestoreState(state);
   const int settle_steps =
@@ -260,6 +278,24 @@ void MujocoWorld::Reset(const Case& c, std::uint64_t seed) {
     configs.push_back(config);
   }
   skills_ = std::make_unique<sim::SkillRunner>(*simulation_, configs, options_.skills);
+  applied_ = 0;
+  frames_.clear();
+  RecordFrame("t=0 start");
+}
+
+void MujocoWorld::RecordFrame(const std::string& label) {
+  if (!record_frames_) return;
+  if (!renderer_) {
+    renderer_ = std::make_unique<sim::Renderer>(simulation_->model(), options_.frame_width,
+                                                options_.frame_height);
+  }
+  frames_.push_back({renderer_->Render(simulation_->data(), options_.frame_camera), label});
+}
+
+std::vector<Frame> MujocoWorld::TakeFrames() {
+  std::vector<Frame> frames;
+  frames.swap(frames_);
+  return frames;
 }
 
 WorldObservation MujocoWorld::Observe() const {
@@ -276,14 +312,20 @@ WorldObservation MujocoWorld::Observe() const {
 std::uint64_t MujocoWorld::NextSeed() { return Mix(seed_, 1000 + skill_count_++); }
 
 ActionResult MujocoWorld::Apply(const RobotAction& action) {
+  const ActionResult result = ApplyAction(action);
+  ++applied_;
+  RecordFrame("t=" + std::to_string(applied_) + " " + ActionName(scenario_, action));
+  return result;
+}
+
+ActionResult MujocoWorld::ApplyAction(const RobotAction& action) {
   const int num_robots = static_cast<int>(scenario_.robots.size());
   const int num_points = static_cast<int>(scenario_.grid.points.size());
   if (action.robot < 0 || action.robot >= num_robots || action.point >= num_points) {
-    throw std::invalid_argument("MujocoWorld::Apply: expected robot in [0, " +
-                                std::to_string(num_robots) + ") and point < " +
-                                std::to_string(num_points) + ", found robot " +
-                                std::to_string(action.robot) + " point " +
-                                std::to_string(action.point));
+    throw std::invalid_argument(
+        "MujocoWorld::Apply: expected robot in [0, " + std::to_string(num_robots) +
+        ") and point < " + std::to_string(num_points) + ", found robot " +
+        std::to_string(action.robot) + " point " + std::to_string(action.point));
   }
   last_skills_.clear();
   const Robot& robot = scenario_.robots[action.robot];
@@ -303,12 +345,12 @@ ActionResult MujocoWorld::Apply(const RobotAction& action) {
   const bool moved = skill.sim_time > 0.0;
   switch (skill.outcome) {
     case sim::SkillOutcome::kOk:
-      return holding ? ActionResult{Outcome::kPlaced, robot.name + " placed the object at " + label}
-                     : ActionResult{Outcome::kGrasped, robot.name + " grasped the object at " +
-                                                           label};
+      return holding
+                 ? ActionResult{Outcome::kPlaced, robot.name + " placed the object at " + label}
+                 : ActionResult{Outcome::kGrasped, robot.name + " grasped the object at " + label};
     case sim::SkillOutcome::kNothingToGrasp:
-      return {Outcome::kMoved, robot.name + " found nothing to grasp at " + label +
-                                   " and returned to rest"};
+      return {Outcome::kMoved,
+              robot.name + " found nothing to grasp at " + label + " and returned to rest"};
     case sim::SkillOutcome::kOutsideSafetyZone:
       return {Outcome::kInfeasible, label + " lies outside the safety zone of " + robot.name};
     case sim::SkillOutcome::kIkFailed:
@@ -319,8 +361,8 @@ ActionResult MujocoWorld::Apply(const RobotAction& action) {
       break;
     case sim::SkillOutcome::kNoPath:
       if (!moved) {
-        return {Outcome::kBlocked, label + " is blocked for " + robot.name + " (" +
-                                       skill.detail + ")"};
+        return {Outcome::kBlocked,
+                label + " is blocked for " + robot.name + " (" + skill.detail + ")"};
       }
       break;
     case sim::SkillOutcome::kGraspLost:
@@ -329,15 +371,15 @@ ActionResult MujocoWorld::Apply(const RobotAction& action) {
       break;
   }
   // failed part way: report it; a hand left holding nothing tries to go back to rest
-  std::string text = verb + " failed: " + sim::SkillOutcomeName(skill.outcome) + " (" +
-                     skill.detail + ")";
+  std::string text =
+      verb + " failed: " + sim::SkillOutcomeName(skill.outcome) + " (" + skill.detail + ")";
   if (skill.outcome != sim::SkillOutcome::kUnstable && !skills_->Holding(r)) {
     const sim::SkillResult back = skills_->ReturnToRest(r, NextSeed());
     last_skills_.push_back(back);
     text += back.outcome == sim::SkillOutcome::kOk
                 ? "; returned to rest"
-                : std::string("; return to rest: ") + sim::SkillOutcomeName(back.outcome) +
-                      " (" + back.detail + ")";
+                : std::string("; return to rest: ") + sim::SkillOutcomeName(back.outcome) + " (" +
+                      back.detail + ")";
   }
   return {Outcome::kFailed, text};
 }
@@ -353,6 +395,8 @@ void MujocoWorld::SetPosture(int robot, int posture) {
   last_posture_result_ = sim::SkillResult{};
   if (q.size() == 0) return;
   last_posture_result_ = skills_->SetRestPosture(robots_[robot].skill_index, q, NextSeed());
+  RecordFrame("t=" + std::to_string(applied_) + " " + scenario_.robots[robot].name + " posture " +
+              scenario_.robots[robot].postures[posture].name);
 }
 
 bool MujocoWorld::IsSuccess(int target) const {

@@ -18,6 +18,7 @@
 #include "scenarios/scenario.h"
 #include "scenarios/world.h"
 #include "sim/observer.h"
+#include "sim/render.h"
 #include "sim/simulation.h"
 #include "sim/skills.h"
 
@@ -31,6 +32,11 @@ struct MujocoWorldOptions {
   // about the world z axis uniform in +-jitter_yaw (rad). 0 disables either.
   double jitter_xy = 0.002;
   double jitter_yaw = 3.0 * 3.14159265358979323846 / 180.0;
+  // Seeded friction jitter at Reset, relative: the object's friction coefficients, and those of
+  // each robot's two pads, are the model's nominal values times one factor per group (object;
+  // each robot's pads) drawn uniformly in [1 - friction_jitter, 1 + friction_jitter], from
+  // Reset's seed alone. In [0, 1); 0 restores the nominal values.
+  double friction_jitter = 0.05;
   // Simulated time (s, >= 0) Reset lets the physics settle after placing the robots and the
   // object, before the first observation.
   double settle_time = 0.2;
@@ -40,13 +46,27 @@ struct MujocoWorldOptions {
   // sim::RobotConfig's defaults. The prefix and the safety zone's x_max are always set from the
   // scenario. The defaults are the settings that tests/sim/skills_test.cc validates.
   std::map<std::string, sim::RobotConfig> robot_configs = DefaultRobotConfigs();
+  // Motion frames (MujocoWorld::set_record_frames): the fixed camera of the scene that renders
+  // them ("front" or "overhead" in models/scene.xml) and their size in pixels (positive, at most
+  // the scene's <visual><global offwidth/offheight>, 1280 x 960).
+  std::string frame_camera = "front";
+  int frame_width = 480;
+  int frame_height = 360;
   // Observation noise: standard deviation (m, >= 0) of the Gaussian noise on every observed x
   // and y, drawn from an RNG seeded by Reset's seed; 0 (the default) observes exactly.
   double noise_std = 0.0;
 
-  // The validated per-robot settings: COBOTTA opens its 30 mm gripper to 0.015 m per finger and
-  // moves freely at 0.8 rad/s; UR5e uses sim::RobotConfig's defaults.
+  // The validated per-robot settings, sim::DefaultRobotConfig of "cobotta" and "ur5e".
   static std::map<std::string, sim::RobotConfig> DefaultRobotConfigs();
+};
+
+// One rendered frame of a motion sequence (the paper's Fig. 9).
+struct Frame {
+  // The camera image: RGB, rows top to bottom.
+  sim::Image image;
+  // What the frame shows: "t=0 start" after Reset, "t=k <action>" after the k-th Apply since
+  // Reset (e.g. "t=1 Move(UR5e,P7)"), "t=k <robot> posture <name>" after a posture motion.
+  std::string label;
 };
 
 class MujocoWorld final : public World {
@@ -57,7 +77,9 @@ class MujocoWorld final : public World {
   // state of the scenario's first case with seed 0. Throws std::invalid_argument when the
   // scenario has no scene or no case, a robot's names are missing from the model, a posture's
   // q has the wrong size, or a robot's `base` position differs from the model's base body
-  // `<prefix>_base` by more than 1 mm (the orientation is not checked); throws sim::SimError when the scene does not load or the keyframe is missing.
+  // `<prefix>_base` by more than 1 mm (the orientation is not checked), or friction_jitter is
+  // outside [0, 1); throws sim::SimError when the scene does not load or the keyframe is
+  // missing.
   MujocoWorld(Scenario scenario, const MujocoWorldOptions& options);
   // As above with default MujocoWorldOptions.
   explicit MujocoWorld(Scenario scenario);
@@ -66,9 +88,12 @@ class MujocoWorld final : public World {
   MujocoWorld& operator=(const MujocoWorld&) = delete;
 
   // Restores the keyframe, puts every robot whose initial posture (the case's) has a q in that
-  // configuration, jitters the object's start pose from `seed` alone (MujocoWorldOptions) and
-  // lets the physics settle for settle_time. sim_time() restarts at 0. Throws
-  // std::invalid_argument when the case's posture list does not have one valid entry per robot.
+  // configuration, jitters the object's start pose and the object and pad friction from `seed`
+  // alone (MujocoWorldOptions; the friction is set from the nominal values of the loaded model
+  // each time, so nothing carries over from an earlier episode) and lets the physics settle for
+  // settle_time. sim_time() restarts at 0: a reused world then behaves exactly like a new one
+  // reset with the same case and seed. Throws std::invalid_argument when the case's posture list
+  // does not have one valid entry per robot.
   void Reset(const Case& c, std::uint64_t seed) override;
 
   // Reads the simulation through sim::Discretize with the scenario's grid and tolerance: the
@@ -110,6 +135,20 @@ class MujocoWorld final : public World {
   // (empty after Stop or an action refused before any skill ran).
   const std::vector<sim::SkillResult>& last_skills() const { return last_skills_; }
 
+  // Turns motion-frame recording on or off (off when the world is made). While on, Reset
+  // discards the frames recorded so far and records the initial state, and every Apply and every
+  // SetPosture motion records the state after it (Frame::label), rendered from
+  // MujocoWorldOptions::frame_camera through OSMesa (sim::Renderer, one per world, made at the
+  // first frame and used on the calling thread only). Rendering reads the simulation and never
+  // changes it: the physics is the same with recording on or off. A frame that cannot be
+  // rendered (OSMesa not available) throws sim::SimError from the call that records it.
+  void set_record_frames(bool on) { record_frames_ = on; }
+  // True while frames are recorded.
+  bool record_frames() const { return record_frames_; }
+  // Returns the frames recorded since the last Reset or TakeFrames, oldest first, and forgets
+  // them. Empty when recording is off.
+  std::vector<Frame> TakeFrames();
+
   // The simulation, read-only (for rendering and tests).
   const sim::Simulation& simulation() const { return *simulation_; }
 
@@ -118,6 +157,10 @@ class MujocoWorld final : public World {
 
   // A seed for the next skill: a mix of the Reset seed and a counter of skills run since.
   std::uint64_t NextSeed();
+  // Apply without the frame: the skills of one action and their outcome.
+  ActionResult ApplyAction(const RobotAction& action);
+  // Renders the current state and appends it to frames_ with `label`, when recording.
+  void RecordFrame(const std::string& label);
 
   Scenario scenario_;
   MujocoWorldOptions options_;
@@ -134,9 +177,18 @@ class MujocoWorld final : public World {
   double time_origin_ = 0.0;
   int object_qpos_ = -1;
   double object_rest_z_ = 0.0;
+  // geoms whose friction Reset jitters, one group per factor (the object; each robot's pads),
+  // with the nominal coefficients of the loaded model
+  std::vector<std::vector<std::pair<int, Eigen::Vector3d>>> friction_groups_;
   mutable std::unique_ptr<std::mt19937_64> noise_rng_;
   sim::SkillResult last_posture_result_;
   std::vector<sim::SkillResult> last_skills_;
+  bool record_frames_ = false;
+  // Apply calls since Reset (the t of a frame's label)
+  int applied_ = 0;
+  std::vector<Frame> frames_;
+  // made at the first frame; declared after simulation_, so destroyed before its model
+  std::unique_ptr<sim::Renderer> renderer_;
 };
 
 }  // namespace ecaif::scenarios

@@ -14,13 +14,20 @@ std::string ActionName(const Scenario& scenario, const RobotAction& action) {
 
 const char* OutcomeName(Outcome outcome) {
   switch (outcome) {
-    case Outcome::kMoved: return "moved";
-    case Outcome::kGrasped: return "grasped";
-    case Outcome::kPlaced: return "placed";
-    case Outcome::kInfeasible: return "infeasible";
-    case Outcome::kBlocked: return "blocked";
-    case Outcome::kNothing: return "nothing";
-    case Outcome::kFailed: return "failed";
+    case Outcome::kMoved:
+      return "moved";
+    case Outcome::kGrasped:
+      return "grasped";
+    case Outcome::kPlaced:
+      return "placed";
+    case Outcome::kInfeasible:
+      return "infeasible";
+    case Outcome::kBlocked:
+      return "blocked";
+    case Outcome::kNothing:
+      return "nothing";
+    case Outcome::kFailed:
+      return "failed";
   }
   return "unknown";
 }

@@ -127,15 +127,16 @@ double ReadDouble(const Context& ctx, const YAML::Node& node, const std::string&
   return value;
 }
 
-double ReadDoubleIn(const Context& ctx, const YAML::Node& node, const std::string& path,
-                    double lo, bool lo_open, double hi, bool hi_open) {
+double ReadDoubleIn(const Context& ctx, const YAML::Node& node, const std::string& path, double lo,
+                    bool lo_open, double hi, bool hi_open) {
   const double value = ReadDouble(ctx, node, path);
   const bool low_ok = lo_open ? value > lo : value >= lo;
   const bool high_ok = hi_open ? value < hi : value <= hi;
   if (!low_ok || !high_ok) {
     std::ostringstream range;
     range << (lo_open ? "(" : "[") << lo << ", " << hi << (hi_open ? ")" : "]");
-    Fail(ctx, node, "expected a number in " + range.str() + " for " + path + ", found " + Found(node));
+    Fail(ctx, node,
+         "expected a number in " + range.str() + " for " + path + ", found " + Found(node));
   }
   return value;
 }
@@ -189,7 +190,8 @@ std::array<double, N> ReadFixed(const Context& ctx, const YAML::Node& node,
 
 std::vector<std::string> PointNames(const Grid& grid) {
   std::vector<std::string> names;
-  for (const GridPoint& p : grid.points) names.push_back(p.alias.empty() ? p.name : p.name + "/" + p.alias);
+  for (const GridPoint& p : grid.points)
+    names.push_back(p.alias.empty() ? p.name : p.name + "/" + p.alias);
   return names;
 }
 
@@ -212,7 +214,8 @@ std::vector<int> ReadPointSet(const Context& ctx, const YAML::Node& node, const 
     Fail(ctx, node, "expected a list of grid points for " + path + ", found " + Found(node));
   }
   if (node.size() == 0 && !allow_empty) {
-    Fail(ctx, node, "expected a non-empty list of grid points for " + path + ", found an empty list");
+    Fail(ctx, node,
+         "expected a non-empty list of grid points for " + path + ", found an empty list");
   }
   std::vector<int> points;
   for (std::size_t i = 0; i < node.size(); ++i) {
@@ -246,9 +249,11 @@ void ParseGrid(const Context& ctx, const YAML::Node& node, Grid* grid) {
   }
   YAML::Node points = Get(ctx, node, "points", "grid", true);
   if (!points.IsDefined()) return;
-  if (ctx.partial) Fail(ctx, points, "expected grid.points to come from the file only, found an override");
+  if (ctx.partial)
+    Fail(ctx, points, "expected grid.points to come from the file only, found an override");
   if (!points.IsSequence() || points.size() == 0) {
-    Fail(ctx, points, "expected a non-empty list of points for grid.points, found " + Found(points));
+    Fail(ctx, points,
+         "expected a non-empty list of points for grid.points, found " + Found(points));
   }
   grid->points.clear();
   std::set<std::string> names;
@@ -265,7 +270,8 @@ void ParseGrid(const Context& ctx, const YAML::Node& node, Grid* grid) {
     if (YAML::Node alias = p["alias"]; alias.IsDefined()) {
       point.alias = ReadName(ctx, alias, path + ".alias");
       if (!names.insert(point.alias).second) {
-        Fail(ctx, alias, "expected a unique point name or alias, found '" + point.alias + "' again");
+        Fail(ctx, alias,
+             "expected a unique point name or alias, found '" + point.alias + "' again");
       }
     }
     point.xy = ReadFixed<2>(ctx, Get(ctx, p, "xy", path, true), path + ".xy");
@@ -275,8 +281,8 @@ void ParseGrid(const Context& ctx, const YAML::Node& node, Grid* grid) {
 
 // --- robots -----------------------------------------------------------------
 
-std::vector<Posture> ParsePostures(const Context& ctx, const YAML::Node& node,
-                                   const Scenario& s, int self, const std::vector<std::string>& robot_names,
+std::vector<Posture> ParsePostures(const Context& ctx, const YAML::Node& node, const Scenario& s,
+                                   int self, const std::vector<std::string>& robot_names,
                                    const std::string& path) {
   if (!node.IsSequence() || node.size() == 0) {
     Fail(ctx, node, "expected a non-empty list of postures for " + path + ", found " + Found(node));
@@ -291,7 +297,8 @@ std::vector<Posture> ParsePostures(const Context& ctx, const YAML::Node& node,
     posture.name = ReadName(ctx, name, ppath + ".name");
     for (const Posture& other : postures) {
       if (other.name == posture.name) {
-        Fail(ctx, name, "expected a unique posture name in " + path + ", found '" + posture.name + "' twice");
+        Fail(ctx, name,
+             "expected a unique posture name in " + path + ", found '" + posture.name + "' twice");
       }
     }
     if (YAML::Node face = p["face"]; face.IsDefined()) {
@@ -299,23 +306,30 @@ std::vector<Posture> ParsePostures(const Context& ctx, const YAML::Node& node,
     }
     if (YAML::Node keep = p["keep_out"]; keep.IsDefined()) {
       if (!keep.IsMap()) {
-        Fail(ctx, keep, "expected a map from robot name to points for " + ppath + ".keep_out, found " + Found(keep));
+        Fail(ctx, keep,
+             "expected a map from robot name to points for " + ppath + ".keep_out, found " +
+                 Found(keep));
       }
       for (const auto& item : keep) {
         const std::string robot = ReadString(ctx, item.first, ppath + ".keep_out");
         const auto it = std::find(robot_names.begin(), robot_names.end(), robot);
         if (it == robot_names.end()) {
           Fail(ctx, item.first,
-               "expected a robot name (" + Join(robot_names) + ") in " + ppath + ".keep_out, found '" + robot + "'");
+               "expected a robot name (" + Join(robot_names) + ") in " + ppath +
+                   ".keep_out, found '" + robot + "'");
         }
         const int r = static_cast<int>(it - robot_names.begin());
         if (r == self) {
-          Fail(ctx, item.first, "expected another robot in " + ppath + ".keep_out, found the robot itself ('" + robot + "')");
+          Fail(ctx, item.first,
+               "expected another robot in " + ppath + ".keep_out, found the robot itself ('" +
+                   robot + "')");
         }
         if (posture.keep_out.count(r)) {
-          Fail(ctx, item.first, "expected each robot once in " + ppath + ".keep_out, found '" + robot + "' twice");
+          Fail(ctx, item.first,
+               "expected each robot once in " + ppath + ".keep_out, found '" + robot + "' twice");
         }
-        posture.keep_out[r] = ReadPointSet(ctx, item.second, s.grid, ppath + ".keep_out." + robot, true);
+        posture.keep_out[r] =
+            ReadPointSet(ctx, item.second, s.grid, ppath + ".keep_out." + robot, true);
       }
     }
     if (YAML::Node q = p["q"]; q.IsDefined()) posture.q = ReadNumbers(ctx, q, ppath + ".q");
@@ -325,11 +339,13 @@ std::vector<Posture> ParsePostures(const Context& ctx, const YAML::Node& node,
 }
 
 void ParseRobot(const Context& ctx, const YAML::Node& node, const Scenario& s, int self,
-                const std::vector<std::string>& robot_names, const std::string& path, Robot* robot) {
+                const std::vector<std::string>& robot_names, const std::string& path,
+                Robot* robot) {
   CheckMap(ctx, node, path,
            {"name", "model", "base", "safety_zone", "home", "reach", "postures", "posture"});
   if (YAML::Node v = Get(ctx, node, "name", path, true); v.IsDefined()) {
-    if (ctx.partial) Fail(ctx, v, "expected " + path + ".name to come from the file only, found an override");
+    if (ctx.partial)
+      Fail(ctx, v, "expected " + path + ".name to come from the file only, found an override");
     robot->name = ReadName(ctx, v, path + ".name");
   }
   if (YAML::Node v = node["model"]; v.IsDefined()) {
@@ -338,9 +354,11 @@ void ParseRobot(const Context& ctx, const YAML::Node& node, const Scenario& s, i
   if (YAML::Node v = node["base"]; v.IsDefined()) {
     CheckMap(ctx, v, path + ".base", {"xyz", "rpy"});
     robot->has_base = true;
-    robot->base_xyz = ReadFixed<3>(ctx, Get(ctx, v, "xyz", path + ".base", true), path + ".base.xyz");
+    robot->base_xyz =
+        ReadFixed<3>(ctx, Get(ctx, v, "xyz", path + ".base", true), path + ".base.xyz");
     robot->base_rpy = {0.0, 0.0, 0.0};
-    if (YAML::Node rpy = v["rpy"]; rpy.IsDefined()) robot->base_rpy = ReadFixed<3>(ctx, rpy, path + ".base.rpy");
+    if (YAML::Node rpy = v["rpy"]; rpy.IsDefined())
+      robot->base_rpy = ReadFixed<3>(ctx, rpy, path + ".base.rpy");
   }
   if (YAML::Node v = node["safety_zone"]; v.IsDefined()) {
     const std::string zpath = path + ".safety_zone";
@@ -352,7 +370,8 @@ void ParseRobot(const Context& ctx, const YAML::Node& node, const Scenario& s, i
     if (YAML::Node b = v["y_min"]; b.IsDefined()) zone.y_min = ReadDouble(ctx, b, zpath + ".y_min");
     if (YAML::Node b = v["y_max"]; b.IsDefined()) zone.y_max = ReadDouble(ctx, b, zpath + ".y_max");
     if (!(zone.x_min < zone.x_max) || !(zone.y_min < zone.y_max)) {
-      Fail(ctx, v, "expected x_min < x_max and y_min < y_max for " + zpath + ", found an empty zone");
+      Fail(ctx, v,
+           "expected x_min < x_max and y_min < y_max for " + zpath + ", found an empty zone");
     }
     robot->safety_zone = zone;
   }
@@ -373,8 +392,9 @@ void ParseRobot(const Context& ctx, const YAML::Node& node, const Scenario& s, i
     if (robot->posture < 0) {
       std::vector<std::string> names;
       for (const Posture& p : robot->postures) names.push_back(p.name);
-      Fail(ctx, v, "expected a posture of " + robot->name + " (" + Join(names) + ") for " + path +
-                       ".posture, found '" + name + "'");
+      Fail(ctx, v,
+           "expected a posture of " + robot->name + " (" + Join(names) + ") for " + path +
+               ".posture, found '" + name + "'");
     }
   }
   // the home point must be reachable: a robot rests there
@@ -394,7 +414,8 @@ void ParseRobots(const Context& ctx, const YAML::Node& node, Scenario* s) {
     for (const auto& item : node) {
       const std::string name = ReadString(ctx, item.first, "robots");
       const int r = FindRobot(*s, name);
-      if (r < 0) Fail(ctx, item.first, "expected a robot name (" + Join(names) + "), found '" + name + "'");
+      if (r < 0)
+        Fail(ctx, item.first, "expected a robot name (" + Join(names) + "), found '" + name + "'");
       ParseRobot(ctx, item.second, *s, r, names, "robots." + name, &s->robots[r]);
     }
     return;
@@ -406,7 +427,8 @@ void ParseRobots(const Context& ctx, const YAML::Node& node, Scenario* s) {
   std::vector<std::string> names;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const std::string path = "robots[" + std::to_string(i) + "]";
-    if (!node[i].IsMap()) Fail(ctx, node[i], "expected a map for " + path + ", found " + Found(node[i]));
+    if (!node[i].IsMap())
+      Fail(ctx, node[i], "expected a map for " + path + ", found " + Found(node[i]));
     const YAML::Node name = Get(ctx, node[i], "name", path, true);
     const std::string n = ReadName(ctx, name, path + ".name");
     if (std::find(names.begin(), names.end(), n) != names.end()) {
@@ -427,7 +449,8 @@ void ParseObject(const Context& ctx, const YAML::Node& node, const Scenario& s,
                  const std::string& path, Object* object) {
   CheckMap(ctx, node, path, {"name", "start"});
   if (YAML::Node v = Get(ctx, node, "name", path, true); v.IsDefined()) {
-    if (ctx.partial) Fail(ctx, v, "expected " + path + ".name to come from the file only, found an override");
+    if (ctx.partial)
+      Fail(ctx, v, "expected " + path + ".name to come from the file only, found an override");
     object->name = ReadName(ctx, v, path + ".name");
   }
   if (YAML::Node v = Get(ctx, node, "start", path, true); v.IsDefined()) {
@@ -442,7 +465,8 @@ void ParseObjects(const Context& ctx, const YAML::Node& node, Scenario* s) {
       const std::string name = ReadString(ctx, item.first, "objects");
       auto it = std::find_if(s->objects.begin(), s->objects.end(),
                              [&](const Object& o) { return o.name == name; });
-      if (it == s->objects.end()) Fail(ctx, item.first, "expected an object name, found '" + name + "'");
+      if (it == s->objects.end())
+        Fail(ctx, item.first, "expected an object name, found '" + name + "'");
       ParseObject(ctx, item.second, *s, "objects." + name, &*it);
     }
     return;
@@ -459,7 +483,8 @@ void ParseObjects(const Context& ctx, const YAML::Node& node, Scenario* s) {
                        std::count_if(s->objects.begin(), s->objects.begin() + i,
                                      [&](const Object& o) { return o.name == name; }) > 0;
     if (clash) {
-      Fail(ctx, node[i]["name"], "expected a name unique among robots and objects, found '" + name + "' again");
+      Fail(ctx, node[i]["name"],
+           "expected a name unique among robots and objects, found '" + name + "' again");
     }
   }
 }
@@ -470,7 +495,8 @@ void ParseAgent(const Context& ctx, const YAML::Node& node, AgentSettings* a) {
   CheckMap(ctx, node, "agent",
            {"policy_len", "gamma", "alpha", "selection", "planner", "use_utility",
             "use_states_info_gain", "a_noise", "c_value"});
-  if (YAML::Node v = node["policy_len"]; v.IsDefined()) a->policy_len = ReadInt(ctx, v, "agent.policy_len", 1, 64);
+  if (YAML::Node v = node["policy_len"]; v.IsDefined())
+    a->policy_len = ReadInt(ctx, v, "agent.policy_len", 1, 64);
   if (YAML::Node v = node["gamma"]; v.IsDefined()) {
     a->gamma = ReadDoubleIn(ctx, v, "agent.gamma", 0.0, true, 1e9, false);
   }
@@ -482,7 +508,8 @@ void ParseAgent(const Context& ctx, const YAML::Node& node, AgentSettings* a) {
     try {
       a->selection = core::ParseSelectionMode(mode);
     } catch (const std::invalid_argument&) {
-      Fail(ctx, v, "expected deterministic or stochastic for agent.selection, found '" + mode + "'");
+      Fail(ctx, v,
+           "expected deterministic or stochastic for agent.selection, found '" + mode + "'");
     }
   }
   if (YAML::Node v = node["planner"]; v.IsDefined()) {
@@ -493,14 +520,16 @@ void ParseAgent(const Context& ctx, const YAML::Node& node, AgentSettings* a) {
       Fail(ctx, v, "expected tree or enumerate for agent.planner, found '" + kind + "'");
     }
   }
-  if (YAML::Node v = node["use_utility"]; v.IsDefined()) a->use_utility = ReadBool(ctx, v, "agent.use_utility");
+  if (YAML::Node v = node["use_utility"]; v.IsDefined())
+    a->use_utility = ReadBool(ctx, v, "agent.use_utility");
   if (YAML::Node v = node["use_states_info_gain"]; v.IsDefined()) {
     a->use_states_info_gain = ReadBool(ctx, v, "agent.use_states_info_gain");
   }
   if (YAML::Node v = node["a_noise"]; v.IsDefined()) {
     a->a_noise = ReadDoubleIn(ctx, v, "agent.a_noise", 0.0, false, 1.0, true);
   }
-  if (YAML::Node v = node["c_value"]; v.IsDefined()) a->c_value = ReadDouble(ctx, v, "agent.c_value");
+  if (YAML::Node v = node["c_value"]; v.IsDefined())
+    a->c_value = ReadDouble(ctx, v, "agent.c_value");
 }
 
 // --- cases ------------------------------------------------------------------
@@ -515,8 +544,9 @@ Event ParseEvent(const Context& ctx, const YAML::Node& node, const Scenario& s,
   const YAML::Node target = node["set_target"];
   const YAML::Node posture = node["set_posture"];
   if (target.IsDefined() == posture.IsDefined()) {
-    Fail(ctx, node, "expected exactly one of set_target, set_posture in " + path + ", found " +
-                        (target.IsDefined() ? "both" : "neither"));
+    Fail(ctx, node,
+         "expected exactly one of set_target, set_posture in " + path + ", found " +
+             (target.IsDefined() ? "both" : "neither"));
   }
   if (target.IsDefined()) {
     event.kind = EventKind::kSetTarget;
@@ -530,13 +560,16 @@ Event ParseEvent(const Context& ctx, const YAML::Node& node, const Scenario& s,
   if (!robot.IsDefined()) Fail(ctx, posture, "expected key 'robot' in " + ppath + ", found none");
   const std::string robot_name = ReadString(ctx, robot, ppath + ".robot");
   event.robot = FindRobot(s, robot_name);
-  if (event.robot < 0) Fail(ctx, robot, "expected a robot name for " + ppath + ".robot, found '" + robot_name + "'");
+  if (event.robot < 0)
+    Fail(ctx, robot, "expected a robot name for " + ppath + ".robot, found '" + robot_name + "'");
   const YAML::Node name = posture["posture"];
   if (!name.IsDefined()) Fail(ctx, posture, "expected key 'posture' in " + ppath + ", found none");
   const std::string posture_name = ReadString(ctx, name, ppath + ".posture");
   event.posture = FindPosture(s.robots[event.robot], posture_name);
   if (event.posture < 0) {
-    Fail(ctx, name, "expected a posture of " + robot_name + " for " + ppath + ".posture, found '" + posture_name + "'");
+    Fail(ctx, name,
+         "expected a posture of " + robot_name + " for " + ppath + ".posture, found '" +
+             posture_name + "'");
   }
   return event;
 }
@@ -546,10 +579,12 @@ void ParseCase(const Context& ctx, const YAML::Node& node, const Scenario& s,
   CheckMap(ctx, node, path,
            {"name", "description", "target", "postures", "events", "T", "success_tolerance"});
   if (YAML::Node v = Get(ctx, node, "name", path, true); v.IsDefined()) {
-    if (ctx.partial) Fail(ctx, v, "expected " + path + ".name to come from the file only, found an override");
+    if (ctx.partial)
+      Fail(ctx, v, "expected " + path + ".name to come from the file only, found an override");
     c->name = ReadName(ctx, v, path + ".name");
   }
-  if (YAML::Node v = node["description"]; v.IsDefined()) c->description = ReadString(ctx, v, path + ".description");
+  if (YAML::Node v = node["description"]; v.IsDefined())
+    c->description = ReadString(ctx, v, path + ".description");
   if (YAML::Node v = Get(ctx, node, "target", path, true); v.IsDefined()) {
     c->target = ReadPoint(ctx, v, s.grid, path + ".target");
   }
@@ -559,17 +594,26 @@ void ParseCase(const Context& ctx, const YAML::Node& node, const Scenario& s,
     c->success_tolerance = ReadDoubleIn(ctx, v, path + ".success_tolerance", 0.0, true, 1e3, false);
   }
   if (YAML::Node v = node["postures"]; v.IsDefined()) {
-    if (!v.IsMap()) Fail(ctx, v, "expected a map from robot name to posture for " + path + ".postures, found " + Found(v));
+    if (!v.IsMap())
+      Fail(
+          ctx, v,
+          "expected a map from robot name to posture for " + path + ".postures, found " + Found(v));
     std::set<int> seen;
     for (const auto& item : v) {
       const std::string robot = ReadString(ctx, item.first, path + ".postures");
       const int r = FindRobot(s, robot);
-      if (r < 0) Fail(ctx, item.first, "expected a robot name in " + path + ".postures, found '" + robot + "'");
-      if (!seen.insert(r).second) Fail(ctx, item.first, "expected each robot once in " + path + ".postures, found '" + robot + "' twice");
+      if (r < 0)
+        Fail(ctx, item.first,
+             "expected a robot name in " + path + ".postures, found '" + robot + "'");
+      if (!seen.insert(r).second)
+        Fail(ctx, item.first,
+             "expected each robot once in " + path + ".postures, found '" + robot + "' twice");
       const std::string name = ReadString(ctx, item.second, path + ".postures." + robot);
       const int p = FindPosture(s.robots[r], name);
       if (p < 0) {
-        Fail(ctx, item.second, "expected a posture of " + robot + " for " + path + ".postures." + robot + ", found '" + name + "'");
+        Fail(ctx, item.second,
+             "expected a posture of " + robot + " for " + path + ".postures." + robot +
+                 ", found '" + name + "'");
       }
       c->postures[r] = p;
       (*explicit_posture)[r] = true;
@@ -577,10 +621,13 @@ void ParseCase(const Context& ctx, const YAML::Node& node, const Scenario& s,
   }
   const YAML::Node events = node["events"];
   if (events.IsDefined()) {
-    if (!events.IsSequence()) Fail(ctx, events, "expected a list of events for " + path + ".events, found " + Found(events));
+    if (!events.IsSequence())
+      Fail(ctx, events,
+           "expected a list of events for " + path + ".events, found " + Found(events));
     c->events.clear();
     for (std::size_t i = 0; i < events.size(); ++i) {
-      c->events.push_back(ParseEvent(ctx, events[i], s, path + ".events[" + std::to_string(i) + "]"));
+      c->events.push_back(
+          ParseEvent(ctx, events[i], s, path + ".events[" + std::to_string(i) + "]"));
     }
   }
   // every event must fall inside the episode: tau = 1 .. T-1 (tau = 0 is the initial state)
@@ -589,7 +636,8 @@ void ParseCase(const Context& ctx, const YAML::Node& node, const Scenario& s,
       const YAML::Node at = events.IsDefined() ? events[i]["at"] : (T.IsDefined() ? T : node);
       Fail(ctx, at,
            "expected every event of " + c->name + " at a timestep in [1, T-1] = [1, " +
-               std::to_string(c->T - 1) + "], found an event at " + std::to_string(c->events[i].at));
+               std::to_string(c->T - 1) + "], found an event at " +
+               std::to_string(c->events[i].at));
     }
   }
 }
@@ -600,7 +648,8 @@ void ParseCases(const Context& ctx, const YAML::Node& node, ParseState* state) {
     if (!node.IsMap()) Fail(ctx, node, "expected cases.NAME.KEY, found " + Found(node));
     for (const auto& item : node) {
       const std::string name = ReadString(ctx, item.first, "cases");
-      auto it = std::find_if(s->cases.begin(), s->cases.end(), [&](const Case& c) { return c.name == name; });
+      auto it = std::find_if(s->cases.begin(), s->cases.end(),
+                             [&](const Case& c) { return c.name == name; });
       if (it == s->cases.end()) Fail(ctx, item.first, "expected a case name, found '" + name + "'");
       const auto index = static_cast<std::size_t>(it - s->cases.begin());
       std::vector<bool> explicit_posture = state->explicit_posture[index];
@@ -642,28 +691,37 @@ void ParseTop(const Context& ctx, const YAML::Node& root, ParseState* state) {
       Fail(ctx, v, "expected format " + std::string(kScenarioFormat) + ", found '" + format + "'");
     }
   }
-  if (YAML::Node v = Get(ctx, root, "name", "the scenario", true); v.IsDefined()) s->name = ReadName(ctx, v, "name");
-  if (YAML::Node v = root["description"]; v.IsDefined()) s->description = ReadString(ctx, v, "description");
-  if (YAML::Node v = root["scene"]; v.IsDefined()) s->scene = ResolvePath(ctx, ReadString(ctx, v, "scene"));
-  if (YAML::Node v = Get(ctx, root, "grid", "the scenario", true); v.IsDefined()) ParseGrid(ctx, v, &s->grid);
-  if (YAML::Node v = Get(ctx, root, "robots", "the scenario", true); v.IsDefined()) ParseRobots(ctx, v, s);
-  if (YAML::Node v = Get(ctx, root, "objects", "the scenario", true); v.IsDefined()) ParseObjects(ctx, v, s);
+  if (YAML::Node v = Get(ctx, root, "name", "the scenario", true); v.IsDefined())
+    s->name = ReadName(ctx, v, "name");
+  if (YAML::Node v = root["description"]; v.IsDefined())
+    s->description = ReadString(ctx, v, "description");
+  if (YAML::Node v = root["scene"]; v.IsDefined())
+    s->scene = ResolvePath(ctx, ReadString(ctx, v, "scene"));
+  if (YAML::Node v = Get(ctx, root, "grid", "the scenario", true); v.IsDefined())
+    ParseGrid(ctx, v, &s->grid);
+  if (YAML::Node v = Get(ctx, root, "robots", "the scenario", true); v.IsDefined())
+    ParseRobots(ctx, v, s);
+  if (YAML::Node v = Get(ctx, root, "objects", "the scenario", true); v.IsDefined())
+    ParseObjects(ctx, v, s);
   if (YAML::Node v = root["agent"]; v.IsDefined()) ParseAgent(ctx, v, &s->agent);
   if (YAML::Node v = root["seed"]; v.IsDefined()) {
     std::uint64_t seed = 0;
-    if (!v.IsScalar() || v.Scalar().rfind('-', 0) == 0 || !YAML::convert<std::uint64_t>::decode(v, seed)) {
+    if (!v.IsScalar() || v.Scalar().rfind('-', 0) == 0 ||
+        !YAML::convert<std::uint64_t>::decode(v, seed)) {
       Fail(ctx, v, "expected a non-negative integer for seed, found " + Found(v));
     }
     s->seed = seed;
   }
-  if (YAML::Node v = Get(ctx, root, "cases", "the scenario", true); v.IsDefined()) ParseCases(ctx, v, state);
+  if (YAML::Node v = Get(ctx, root, "cases", "the scenario", true); v.IsDefined())
+    ParseCases(ctx, v, state);
 }
 
 YAML::Node LoadYaml(const Context& ctx, const std::string& text) {
   try {
     return YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw ScenarioError(Location(ctx, e.mark) + ": expected valid YAML, found a syntax error: " + e.msg);
+    throw ScenarioError(Location(ctx, e.mark) +
+                        ": expected valid YAML, found a syntax error: " + e.msg);
   }
 }
 
@@ -674,13 +732,15 @@ void ApplyOverride(const std::string& text, const std::string& base_dir, ParseSt
   ctx.partial = true;
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw ScenarioError(ctx.label + ":1:1: expected KEY=VALUE (e.g. agent.policy_len=3), found no '='");
+    throw ScenarioError(ctx.label +
+                        ":1:1: expected KEY=VALUE (e.g. agent.policy_len=3), found no '='");
   }
   const std::string key = text.substr(0, eq);
   ctx.column_offset = static_cast<int>(eq) + 1;
   YAML::Node node = LoadYaml(ctx, text.substr(eq + 1));
   if (!node.IsDefined() || node.IsNull()) {
-    throw ScenarioError(ctx.label + ":1:" + std::to_string(eq + 2) + ": expected a value after '=', found nothing");
+    throw ScenarioError(ctx.label + ":1:" + std::to_string(eq + 2) +
+                        ": expected a value after '=', found nothing");
   }
   // wrap the value in one map per segment, innermost first
   std::vector<std::string> segments;
@@ -692,7 +752,9 @@ void ApplyOverride(const std::string& text, const std::string& base_dir, ParseSt
     start = dot + 1;
   }
   for (const std::string& seg : segments) {
-    if (seg.empty()) throw ScenarioError(ctx.label + ":1:1: expected KEY.KEY..., found an empty segment in '" + key + "'");
+    if (seg.empty())
+      throw ScenarioError(ctx.label + ":1:1: expected KEY.KEY..., found an empty segment in '" +
+                          key + "'");
   }
   for (auto it = segments.rbegin(); it != segments.rend(); ++it) {
     YAML::Node wrapper(YAML::NodeType::Map);
@@ -746,7 +808,8 @@ Scenario ParseScenario(const std::string& yaml, const std::string& label,
   ctx.label = label;
   ctx.base_dir = base_dir;
   const YAML::Node root = LoadYaml(ctx, yaml);
-  if (!root.IsMap()) throw ScenarioError(label + ":1:1: expected a map at the top level, found " + Found(root));
+  if (!root.IsMap())
+    throw ScenarioError(label + ":1:1: expected a map at the top level, found " + Found(root));
   ParseTop(ctx, root, &state);
   for (const std::string& text : overrides) ApplyOverride(text, base_dir, &state);
   FinishCases(&state);
@@ -795,8 +858,8 @@ std::string SaveScenario(const Scenario& s) {
     out << YAML::Key << "name" << YAML::Value << r.name;
     if (!r.model.empty()) out << YAML::Key << "model" << YAML::Value << r.model;
     if (r.has_base) {
-      out << YAML::Key << "base" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "xyz"
-          << YAML::Value;
+      out << YAML::Key << "base" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+          << "xyz" << YAML::Value;
       EmitNumbers(out, r.base_xyz.data(), 3);
       out << YAML::Key << "rpy" << YAML::Value;
       EmitNumbers(out, r.base_rpy.data(), 3);
@@ -842,8 +905,8 @@ std::string SaveScenario(const Scenario& s) {
   // objects
   out << YAML::Key << "objects" << YAML::Value << YAML::BeginSeq;
   for (const Object& o : s.objects) {
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << o.name
-        << YAML::Key << "start" << YAML::Value << PointLabel(s.grid, o.start) << YAML::EndMap;
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << o.name << YAML::Key
+        << "start" << YAML::Value << PointLabel(s.grid, o.start) << YAML::EndMap;
   }
   out << YAML::EndSeq;
 
@@ -870,7 +933,8 @@ std::string SaveScenario(const Scenario& s) {
     out << YAML::Key << "target" << YAML::Value << PointLabel(s.grid, c.target);
     out << YAML::Key << "postures" << YAML::Value << YAML::Flow << YAML::BeginMap;
     for (std::size_t r = 0; r < s.robots.size(); ++r) {
-      out << YAML::Key << s.robots[r].name << YAML::Value << s.robots[r].postures[c.postures[r]].name;
+      out << YAML::Key << s.robots[r].name << YAML::Value
+          << s.robots[r].postures[c.postures[r]].name;
     }
     out << YAML::EndMap;
     out << YAML::Key << "events" << YAML::Value << YAML::BeginSeq;
@@ -897,7 +961,8 @@ std::string SaveScenario(const Scenario& s) {
 
 int FindPoint(const Grid& grid, std::string_view name) {
   for (std::size_t i = 0; i < grid.points.size(); ++i) {
-    if (grid.points[i].name == name || (!grid.points[i].alias.empty() && grid.points[i].alias == name)) {
+    if (grid.points[i].name == name ||
+        (!grid.points[i].alias.empty() && grid.points[i].alias == name)) {
       return static_cast<int>(i);
     }
   }

@@ -216,8 +216,7 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 // Parses a scenario from YAML text; `label` names it in error messages and relative paths are
 // resolved against `base_dir`. Otherwise as LoadScenario.
 Scenario ParseScenario(const std::string& yaml, const std::string& label,
-                       const std::string& base_dir,
-                       const std::vector<std::string>& overrides = {});
+                       const std::string& base_dir, const std::vector<std::string>& overrides = {});
 
 // Returns the resolved scenario as YAML text in the file format (every default written out,
 // paths absolute); ParseScenario of it gives back an equal scenario.

@@ -7,7 +7,8 @@
 namespace ecaif::scenarios {
 
 SymbolicWorld::SymbolicWorld(Scenario scenario) : scenario_(std::move(scenario)) {
-  if (scenario_.cases.empty()) throw std::invalid_argument("SymbolicWorld: the scenario has no case");
+  if (scenario_.cases.empty())
+    throw std::invalid_argument("SymbolicWorld: the scenario has no case");
   Reset(scenario_.cases.front(), 0);
 }
 
@@ -32,11 +33,10 @@ ActionResult SymbolicWorld::Apply(const RobotAction& action) {
   const int num_robots = static_cast<int>(scenario_.robots.size());
   const int num_points = static_cast<int>(scenario_.grid.points.size());
   if (action.robot < 0 || action.robot >= num_robots || action.point >= num_points) {
-    throw std::invalid_argument("SymbolicWorld::Apply: expected robot in [0, " +
-                                std::to_string(num_robots) + ") and point < " +
-                                std::to_string(num_points) + ", found robot " +
-                                std::to_string(action.robot) + " point " +
-                                std::to_string(action.point));
+    throw std::invalid_argument(
+        "SymbolicWorld::Apply: expected robot in [0, " + std::to_string(num_robots) +
+        ") and point < " + std::to_string(num_points) + ", found robot " +
+        std::to_string(action.robot) + " point " + std::to_string(action.point));
   }
   Transition t = ApplyRules(scenario_, state_, action);
   state_ = std::move(t.next);

@@ -94,6 +94,12 @@ struct MotionPlannerOptions {
   bool smooth = false;
   // Penetration, m, below which a contact is ignored (CollisionFilter::tolerance).
   double collision_tolerance = 1e-4;
+  // Before searching, check the straight joint-space line from q_start to q_goal (every
+  // configuration at most max_joint_step apart, in every joint) and return it when it is
+  // collision-free and inside the safety zone: two waypoints, no search, no simplification
+  // (planning_time is then the time of that check). When it is not, the search runs as usual
+  // and planning_time includes the check. false always searches.
+  bool try_straight_line = true;
 };
 
 // A joint-space motion planner for one arm of a MuJoCo model. An implementation keeps a

@@ -81,11 +81,10 @@ GridObservation Discretize(const WorldSnapshot& snapshot, const std::vector<Grid
   }
   const bool fallen = snapshot.p_WO.z() < options.table_z - options.fall_margin;
   if (holder >= 0) {
-    observation.object = NearestGridPoint(grid, hand_xy[holder].x(), hand_xy[holder].y(),
-                                          options.tolerance);
-  } else if (!fallen) {
     observation.object =
-        NearestGridPoint(grid, object_xy.x(), object_xy.y(), options.tolerance);
+        NearestGridPoint(grid, hand_xy[holder].x(), hand_xy[holder].y(), options.tolerance);
+  } else if (!fallen) {
+    observation.object = NearestGridPoint(grid, object_xy.x(), object_xy.y(), options.tolerance);
   }
   // the hands
   for (size_t h = 0; h < snapshot.hands.size(); ++h) {

@@ -220,6 +220,27 @@ void Simulation::SetControl(int actuator_id, double value) {
   data_->ctrl[actuator_id] = value;
 }
 
+Eigen::Vector3d Simulation::GeomFriction(int geom_id) const {
+  if (geom_id < 0 || geom_id >= model_->ngeom) {
+    throw std::out_of_range("geom id " + std::to_string(geom_id) + " not in [0, " +
+                            std::to_string(model_->ngeom) + ")");
+  }
+  return Eigen::Map<const Eigen::Vector3d>(model_->geom_friction + 3 * geom_id);
+}
+
+void Simulation::SetGeomFriction(int geom_id, const Eigen::Vector3d& friction) {
+  if (geom_id < 0 || geom_id >= model_->ngeom) {
+    throw std::out_of_range("geom id " + std::to_string(geom_id) + " not in [0, " +
+                            std::to_string(model_->ngeom) + ")");
+  }
+  if (!friction.allFinite() || (friction.array() < 0).any()) {
+    throw std::invalid_argument("SetGeomFriction: expected finite coefficients >= 0, got (" +
+                                std::to_string(friction.x()) + ", " + std::to_string(friction.y()) +
+                                ", " + std::to_string(friction.z()) + ")");
+  }
+  std::copy_n(friction.data(), 3, model_->geom_friction + 3 * geom_id);
+}
+
 void Simulation::ApplyGravityCompensation() {
   for (int dof : compensated_dofs_) {
     data_->qfrc_applied[dof] = data_->qfrc_bias[dof];

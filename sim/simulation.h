@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include <mujoco/mujoco.h>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <mujoco/mujoco.h>
 
 namespace ecaif::sim {
 
@@ -122,6 +122,16 @@ class Simulation {
   // Sets the control of actuator `actuator_id` (0 <= id < model.nu), clamped to its ctrlrange.
   // Throws std::out_of_range for a bad id.
   void SetControl(int actuator_id, double value);
+
+  // Friction coefficients of geom `geom_id` (0 <= id < model.ngeom) in the model: sliding,
+  // torsional, rolling (dimensionless, m, m). Throws std::out_of_range for a bad id.
+  Eigen::Vector3d GeomFriction(int geom_id) const;
+
+  // Sets the friction coefficients of geom `geom_id` in the model (sliding, torsional, rolling,
+  // each finite and >= 0); contacts use them from the next step on. The model keeps the value
+  // until it is set again: a caller that jitters it per episode restores it itself. Throws
+  // std::out_of_range for a bad id, std::invalid_argument for a negative or non-finite value.
+  void SetGeomFriction(int geom_id, const Eigen::Vector3d& friction);
 
   // Advances the simulation by `steps` physics steps (>= 0) with gravity compensation. Stops
   // early and returns kUnstable when the state becomes unusable; throws SimError when MuJoCo

@@ -93,6 +93,19 @@ double TrapezoidDuration(double S, double v, double a) {
 
 }  // namespace
 
+RobotConfig DefaultRobotConfig(const std::string& prefix) {
+  RobotConfig config;
+  config.prefix = prefix;
+  if (prefix == "cobotta") {
+    config.gripper_open = 0.015;
+    config.free_speed = 1.0;
+    config.carry_speed = 0.8;
+    config.approach_speed = 1.0;
+    config.lift_speed = 0.6;
+  }
+  return config;
+}
+
 const char* SkillOutcomeName(SkillOutcome outcome) {
   switch (outcome) {
     case SkillOutcome::kOk:
@@ -142,8 +155,8 @@ SkillRunner::SkillRunner(Simulation& simulation, const std::vector<RobotConfig>&
       if (snapshot.hands[h].robot == config.prefix) robot->hand = static_cast<int>(h);
     }
     robot->q_rest = GetArmConfiguration(robot->arm, simulation_.data());
-    robot->planner = MakeMotionPlanner(options_.planner, model, robot->arm,
-                                       options_.planner_options);
+    robot->planner =
+        MakeMotionPlanner(options_.planner, model, robot->arm, options_.planner_options);
     robots_.push_back(std::move(robot));
   }
   scratch_.reset(mj_makeData(&model));
@@ -173,7 +186,8 @@ bool SkillRunner::Holding(int robot) const {
 
 SkillOutcome SkillRunner::SolvePose(Robot& robot, const Eigen::Vector3d& p_WT,
                                     const Eigen::VectorXd& seed_q, std::uint64_t seed,
-                                    Eigen::VectorXd* q, std::string* detail) {
+                                    std::optional<double> yaw, Eigen::VectorXd* q,
+                                    double* reached_yaw, std::string* detail) {
   const mjModel& model = simulation_.model();
   // the scratch world is the live world, with this arm to be solved
   std::copy_n(simulation_.data().qpos, model.nq, scratch_->qpos);
@@ -184,8 +198,21 @@ SkillOutcome SkillRunner::SolvePose(Robot& robot, const Eigen::Vector3d& p_WT,
   ik.max_restarts = options_.ik_restarts;
   ik.allowed_contacts = {{robot.left_pad_body, object_body_}, {robot.right_pad_body, object_body_}};
   std::mt19937_64 rng(seed);
-  const IkResult result = SolveTopDownIk(model, *scratch_, robot.arm, pose, seed_q, rng, ik);
+  IkResult result;
+  if (yaw && options_.keep_grasp_yaw) {
+    // the given yaw alone first
+    pose.yaw = *yaw;
+    ik.yaw_symmetric = false;
+    result = SolveTopDownIk(model, *scratch_, robot.arm, pose, seed_q, rng, ik);
+    pose.yaw = robot.config.grasp_yaw;
+    ik.yaw_symmetric = true;
+  }
+  if (result.status != IkStatus::kOk) {
+    std::copy_n(simulation_.data().qpos, model.nq, scratch_->qpos);
+    result = SolveTopDownIk(model, *scratch_, robot.arm, pose, seed_q, rng, ik);
+  }
   *q = result.q;
+  if (reached_yaw != nullptr) *reached_yaw = result.yaw;
   switch (result.status) {
     case IkStatus::kOk:
       return SkillOutcome::kOk;
@@ -306,7 +333,8 @@ SkillResult SkillRunner::GoTo(int index, const Eigen::Vector2d& p_W, std::uint64
   const Eigen::Vector3d p_pre(p_W.x(), p_W.y(),
                               options_.table_z + options_.grasp_height + options_.approach_height);
   Eigen::VectorXd q_pre;
-  result.outcome = SolvePose(robot, p_pre, CurrentQ(robot), Mix(seed, 0), &q_pre, &result.detail);
+  result.outcome = SolvePose(robot, p_pre, CurrentQ(robot), Mix(seed, 0), std::nullopt, &q_pre,
+                             nullptr, &result.detail);
   if (result.outcome == SkillOutcome::kOk) {
     result = PlanAndTrack(robot, q_pre, Holding(index),
                           Holding(index) ? robot.config.carry_speed : robot.config.free_speed,
@@ -329,11 +357,13 @@ SkillResult SkillRunner::Pick(int index, const Eigen::Vector2d& p_W, std::uint64
   }
   const double z_grasp = options_.table_z + options_.grasp_height;
   Eigen::VectorXd q_pre, q_grasp;
-  result.outcome = SolvePose(robot, {p_W.x(), p_W.y(), z_grasp + options_.approach_height},
-                             CurrentQ(robot), Mix(seed, 0), &q_pre, &result.detail);
+  double yaw = 0.0;
+  result.outcome =
+      SolvePose(robot, {p_W.x(), p_W.y(), z_grasp + options_.approach_height}, CurrentQ(robot),
+                Mix(seed, 0), std::nullopt, &q_pre, &yaw, &result.detail);
   if (result.outcome == SkillOutcome::kOk) {
-    result.outcome = SolvePose(robot, {p_W.x(), p_W.y(), z_grasp}, q_pre, Mix(seed, 1), &q_grasp,
-                               &result.detail);
+    result.outcome = SolvePose(robot, {p_W.x(), p_W.y(), z_grasp}, q_pre, Mix(seed, 1), yaw,
+                               &q_grasp, nullptr, &result.detail);
   }
   if (result.outcome != SkillOutcome::kOk) {
     result.sim_time = simulation_.data().time - t0;
@@ -357,15 +387,16 @@ SkillResult SkillRunner::Pick(int index, const Eigen::Vector2d& p_W, std::uint64
     // nothing between the fingers: reopen, lift, go back to rest (SPEC.md rule 5)
     RunGripper(robot, robot.config.gripper_open);
   }
-  result.outcome = Track(robot, Interpolate(q_grasp, q_pre, step), robot.config.approach_speed,
-                         &result.detail);
+  result.outcome =
+      Track(robot, Interpolate(q_grasp, q_pre, step),
+            grasped ? robot.config.lift_speed : robot.config.approach_speed, &result.detail);
   if (result.outcome != SkillOutcome::kOk) {
     result.sim_time = simulation_.data().time - t0;
     return result;
   }
   if (!grasped) {
-    result = PlanAndTrack(robot, robot.q_rest, false, robot.config.free_speed, Mix(seed, 3),
-                          result);
+    result =
+        PlanAndTrack(robot, robot.q_rest, false, robot.config.free_speed, Mix(seed, 3), result);
     if (result.outcome == SkillOutcome::kOk) result.outcome = SkillOutcome::kNothingToGrasp;
   } else if (!Holding(index)) {
     result.outcome = SkillOutcome::kGraspLost;
@@ -387,11 +418,13 @@ SkillResult SkillRunner::Place(int index, const Eigen::Vector2d& p_W, std::uint6
   }
   const double z_place = options_.table_z + options_.grasp_height + options_.place_clearance;
   Eigen::VectorXd q_pre, q_place;
-  result.outcome = SolvePose(robot, {p_W.x(), p_W.y(), z_place + options_.approach_height},
-                             CurrentQ(robot), Mix(seed, 0), &q_pre, &result.detail);
+  double yaw = 0.0;
+  result.outcome =
+      SolvePose(robot, {p_W.x(), p_W.y(), z_place + options_.approach_height}, CurrentQ(robot),
+                Mix(seed, 0), std::nullopt, &q_pre, &yaw, &result.detail);
   if (result.outcome == SkillOutcome::kOk) {
-    result.outcome = SolvePose(robot, {p_W.x(), p_W.y(), z_place}, q_pre, Mix(seed, 1), &q_place,
-                               &result.detail);
+    result.outcome = SolvePose(robot, {p_W.x(), p_W.y(), z_place}, q_pre, Mix(seed, 1), yaw,
+                               &q_place, nullptr, &result.detail);
   }
   if (result.outcome != SkillOutcome::kOk) {
     result.sim_time = simulation_.data().time - t0;
@@ -404,19 +437,19 @@ SkillResult SkillRunner::Place(int index, const Eigen::Vector2d& p_W, std::uint6
     result.detail = "object slipped while carrying";
   }
   if (result.outcome == SkillOutcome::kOk) {
-    result.outcome = Track(robot, Interpolate(q_pre, q_place, step), robot.config.approach_speed,
-                           &result.detail);
+    result.outcome =
+        Track(robot, Interpolate(q_pre, q_place, step), robot.config.lift_speed, &result.detail);
   }
   if (result.outcome != SkillOutcome::kOk) {
     result.sim_time = simulation_.data().time - t0;
     return result;
   }
   RunGripper(robot, robot.config.gripper_open);
-  result.outcome = Track(robot, Interpolate(q_place, q_pre, step), robot.config.approach_speed,
-                         &result.detail);
+  result.outcome =
+      Track(robot, Interpolate(q_place, q_pre, step), robot.config.approach_speed, &result.detail);
   if (result.outcome == SkillOutcome::kOk) {
-    result = PlanAndTrack(robot, robot.q_rest, false, robot.config.free_speed, Mix(seed, 3),
-                          result);
+    result =
+        PlanAndTrack(robot, robot.q_rest, false, robot.config.free_speed, Mix(seed, 3), result);
   }
   result.sim_time = simulation_.data().time - t0;
   return result;

@@ -51,7 +51,9 @@ struct SkillResult {
 };
 
 // One robot as the skills drive it. Names follow docs/models.md: joints/servos/site/gripper are
-// found from the robot prefix ("ur5e", "cobotta").
+// found from the robot prefix ("ur5e", "cobotta"). Speeds are the largest joint speed of a
+// motion (max-norm over the joints, rad/s), reached after SkillOptions::acceleration; the
+// defaults are the UR5e's (DefaultRobotConfig gives each robot's validated settings).
 struct RobotConfig {
   // Prefix of the robot's names in the model.
   std::string prefix;
@@ -59,15 +61,28 @@ struct RobotConfig {
   std::optional<double> safety_x_max;
   // Gripper ctrl (left finger target, m) used to approach and release; 0 closes.
   double gripper_open = 0.025;
-  // Largest joint speed, rad/s, of a free move and of a move carrying the object (gentle: the
-  // held object creeps along the pads with speed).
-  double free_speed = 1.0;
-  double carry_speed = 0.4;
-  // Joint speed, rad/s, of the vertical descents and lifts near the table.
-  double approach_speed = 0.25;
+  // Joint speed, rad/s, of a free move (nothing held): the UR5e's limit is 180 deg/s = 3.14.
+  double free_speed = 3.0;
+  // Joint speed, rad/s, of a move carrying the object (gentle: the held object creeps along the
+  // pads with speed; at 1.2 rad/s every place of the paper's cases ended within 4 mm).
+  double carry_speed = 1.2;
+  // Joint speed, rad/s, of the vertical descents and lifts near the table with nothing held
+  // (descent to a grasp, lift after a release or an empty grasp).
+  double approach_speed = 1.5;
+  // Joint speed, rad/s, of the vertical lift after a grasp and the descent to a place, with the
+  // object held (gentle, like carry_speed).
+  double lift_speed = 0.8;
   // Yaw of the top-down grasp, rad (TopDownPose::yaw; the gripper is symmetric under +pi).
   double grasp_yaw = 1.5707963267948966;
 };
+
+// The validated settings of a robot of models/scene.xml by prefix (tests/sim/skills_test.cc):
+// "cobotta" opens its 30 mm gripper to 0.015 m per finger and moves at 1.0 rad/s free, 0.8
+// carrying, 1.0 / 0.6 in descents and lifts (at or below its fastest joint's 1.11 rad/s; the
+// max-norm profile lets the slower joints, rated 0.40 rad/s, move up to the same speed);
+// any other prefix gets RobotConfig's defaults (the UR5e's). The prefix is set, the safety zone
+// left empty.
+RobotConfig DefaultRobotConfig(const std::string& prefix);
 
 // Parameters shared by every skill.
 struct SkillOptions {
@@ -80,10 +95,14 @@ struct SkillOptions {
   double place_clearance = 0.004;
   // Height of the pre-grasp / pre-place pose above the grasp pose, m.
   double approach_height = 0.10;
-  // Joint acceleration of the time parameterisation, rad/s^2.
-  double acceleration = 2.0;
-  // Simulated time to close or open the gripper, s.
-  double grip_time = 0.6;
+  // Joint acceleration of the time parameterisation, rad/s^2 (max-norm, as the speeds). At 12
+  // rad/s^2 the UR5e's shoulder needs about 50 N m (estimate: under 4 kg m^2 about it with the
+  // gripper at full reach; limit 150 N m).
+  double acceleration = 12.0;
+  // Simulated time to close or open the gripper, s (measured: closing on nothing, the UR5e's
+  // fingers travel their 25 mm in 0.06 s and settle within 0.2 mm by 0.12 s, COBOTTA's 12 mm
+  // in 0.03 s; on the cube they stall sooner).
+  double grip_time = 0.15;
   // A move has settled when every joint is within this of its goal, rad.
   double settle_tolerance = 0.01;
   // Simulated time allowed after a trajectory ends to settle on its goal, s.
@@ -96,6 +115,10 @@ struct SkillOptions {
   MotionPlannerOptions planner_options;
   // IK restarts (IkOptions::max_restarts).
   int ik_restarts = 20;
+  // Solve the grasp (or place) pose with the yaw that the pose above it reached, so that the
+  // vertical descent does not turn the wrist by pi; either yaw only when that fails. false
+  // accepts either yaw at once (the descent may then spin the held object half a turn).
+  bool keep_grasp_yaw = true;
 };
 
 // The skills a Move action becomes (SPEC.md section 3), executed on a Simulation by tracking
@@ -147,13 +170,14 @@ class SkillRunner {
 
  private:
   struct Robot;
-  SkillResult PlanAndTrack(Robot& robot, const Eigen::VectorXd& q_goal, bool carrying,
-                           double speed, std::uint64_t seed, SkillResult result);
+  SkillResult PlanAndTrack(Robot& robot, const Eigen::VectorXd& q_goal, bool carrying, double speed,
+                           std::uint64_t seed, SkillResult result);
   SkillOutcome Track(Robot& robot, const std::vector<Eigen::VectorXd>& path, double speed,
                      std::string* detail);
   void RunGripper(Robot& robot, double ctrl);
   SkillOutcome SolvePose(Robot& robot, const Eigen::Vector3d& p_WT, const Eigen::VectorXd& seed_q,
-                         std::uint64_t seed, Eigen::VectorXd* q, std::string* detail);
+                         std::uint64_t seed, std::optional<double> yaw, Eigen::VectorXd* q,
+                         double* reached_yaw, std::string* detail);
   Eigen::VectorXd CurrentQ(const Robot& robot) const;
 
   Simulation& simulation_;

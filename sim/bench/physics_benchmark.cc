@@ -22,8 +22,8 @@ constexpr int kSteps = 20000;
 
 // Steps per second that mujoco-testspeed reports for the scene (single thread), 0 on failure.
 double TestspeedStepsPerSecond() {
-  const std::string command = "mujoco-testspeed " + kScene + " " + std::to_string(kSteps) +
-                              " 1 0 2>&1";
+  const std::string command =
+      "mujoco-testspeed " + kScene + " " + std::to_string(kSteps) + " 1 0 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return 0.0;
   char line[512];

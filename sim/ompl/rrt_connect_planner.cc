@@ -1,5 +1,6 @@
 #include "sim/ompl/rrt_connect_planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -249,6 +250,28 @@ MotionPlanResult RrtConnectPlanner::Plan(const MotionPlanRequest& request) {
       result.message = why;
       return result;
     }
+    // the straight joint-space line, when every configuration along it is valid
+    if (options_.try_straight_line) {
+      const auto t0 = Clock::now();
+      const Eigen::VectorXd delta = request.q_goal - request.q_start;
+      const int steps = std::max(
+          1, static_cast<int>(std::ceil(delta.cwiseAbs().maxCoeff() / options_.max_joint_step)));
+      bool free = true;
+      for (int k = 1; k < steps && free; ++k) {
+        const Eigen::VectorXd q = request.q_start + delta * (static_cast<double>(k) / steps);
+        free = CheckConfiguration(ctx, *data, q, nullptr);
+      }
+      result.planning_time = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (free) {
+        result.waypoints = {request.q_start, request.q_goal};
+        for (int k = 0; k < steps; ++k) {
+          result.dense_path.push_back(request.q_start + delta * (static_cast<double>(k) / steps));
+        }
+        result.dense_path.push_back(request.q_goal);
+        result.status = PlanStatus::kSolved;
+        return result;
+      }
+    }
   }
 
   // the joint space, bounded by the limits, with seeded samplers
@@ -288,7 +311,7 @@ MotionPlanResult RrtConnectPlanner::Plan(const MotionPlanRequest& request) {
   const auto t0 = Clock::now();
   const ob::PlannerStatus solved =
       planner->solve(ob::timedPlannerTerminationCondition(request.time_limit));
-  result.planning_time = std::chrono::duration<double>(Clock::now() - t0).count();
+  result.planning_time += std::chrono::duration<double>(Clock::now() - t0).count();
   if (solved != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
     result.status = PlanStatus::kNoPath;
     return result;

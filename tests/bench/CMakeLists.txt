@@ -1,7 +1,12 @@
 ecaif_add_test(ecaif_bench_tests
   SOURCES
+    batch_test.cc
+    check_command_test.cc
+    doctor_command_test.cc
     figures_test.cc
+    frames_test.cc
     model_file_test.cc
+    reporters_test.cc
     run_command_test.cc
   LIBS ecaif_bench PkgConfig::CAIRO)
 target_compile_definitions(ecaif_bench_tests PRIVATE ECAIF_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -54,6 +54,9 @@ TEST(StatisticsTest, WilsonIntervalMatchesTheFormula) {
   const Proportion all = WilsonInterval(100, 100);
   EXPECT_DOUBLE_EQ(all.high, 1.0);
   EXPECT_NEAR(all.low, 0.963, 1e-3);
+  // no success closes the interval exactly on 0 (no rounding residue in summary.csv)
+  EXPECT_EQ(WilsonInterval(0, 100).low, 0.0);
+  EXPECT_NEAR(WilsonInterval(0, 100).high, 0.0370, 1e-4);
   const Proportion none = WilsonInterval(0, 0);
   EXPECT_EQ(none.low, 0.0);
   EXPECT_EQ(none.high, 1.0);

@@ -66,10 +66,24 @@ TEST(ModelFileTest, NamesTheFileThePlaceAndWhatWasExpected) {
             "bad.json: agent.policy_len: expected >= 1, found 0");
   EXPECT_EQ(ErrorOf(Replace(ValidFile(), "ecaif-aif-fixture/1", "other")),
             "bad.json: format: expected \"ecaif-aif-fixture/1\", found \"other\"");
+  EXPECT_EQ(
+      ErrorOf(Replace(ValidFile(), "0.9, 0.2", "0.9E999, 0.2"))
+          .rfind("bad.json: not valid JSON ([json.exception.out_of_range.406] number overflow", 0),
+      0u);
   const std::string syntax =
       ErrorOf(Replace(ValidFile(), "\"name\": \"tiny\",", "\"name\": \"tiny\",,"));
   EXPECT_EQ(syntax.rfind("bad.json:1:", 0), 0u) << syntax;
   EXPECT_NE(syntax.find("not valid JSON"), std::string::npos) << syntax;
+}
+
+TEST(ModelFileTest, FuzzerFindingsAreRejectedWithAnError) {
+  int findings = 0;
+  for (const auto& entry : std::filesystem::directory_iterator("tests/testdata/fuzz")) {
+    if (entry.path().filename().string().rfind("model_file_", 0) != 0) continue;
+    ++findings;
+    EXPECT_THROW(LoadModelFile(entry.path()), ModelFileError) << entry.path();
+  }
+  EXPECT_GE(findings, 1);
 }
 
 TEST(ModelFileTest, InferPrintsTheFixtureFieldsForEveryStep) {

@@ -1,5 +1,7 @@
 #include "bench/run_command.h"
 
+#include "bench/reporters.h"
+
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -28,10 +30,9 @@ std::filesystem::path FreshDir(const std::string& name) {
 
 TEST(RunCommandTest, WritesTracesAndCsvFiles) {
   RunRequest request;
-  request.scenario_path = kPaper;
-  request.cases = {"S1b"};
-  request.agent = "both";
-  request.out_dir = FreshDir("ecaif_run_command_test").string();
+  request.batch.scenario_path = kPaper;
+  request.batch.cases = {"S1b"};
+  request.batch.out_dir = FreshDir("ecaif_run_command_test").string();
   std::ostringstream out, err;
   ASSERT_EQ(RunScenarios(request, out, err), 0) << err.str();
   EXPECT_NE(out.str().find("S1b ecaif seed 0: success after 4 timesteps; actions: UR5e->P7, "
@@ -40,36 +41,39 @@ TEST(RunCommandTest, WritesTracesAndCsvFiles) {
       << out.str();
   EXPECT_NE(out.str().find("S1b aif seed 0: no success after 10 timesteps"), std::string::npos);
 
-  const std::string decisions = ReadAll(std::filesystem::path(request.out_dir) / "decisions.csv");
-  const std::string episodes = ReadAll(std::filesystem::path(request.out_dir) / "episodes.csv");
+  const std::string decisions =
+      ReadAll(std::filesystem::path(request.batch.out_dir) / "decisions.csv");
+  const std::string episodes =
+      ReadAll(std::filesystem::path(request.batch.out_dir) / "episodes.csv");
   // regex golden: header, then rows with the fixed column set
   const std::string number = R"(-?[0-9.]+(e[-+][0-9]+)?)";
-  EXPECT_TRUE(std::regex_search(
-      decisions, std::regex("^" + std::string(kDecisionsCsvHeader) + "\n" +
-                            "S1b,ecaif,0,0,UR5e,\"Move\\(UR5e,P7\\)\",1," + number + "," + number +
-                            "," + number + ",grasped\n")))
+  EXPECT_TRUE(
+      std::regex_search(decisions, std::regex("^" + std::string(kDecisionsCsvHeader) + "\n" +
+                                              "S1b,ecaif,0,0,UR5e,\"Move\\(UR5e,P7\\)\",1," +
+                                              number + "," + number + "," + number + ",grasped\n")))
       << decisions;
   EXPECT_TRUE(std::regex_search(
       decisions, std::regex("\nS1b,ecaif,0,2,UR5e,\"Move\\(COBOTTA,Int\\)\",0,[^\n]*,not_sent\n"
                             "S1b,ecaif,0,2,COBOTTA,\"Move\\(COBOTTA,Int\\)\",1,[^\n]*,grasped\n")));
   EXPECT_TRUE(std::regex_search(
-      episodes, std::regex("^" + std::string(kEpisodesCsvHeader) + "\n" +
-                           "S1b,ecaif,0,1,4,0," + number + ",0,P7 -> Int -> P5,P5,0,\n" +
-                           "S1b,aif,0,0,10,0," + number + ",0,P7,P5,0,\n$")))
+      episodes,
+      std::regex("^" + std::string(kEpisodesCsvHeader) + "\n" + "S1b,ecaif,0,1,4,0," + number +
+                 ",0,P7 -> Int -> P5,P5,0,\n" + "S1b,aif,0,0,10,0," + number + ",0,P7,P5,0,\n$")))
       << episodes;
   // the resolved scenario goes with the results
-  EXPECT_NE(ReadAll(std::filesystem::path(request.out_dir) / "scenario.yaml").find("policy_len: 4"),
-            std::string::npos);
+  EXPECT_NE(
+      ReadAll(std::filesystem::path(request.batch.out_dir) / "scenario.yaml").find("policy_len: 4"),
+      std::string::npos);
 }
 
 TEST(RunCommandTest, SeedsAndOverrides) {
   RunRequest request;
-  request.scenario_path = kPaper;
-  request.cases = {"S1a"};
-  request.agent = "ecaif";
-  request.seeds = 3;
-  request.seed = 5;
-  request.overrides = {"agent.selection=stochastic"};
+  request.batch.scenario_path = kPaper;
+  request.batch.cases = {"S1a"};
+  request.batch.agents = {scenarios::AgentKind::kEcaif};
+  request.batch.seeds = 3;
+  request.batch.first_seed = 5;
+  request.batch.overrides = {"agent.selection=stochastic"};
   std::ostringstream out, err;
   ASSERT_EQ(RunScenarios(request, out, err), 0) << err.str();
   for (const char* seed : {"seed 5:", "seed 6:", "seed 7:"}) {
@@ -79,13 +83,14 @@ TEST(RunCommandTest, SeedsAndOverrides) {
 
 TEST(RunCommandTest, BadInputIsExitCodeTwo) {
   RunRequest request;
-  request.scenario_path = kPaper;
-  request.cases = {"S9"};
+  request.batch.scenario_path = kPaper;
+  request.batch.cases = {"S9"};
   std::ostringstream out, err;
   EXPECT_EQ(RunScenarios(request, out, err), 2);
+  EXPECT_NE(err.str().find("ecaif run: --case: "), std::string::npos) << err.str();
   EXPECT_NE(err.str().find("expected a case of the scenario"), std::string::npos) << err.str();
-  request.cases = {};
-  request.overrides = {"agent.policy_len=zero"};
+  request.batch.cases = {};
+  request.batch.overrides = {"agent.policy_len=zero"};
   err.str("");
   EXPECT_EQ(RunScenarios(request, out, err), 2);
   EXPECT_NE(err.str().find("override \"agent.policy_len=zero\":1:18: expected an integer"),

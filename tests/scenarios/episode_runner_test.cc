@@ -18,7 +18,8 @@ constexpr char kPaper[] = "scenarios/data/paper.yaml";
 std::vector<std::string> SentTrace(const Scenario& s, const EpisodeResult& r) {
   std::vector<std::string> trace;
   for (const DecisionRecord& d : r.decisions) {
-    if (d.sent) trace.push_back(s.robots[d.action.robot].name + "->" + PointLabel(s.grid, d.action.point));
+    if (d.sent)
+      trace.push_back(s.robots[d.action.robot].name + "->" + PointLabel(s.grid, d.action.point));
   }
   return trace;
 }
@@ -30,7 +31,7 @@ std::string Join(const std::vector<std::string>& items) {
 }
 
 EpisodeResult RunCase(const Scenario& s, const std::string& case_name, AgentKind kind,
-                  std::uint64_t seed = 0) {
+                      std::uint64_t seed = 0) {
   const Case& c = FindCase(s, case_name);
   SymbolicWorld world(s);
   return RunEpisode(s, c, BuildCaseModels(s, c, kind), seed, world);

@@ -27,7 +27,8 @@ double MaxDifference(const core::SparseMatrix& a, const core::SparseMatrix& b) {
   const core::SparseMatrix d = a - b;
   double worst = 0.0;
   for (int k = 0; k < d.outerSize(); ++k) {
-    for (core::SparseMatrix::InnerIterator it(d, k); it; ++it) worst = std::max(worst, std::abs(it.value()));
+    for (core::SparseMatrix::InnerIterator it(d, k); it; ++it)
+      worst = std::max(worst, std::abs(it.value()));
   }
   return worst;
 }

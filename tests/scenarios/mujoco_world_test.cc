@@ -1,11 +1,14 @@
 #include "scenarios/mujoco_world.h"
 
 #include <cmath>
+#include <cstring>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+#include <Eigen/Core>
 
 #include "scenarios/episode_runner.h"
 #include "scenarios/model_builder.h"
@@ -66,8 +69,66 @@ TEST_F(MujocoWorldTest, ObservesTheInitialStateAfterReset) {
   world.Reset(FindCase(scenario_, "S2b"), 0);
   const WorldObservation obs = world.Observe();
   EXPECT_EQ(obs.hands[R("COBOTTA")], std::optional<int>(P("CO")));
-  EXPECT_EQ(obs.postures[R("COBOTTA")],
-            FindPosture(scenario_.robots[R("COBOTTA")], "toward_P14"));
+  EXPECT_EQ(obs.postures[R("COBOTTA")], FindPosture(scenario_.robots[R("COBOTTA")], "toward_P14"));
+}
+
+// Friction coefficients of a geom of the world's model.
+Eigen::Vector3d Friction(const MujocoWorld& world, const char* geom) {
+  const mjModel& model = world.simulation().model();
+  return Eigen::Map<const Eigen::Vector3d>(model.geom_friction +
+                                           3 * mj_name2id(&model, mjOBJ_GEOM, geom));
+}
+
+TEST_F(MujocoWorldTest, FrictionJitterComesFromTheSeedAndIsRestoredEveryReset) {
+  MujocoWorldOptions no_jitter;
+  no_jitter.friction_jitter = 0.0;
+  MujocoWorld nominal(scenario_, no_jitter);
+  MujocoWorld world(scenario_);
+  const Case& s1a = FindCase(scenario_, "S1a");
+  world.Reset(s1a, 1);
+  const Eigen::Vector3d object1 = Friction(world, "object_geom");
+  const Eigen::Vector3d pad1 = Friction(world, "ur5e_pad_left");
+  // within 5% of the nominal values, one factor per group: both pads of a robot alike
+  for (const char* geom : {"object_geom", "ur5e_pad_left", "cobotta_pad_right"}) {
+    const Eigen::Vector3d f = Friction(world, geom);
+    const Eigen::Vector3d f0 = Friction(nominal, geom);
+    EXPECT_LE((f - f0).cwiseAbs().maxCoeff(), 0.05 * f0.maxCoeff() + 1e-12) << geom;
+    EXPECT_NEAR(f.x() / f0.x(), f.z() / f0.z(), 1e-12) << geom;
+  }
+  EXPECT_EQ(Friction(world, "ur5e_pad_right"), pad1);
+  EXPECT_NE(object1, Friction(nominal, "object_geom"));
+  // another seed gives other values; the first seed gives exactly the first values again
+  world.Reset(s1a, 2);
+  EXPECT_NE(Friction(world, "object_geom"), object1);
+  world.Reset(FindCase(scenario_, "S1b"), 1);
+  EXPECT_EQ(Friction(world, "object_geom"), object1);
+  EXPECT_EQ(Friction(world, "ur5e_pad_left"), pad1);
+}
+
+TEST_F(MujocoWorldTest, ReusedWorldGivesTheSameEpisodeAsAFreshOne) {
+  const Case& s1a = FindCase(scenario_, "S1a");
+  const CaseModels models = BuildCaseModels(scenario_, s1a, AgentKind::kEcaif);
+  // the reused world first runs another case and seed (other friction, other motions)
+  MujocoWorld reused(scenario_);
+  const Case& s2c = FindCase(scenario_, "S2c");
+  RunEpisode(scenario_, s2c, BuildCaseModels(scenario_, s2c, AgentKind::kEcaif), 9, reused);
+  const EpisodeResult again = RunEpisode(scenario_, s1a, models, 5, reused);
+  MujocoWorld fresh(scenario_);
+  const EpisodeResult first = RunEpisode(scenario_, s1a, models, 5, fresh);
+  // byte-identical: the final state, the simulated time, every outcome
+  const sim::SimState a = fresh.simulation().SaveState();
+  const sim::SimState b = reused.simulation().SaveState();
+  ASSERT_EQ(a.qpos.size(), b.qpos.size());
+  EXPECT_EQ(std::memcmp(a.qpos.data(), b.qpos.data(), a.qpos.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(a.qvel.data(), b.qvel.data(), a.qvel.size() * sizeof(double)), 0);
+  EXPECT_EQ(a.time, b.time);
+  EXPECT_EQ(first.episode.sim_time_s, again.episode.sim_time_s);
+  EXPECT_EQ(first.episode.object_route, again.episode.object_route);
+  ASSERT_EQ(first.decisions.size(), again.decisions.size());
+  for (std::size_t i = 0; i < first.decisions.size(); ++i) {
+    EXPECT_EQ(first.decisions[i].outcome_text, again.decisions[i].outcome_text) << i;
+  }
+  EXPECT_TRUE(first.episode.success);
 }
 
 TEST_F(MujocoWorldTest, Ur5eGraspsAtP7AndPlacesAtP12) {

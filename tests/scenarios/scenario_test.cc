@@ -132,11 +132,11 @@ TEST(ScenarioTest, SaveGivesBackTheSameScenario) {
 }
 
 TEST(ScenarioTest, KeepsThePhysicalKeys) {
-  const std::string text = Replace(
-      Replace(Tiny(), "  - name: R1\n",
-              "  - name: R1\n    model: arms/r1.xml\n    base: {xyz: [0.1, 0.2, 0.3], rpy: [0, 0, 1.5]}\n"
-              "    safety_zone: {x_max: 0.01}\n"),
-      "{name: rest}", "{name: rest, q: [0.5, -1.0]}");
+  const std::string text = Replace(Replace(Tiny(), "  - name: R1\n",
+                                           "  - name: R1\n    model: arms/r1.xml\n    base: {xyz: "
+                                           "[0.1, 0.2, 0.3], rpy: [0, 0, 1.5]}\n"
+                                           "    safety_zone: {x_max: 0.01}\n"),
+                                   "{name: rest}", "{name: rest, q: [0.5, -1.0]}");
   const Scenario s = ParseScenario(text, "t.yaml", "/base");
   const Robot& r = s.robots[0];
   EXPECT_EQ(r.model, "/base/arms/r1.xml");
@@ -179,7 +179,8 @@ TEST(ScenarioTest, ErrorsNameFileLineColumnExpectedAndFound) {
       {"  tolerance: 0.03", "  tolerance: .inf",
        "t.yaml:4:14: expected a finite number for grid.tolerance, found '.inf'"},
       {"  tolerance: 0.03", "  tolerance: 0.03\n  colour: red",
-       "t.yaml:5:3: expected one of table_z, tolerance, points in grid, found unknown key 'colour'"},
+       "t.yaml:5:3: expected one of table_z, tolerance, points in grid, found unknown key "
+       "'colour'"},
       {"{name: C, xy: [2, 0]}", "{name: B, xy: [2, 0]}",
        "t.yaml:8:14: expected a unique point name or alias, found 'B' again"},
       {"{name: C, xy: [2, 0]}", "{name: Hb, xy: [2, 0]}",
@@ -187,29 +188,33 @@ TEST(ScenarioTest, ErrorsNameFileLineColumnExpectedAndFound) {
       {"reach: [B, A]", "reach: [B, Q]",
        "t.yaml:12:16: expected a grid point (A, B/Hb, C) for robots[0].reach[1], found 'Q'"},
       {"reach: [B, A]", "reach: []",
-       "t.yaml:12:12: expected a non-empty list of grid points for robots[0].reach, found an empty list"},
+       "t.yaml:12:12: expected a non-empty list of grid points for robots[0].reach, found an empty "
+       "list"},
       {"reach: [B, A]", "reach: [B, C]",
        "t.yaml:11:11: expected the home point of R1 in its reach set, found A outside it"},
       {"reach: [B, A]", "reach: [B, A, B]",
        "t.yaml:12:19: expected each point once in robots[0].reach, found B twice"},
       {"keep_out: {R1: [B]}", "keep_out: {R3: [B]}",
-       "t.yaml:20:44: expected a robot name (R1, R2) in robots[1].postures[1].keep_out, found 'R3'"},
+       "t.yaml:20:44: expected a robot name (R1, R2) in robots[1].postures[1].keep_out, found "
+       "'R3'"},
       {"keep_out: {R1: [B]}", "keep_out: {R2: [B]}",
-       "t.yaml:20:44: expected another robot in robots[1].postures[1].keep_out, found the robot itself ('R2')"},
+       "t.yaml:20:44: expected another robot in robots[1].postures[1].keep_out, found the robot "
+       "itself ('R2')"},
       {"    posture: away", "    posture: asleep",
-       "t.yaml:21:14: expected a posture of R2 (away, toward) for robots[1].posture, found 'asleep'"},
+       "t.yaml:21:14: expected a posture of R2 (away, toward) for robots[1].posture, found "
+       "'asleep'"},
       {"{at: 2, set_posture", "{at: 5, set_posture",
-       "t.yaml:28:14: expected every event of K1 at a timestep in [1, T-1] = [1, 4], found an event at 5"},
+       "t.yaml:28:14: expected every event of K1 at a timestep in [1, T-1] = [1, 4], found an "
+       "event at 5"},
       {"{at: 2, set_posture", "{at: 0, set_posture",
        "t.yaml:28:14: expected an integer in [1, 1073741824] for cases[0].events[0].at, found '0'"},
       {"posture: toward}}", "posture: sideways}}",
-       "t.yaml:28:51: expected a posture of R2 for cases[0].events[0].set_posture.posture, found 'sideways'"},
+       "t.yaml:28:51: expected a posture of R2 for cases[0].events[0].set_posture.posture, found "
+       "'sideways'"},
       {"{robot: R2,", "{robot: R9,",
        "t.yaml:28:38: expected a robot name for cases[0].events[0].set_posture.robot, found 'R9'"},
-      {"    T: 5", "    T: 5.5",
-       "t.yaml:29:8: expected an integer for cases[0].T, found '5.5'"},
-      {"    T: 5", "    T: [5]",
-       "t.yaml:29:8: expected an integer for cases[0].T, found a list"},
+      {"    T: 5", "    T: 5.5", "t.yaml:29:8: expected an integer for cases[0].T, found '5.5'"},
+      {"    T: 5", "    T: [5]", "t.yaml:29:8: expected an integer for cases[0].T, found a list"},
       {"    target: C", "    target: C\n    target: A",
        "t.yaml:27:5: expected each key once in cases[0], found 'target' twice"},
       {"    success_tolerance: 0.02\n", "",
@@ -228,17 +233,19 @@ TEST(ScenarioTest, OverrideErrorsNameTheOverride) {
   EXPECT_EQ(ErrorOf(Tiny(), {"agent.policy_len=abc"}),
             "override \"agent.policy_len=abc\":1:18: expected an integer for agent.policy_len, "
             "found 'abc'");
-  EXPECT_EQ(ErrorOf(Tiny(), {"agent.horizon=3"}),
-            "override \"agent.horizon=3\":1:1: expected one of policy_len, gamma, alpha, selection, "
-            "planner, use_utility, use_states_info_gain, a_noise, c_value in agent, found unknown "
-            "key 'horizon'");
+  EXPECT_EQ(
+      ErrorOf(Tiny(), {"agent.horizon=3"}),
+      "override \"agent.horizon=3\":1:1: expected one of policy_len, gamma, alpha, selection, "
+      "planner, use_utility, use_states_info_gain, a_noise, c_value in agent, found unknown "
+      "key 'horizon'");
   EXPECT_EQ(ErrorOf(Tiny(), {"cases.K1.T=2"}),
             "override \"cases.K1.T=2\":1:12: expected every event of K1 at a timestep in [1, T-1] "
             "= [1, 1], found an event at 2");
   EXPECT_EQ(ErrorOf(Tiny(), {"cases.K9.T=2"}),
             "override \"cases.K9.T=2\":1:1: expected a case name, found 'K9'");
-  EXPECT_EQ(ErrorOf(Tiny(), {"policy_len"}),
-            "override \"policy_len\":1:1: expected KEY=VALUE (e.g. agent.policy_len=3), found no '='");
+  EXPECT_EQ(
+      ErrorOf(Tiny(), {"policy_len"}),
+      "override \"policy_len\":1:1: expected KEY=VALUE (e.g. agent.policy_len=3), found no '='");
   EXPECT_EQ(ErrorOf(Tiny(), {"robots.R1.home=C"}),
             "override \"robots.R1.home=C\":1:16: expected the home point of R1 in its reach set, "
             "found C outside it");

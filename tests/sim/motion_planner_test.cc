@@ -128,6 +128,36 @@ TEST_F(MotionPlannerTest, FindsACollisionFreePathOverTheWall) {
   }
 }
 
+TEST_F(MotionPlannerTest, FreeStraightLineIsTakenWithoutASearch) {
+  // two poses on the same side of the wall: the straight joint-space line between them is free
+  const Eigen::VectorXd q_start = Ik({0.4, -0.2, 0.1});
+  const Eigen::VectorXd q_goal = Ik({0.35, -0.25, 0.15});
+  const MotionPlanRequest request = Request(q_start, q_goal);
+  for (int k = 0; k <= 50; ++k) {
+    ASSERT_TRUE(Valid(q_start + (q_goal - q_start) * (k / 50.0), request)) << k;
+  }
+  MotionPlannerOptions options;
+  const MotionPlanResult line =
+      MakeMotionPlanner("rrt_connect", *model_, arm_, options)->Plan(request);
+  ASSERT_EQ(line.status, PlanStatus::kSolved);
+  ASSERT_EQ(line.waypoints.size(), 2u);
+  EXPECT_EQ(line.waypoints.front(), q_start);
+  EXPECT_EQ(line.waypoints.back(), q_goal);
+  EXPECT_EQ(line.dense_path.front(), q_start);
+  EXPECT_EQ(line.dense_path.back(), q_goal);
+  EXPECT_EQ(line.simplify_time, 0.0);
+  for (std::size_t i = 1; i < line.dense_path.size(); ++i) {
+    EXPECT_LE((line.dense_path[i] - line.dense_path[i - 1]).cwiseAbs().maxCoeff(),
+              options.max_joint_step + 1e-12);
+  }
+  // without the shortcut the search runs and still ends at the goal
+  options.try_straight_line = false;
+  const MotionPlanResult searched =
+      MakeMotionPlanner("rrt_connect", *model_, arm_, options)->Plan(request);
+  ASSERT_EQ(searched.status, PlanStatus::kSolved);
+  EXPECT_EQ(searched.dense_path.back(), q_goal);
+}
+
 TEST_F(MotionPlannerTest, SameSeedGivesTheSamePath) {
   const Eigen::VectorXd q_start = Ik({0.4, -0.2, 0.1});
   const MotionPlanRequest request = Request(q_start, Mirror(q_start));

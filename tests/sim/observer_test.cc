@@ -27,10 +27,10 @@ TEST(ObserverTest, ObjectOnGridBetweenPointsAndFallen) {
   const ObserverOptions options;
   const Eigen::Vector3d hand(0.0, 0.1, 0.3);
   EXPECT_EQ(Discretize(Snapshot({0.1, 0.01, 0.01}, hand, false), Grid(), {}, options).object, 1);
-  EXPECT_FALSE(Discretize(Snapshot({0.05, 0.0, 0.01}, hand, false), Grid(), {}, options)
-                   .object.has_value());
-  EXPECT_FALSE(Discretize(Snapshot({0.1, 0.0, -0.5}, hand, false), Grid(), {}, options)
-                   .object.has_value());
+  EXPECT_FALSE(
+      Discretize(Snapshot({0.05, 0.0, 0.01}, hand, false), Grid(), {}, options).object.has_value());
+  EXPECT_FALSE(
+      Discretize(Snapshot({0.1, 0.0, -0.5}, hand, false), Grid(), {}, options).object.has_value());
 }
 
 TEST(ObserverTest, HeldObjectIsUnderTheHand) {

@@ -20,14 +20,9 @@ class SkillsTest : public MujocoTest {
   }
 
   std::vector<RobotConfig> Robots() const {
-    RobotConfig ur5e;
-    ur5e.prefix = "ur5e";
+    RobotConfig ur5e = DefaultRobotConfig("ur5e");
     ur5e.safety_x_max = paper_.ur5e_x_max;
-    RobotConfig cobotta;
-    cobotta.prefix = "cobotta";
-    cobotta.gripper_open = 0.015;
-    cobotta.free_speed = 0.8;
-    return {ur5e, cobotta};
+    return {ur5e, DefaultRobotConfig("cobotta")};
   }
 
   // The object rests on the table within `tolerance` (m, x-y) of the point, upright, released.
@@ -87,8 +82,8 @@ TEST_F(SkillsTest, CobottaTowardP14BlocksUr5eWithoutContact) {
   EXPECT_EQ(blocked.outcome, SkillOutcome::kNoPath) << blocked.detail;
   // nothing collides: the only contacts are the pads holding the object
   for (const ContactInfo& contact : simulation.Observe().contacts) {
-    const bool pad_on_object = contact.geom1.find("_pad_") != std::string::npos &&
-                               contact.geom2 == "object_geom";
+    const bool pad_on_object =
+        contact.geom1.find("_pad_") != std::string::npos && contact.geom2 == "object_geom";
     EXPECT_TRUE(pad_on_object) << contact.geom1 << " x " << contact.geom2;
   }
   EXPECT_TRUE(skills.Holding(ur5e));

@@ -1,0 +1,303 @@
+// The batch runner: canonical order, thread-count independence, world reuse, failed episodes,
+// bad input and the report rebuilt from a run's CSV files.
+
+#include "bench/batch.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "bench/csv_table.h"
+#include "bench/report_command.h"
+#include "bench/reporters.h"
+#include "bench/run_command.h"
+#include "scenarios/symbolic_world.h"
+
+namespace ecaif::bench {
+namespace {
+
+constexpr char kPaper[] = "scenarios/data/paper.yaml";
+
+std::string ReadAll(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Removes the folders of FreshDir when the test program ends.
+class TemporaryFolders final : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    for (const auto& dir : folders) std::filesystem::remove_all(dir);
+  }
+  std::vector<std::filesystem::path> folders;
+};
+
+TemporaryFolders* const kFolders =
+    static_cast<TemporaryFolders*>(::testing::AddGlobalTestEnvironment(new TemporaryFolders));
+
+// A new empty folder path, unique to this process (ctest runs tests in parallel).
+std::filesystem::path FreshDir(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  kFolders->folders.push_back(dir);
+  return dir;
+}
+
+// The table of a CSV file with the wall-clock columns emptied.
+CsvTable WithoutWallClock(const std::filesystem::path& path) {
+  CsvTable table = ParseCsv(ReadAll(path), path.string());
+  for (const char* name : {"wall_time_s", "latency_us", "median_decision_us"}) {
+    for (std::size_t c = 0; c < table.header.size(); ++c) {
+      if (table.header[c] != name) continue;
+      for (auto& row : table.rows) row[c].clear();
+    }
+  }
+  return table;
+}
+
+// Runs `request` into `dir` with `threads` workers; returns the exit code.
+int RunInto(RunRequest request, const std::filesystem::path& dir, int threads) {
+  request.batch.out_dir = dir.string();
+  request.batch.threads = threads;
+  request.detail = ConsoleDetail::kTotals;
+  std::ostringstream out, err;
+  const int code = RunScenarios(request, out, err);
+  EXPECT_TRUE(err.str().empty()) << err.str();
+  return code;
+}
+
+// Expects the CSV files of two run folders to be equal apart from the wall-clock columns.
+void ExpectSameResults(const std::filesystem::path& a, const std::filesystem::path& b) {
+  for (const char* file : {"episodes.csv", "decisions.csv", "placements.csv", "summary.csv"}) {
+    const CsvTable ta = WithoutWallClock(a / file);
+    const CsvTable tb = WithoutWallClock(b / file);
+    EXPECT_EQ(ta.header, tb.header) << file;
+    ASSERT_EQ(ta.rows.size(), tb.rows.size()) << file;
+    for (std::size_t r = 0; r < ta.rows.size(); ++r) {
+      EXPECT_EQ(ta.rows[r], tb.rows[r]) << file << " row " << r + 1;
+    }
+  }
+  EXPECT_EQ(ReadAll(a / "placements.csv"), ReadAll(b / "placements.csv"));
+  EXPECT_EQ(ReadAll(a / "scenario.yaml"), ReadAll(b / "scenario.yaml"));
+}
+
+// A symbolic world whose Reset throws for one seed, as a physical world might fail.
+class ThrowingWorld final : public scenarios::World {
+ public:
+  ThrowingWorld(const scenarios::Scenario& s, std::uint64_t bad_seed)
+      : world_(s), bad_seed_(bad_seed) {}
+  void Reset(const scenarios::Case& c, std::uint64_t seed) override {
+    if (seed == bad_seed_)
+      throw std::runtime_error("simulated fault, \"seed\" " + std::to_string(seed));
+    world_.Reset(c, seed);
+  }
+  scenarios::WorldObservation Observe() const override { return world_.Observe(); }
+  scenarios::ActionResult Apply(const scenarios::RobotAction& a) override {
+    return world_.Apply(a);
+  }
+  void SetPosture(int robot, int posture) override { world_.SetPosture(robot, posture); }
+  bool IsSuccess(int target) const override { return world_.IsSuccess(target); }
+  double sim_time() const override { return world_.sim_time(); }
+
+ private:
+  scenarios::SymbolicWorld world_;
+  std::uint64_t bad_seed_;
+};
+
+// Records the order of the episodes it receives.
+class OrderReporter final : public Reporter {
+ public:
+  void Begin(const BatchInfo& info) override { begun = static_cast<int>(info.episodes.size()); }
+  void Episode(const EpisodeReport& report) override {
+    const scenarios::EpisodeRecord& e = report.result.episode;
+    order.push_back(e.case_name + " " + scenarios::AgentKindName(e.agent) + " " +
+                    std::to_string(e.seed));
+    indices.push_back(report.index);
+  }
+  void End(const BatchTotals& totals) override { ended = totals.episodes; }
+  int begun = -1;
+  int ended = -1;
+  std::vector<std::string> order;
+  std::vector<std::size_t> indices;
+};
+
+TEST(BatchTest, EpisodesArriveInCanonicalOrder) {
+  BatchRequest request;
+  request.scenario_path = kPaper;
+  request.cases = {"S2b", "S1a"};
+  request.agents = {scenarios::AgentKind::kBaseline, scenarios::AgentKind::kEcaif};
+  request.seeds = 2;
+  request.first_seed = 7;
+  request.threads = 3;
+  OrderReporter reporter;
+  const BatchTotals totals = RunBatch(request, {&reporter});
+  EXPECT_EQ(totals.episodes, 8);
+  EXPECT_EQ(reporter.begun, 8);
+  EXPECT_EQ(reporter.ended, 8);
+  EXPECT_EQ(reporter.order,
+            (std::vector<std::string>{"S2b ecaif 7", "S2b ecaif 8", "S2b aif 7", "S2b aif 8",
+                                      "S1a ecaif 7", "S1a ecaif 8", "S1a aif 7", "S1a aif 8"}));
+  EXPECT_EQ(reporter.indices, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7}));
+}
+
+TEST(BatchTest, SymbolicResultsDoNotDependOnTheThreadCount) {
+  // stochastic selection, so that the seeds matter
+  RunRequest request;
+  request.batch.scenario_path = kPaper;
+  request.batch.seeds = 4;
+  request.batch.overrides = {"agent.selection=stochastic", "agent.alpha=2"};
+  const std::filesystem::path one = FreshDir("ecaif_batch_symbolic_1");
+  const std::filesystem::path two = FreshDir("ecaif_batch_symbolic_2");
+  const std::filesystem::path fresh = FreshDir("ecaif_batch_symbolic_fresh");
+  ASSERT_EQ(RunInto(request, one, 1), 0);
+  ASSERT_EQ(RunInto(request, two, 2), 0);
+  request.batch.reuse_worlds = false;
+  ASSERT_EQ(RunInto(request, fresh, 2), 0);
+  ExpectSameResults(one, two);
+  ExpectSameResults(one, fresh);
+  // 6 cases x 2 agents x 4 seeds
+  EXPECT_EQ(ParseCsv(ReadAll(one / "episodes.csv"), "episodes.csv").rows.size(), 48U);
+}
+
+TEST(BatchTest, MujocoResultsDoNotDependOnTheThreadCountOrOnWorldReuse) {
+  RunRequest request;
+  request.batch.scenario_path = kPaper;
+  request.batch.backend = "mujoco";
+  request.batch.cases = {"S1a"};
+  request.batch.seeds = 2;
+  const std::filesystem::path one = FreshDir("ecaif_batch_mujoco_1");
+  const std::filesystem::path two = FreshDir("ecaif_batch_mujoco_2");
+  const std::filesystem::path fresh = FreshDir("ecaif_batch_mujoco_fresh");
+  ASSERT_EQ(RunInto(request, one, 1), 0);
+  ASSERT_EQ(RunInto(request, two, 2), 0);
+  request.batch.reuse_worlds = false;
+  ASSERT_EQ(RunInto(request, fresh, 1), 0);
+  ExpectSameResults(one, two);
+  ExpectSameResults(one, fresh);
+  // simulated time is part of the result and is not zero on MuJoCo
+  const CsvTable episodes = ParseCsv(ReadAll(one / "episodes.csv"), "episodes.csv");
+  ASSERT_EQ(episodes.rows.size(), 4U);
+  EXPECT_NE(episodes.rows[0][episodes.Column("sim_time_s")], "0");
+}
+
+TEST(BatchTest, AThrowingEpisodeIsAFailedRowAndTheBatchGoesOn) {
+  RunRequest request;
+  request.batch.scenario_path = kPaper;
+  request.batch.cases = {"S1a"};
+  request.batch.agents = {scenarios::AgentKind::kEcaif};
+  request.batch.seeds = 3;
+  request.batch.make_world = [](const scenarios::Scenario& s) {
+    return std::make_unique<ThrowingWorld>(s, 1);
+  };
+  const std::filesystem::path dir = FreshDir("ecaif_batch_failed");
+  EXPECT_EQ(RunInto(request, dir, 2), 1);
+  const std::string episodes = ReadAll(dir / "episodes.csv");
+  EXPECT_TRUE(std::regex_search(
+      episodes, std::regex("\nS1a,ecaif,0,1,2,0,[^,]+,0,P7 -> P12,P12,0,\n"
+                           "S1a,ecaif,1,0,0,0,[^,]+,0,,,1,\"simulated fault, \"\"seed\"\" 1\"\n"
+                           "S1a,ecaif,2,1,2,0,[^,]+,0,P7 -> P12,P12,0,\n$")))
+      << episodes;
+  // the summary counts the failed episode as a run without success
+  EXPECT_NE(ReadAll(dir / "summary.csv").find("\nS1a,ecaif,3,2,0.666667,"), std::string::npos);
+}
+
+TEST(BatchTest, ReportRebuildsTheDerivedFilesExactly) {
+  RunRequest request;
+  request.batch.scenario_path = kPaper;
+  request.batch.cases = {"S1b", "S1c"};
+  request.batch.seeds = 3;
+  request.batch.overrides = {"agent.selection=stochastic"};
+  const std::filesystem::path dir = FreshDir("ecaif_batch_report");
+  ASSERT_EQ(RunInto(request, dir, 2), 0);
+  const std::vector<std::string> derived = {"placements.csv", "summary.csv",
+                                            "figures/heatmap_S1b_ecaif.png",
+                                            "figures/trace_S1c_aif.png", "figures/success.png"};
+  std::vector<std::string> before;
+  for (const std::string& file : derived) before.push_back(ReadAll(dir / file));
+  std::filesystem::remove(dir / "placements.csv");
+  std::filesystem::remove(dir / "summary.csv");
+  std::filesystem::remove_all(dir / "figures");
+
+  std::ostringstream out, err;
+  ASSERT_EQ(RebuildReport(dir.string(), out, err), 0) << err.str();
+  for (std::size_t i = 0; i < derived.size(); ++i) {
+    EXPECT_FALSE(before[i].empty()) << derived[i];
+    EXPECT_EQ(ReadAll(dir / derived[i]), before[i]) << derived[i];
+  }
+}
+
+TEST(BatchTest, ReportOfAFolderWithoutRunsIsExitCodeTwo) {
+  const std::filesystem::path dir = FreshDir("ecaif_batch_report_empty");
+  std::filesystem::create_directories(dir);
+  std::ostringstream out, err;
+  EXPECT_EQ(RebuildReport(dir.string(), out, err), 2);
+  EXPECT_TRUE(
+      std::regex_search(err.str(), std::regex("^ecaif report: [^\n]*scenario.yaml[^\n]*\n$")))
+      << err.str();
+  EXPECT_FALSE(std::filesystem::exists(dir / "summary.csv"));
+}
+
+TEST(BatchTest, BadInputIsOneLineAndExitCodeTwo) {
+  struct BadCase {
+    std::string argument;
+    std::function<void(RunRequest&)> change;
+  };
+  const std::filesystem::path file = FreshDir("ecaif_batch_not_a_folder");
+  std::ofstream(file) << "a file, not a folder\n";
+  const std::vector<BadCase> cases = {
+      {"--threads", [](RunRequest& r) { r.batch.threads = 0; }},
+      {"--seeds", [](RunRequest& r) { r.batch.seeds = 0; }},
+      {"--case", [](RunRequest& r) { r.batch.cases = {"S9"}; }},
+      {"--case",
+       [](RunRequest& r) {
+         r.batch.cases = {"S1a", "S1a"};
+       }},
+      {"--agent", [](RunRequest& r) { r.batch.agents = {}; }},
+      {"--backend", [](RunRequest& r) { r.batch.backend = "bullet"; }},
+      {"--frames", [](RunRequest& r) { r.batch.frames = true; }},
+      {"--out", [&](RunRequest& r) { r.batch.out_dir = (file / "run").string(); }},
+  };
+  for (const BadCase& bad : cases) {
+    RunRequest request;
+    request.batch.scenario_path = kPaper;
+    request.batch.out_dir = FreshDir("ecaif_batch_bad_input").string();
+    bad.change(request);
+    std::ostringstream out, err;
+    EXPECT_EQ(RunScenarios(request, out, err), 2) << bad.argument;
+    EXPECT_TRUE(
+        std::regex_match(err.str(), std::regex("ecaif run: " + bad.argument + ": [^\n]+\n")))
+        << err.str();
+    EXPECT_TRUE(out.str().empty()) << out.str();
+    EXPECT_FALSE(
+        std::filesystem::exists(std::filesystem::path(request.batch.out_dir) / "episodes.csv"));
+  }
+}
+
+TEST(BatchTest, ProgressLineCountsEpisodes) {
+  BatchRequest request;
+  request.scenario_path = kPaper;
+  request.cases = {"S1a"};
+  request.seeds = 2;
+  std::ostringstream progress;
+  RunBatch(request, {}, &progress);
+  EXPECT_TRUE(std::regex_match(progress.str(),
+                               std::regex("(\r[1-3]/4 episodes  [0-9.]+/s  eta [0-9hms]+   )*"
+                                          "\r4/4 episodes  [0-9.]+/s  eta 0s   \n")))
+      << progress.str();
+}
+
+}  // namespace
+}  // namespace ecaif::bench

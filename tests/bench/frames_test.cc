@@ -1,0 +1,142 @@
+#include "bench/frames.h"
+
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <cairo.h>
+#include <gtest/gtest.h>
+
+#include "scenarios/episode_runner.h"
+#include "scenarios/model_builder.h"
+#include "scenarios/mujoco_world.h"
+#include "scenarios/scenario.h"
+#include "tests/sim/mujoco_fixture.h"
+
+namespace ecaif::bench {
+namespace {
+
+using scenarios::Frame;
+using scenarios::MujocoWorld;
+using scenarios::Scenario;
+
+class FramesTest : public sim::MujocoTest {
+ protected:
+  int P(const char* name) const { return scenarios::FindPoint(scenario_.grid, name); }
+  int R(const char* name) const { return scenarios::FindRobot(scenario_, name); }
+
+  Scenario scenario_ = scenarios::LoadScenario(sim::RepoPath("scenarios/data/paper.yaml"));
+};
+
+// Distinct colours in a rectangle of a PNG read back with cairo, and the PNG's size.
+struct PngStats {
+  int width = 0;
+  int height = 0;
+  std::size_t colours = 0;
+};
+
+PngStats ReadPng(const std::filesystem::path& path, int x0, int y0, int w, int h) {
+  cairo_surface_t* surface = cairo_image_surface_create_from_png(path.c_str());
+  PngStats stats;
+  if (cairo_surface_status(surface) == CAIRO_STATUS_SUCCESS) {
+    stats.width = cairo_image_surface_get_width(surface);
+    stats.height = cairo_image_surface_get_height(surface);
+    const unsigned char* data = cairo_image_surface_get_data(surface);
+    const int stride = cairo_image_surface_get_stride(surface);
+    std::set<std::uint32_t> colours;
+    for (int y = y0; y < y0 + h && y < stats.height; ++y) {
+      const auto* row = reinterpret_cast<const std::uint32_t*>(data + y * stride);
+      for (int x = x0; x < x0 + w && x < stats.width; ++x) colours.insert(row[x] & 0xffffff);
+    }
+    stats.colours = colours.size();
+  }
+  cairo_surface_destroy(surface);
+  return stats;
+}
+
+TEST_F(FramesTest, TwoActionSequenceMakesALabelledSheet) {
+  MujocoWorld world(scenario_);
+  world.set_record_frames(true);
+  world.Reset(scenarios::FindCase(scenario_, "S1a"), 0);
+  ASSERT_EQ(world.Apply({R("UR5e"), P("P7")}).outcome, scenarios::Outcome::kGrasped);
+  ASSERT_EQ(world.Apply({R("UR5e"), P("P12")}).outcome, scenarios::Outcome::kPlaced);
+  const std::vector<double> recorded_qpos(
+      world.simulation().data().qpos,
+      world.simulation().data().qpos + world.simulation().model().nq);
+  const std::vector<Frame> frames = world.TakeFrames();
+  ASSERT_EQ(frames.size(), 3u);
+  EXPECT_EQ(frames[0].label, "t=0 start");
+  EXPECT_EQ(frames[1].label, "t=1 Move(UR5e,P7)");
+  EXPECT_EQ(frames[2].label, "t=2 Move(UR5e,P12)");
+  EXPECT_TRUE(world.TakeFrames().empty());
+  for (const Frame& frame : frames) {
+    EXPECT_EQ(frame.image.width, 480);
+    EXPECT_EQ(frame.image.height, 360);
+  }
+  // the arm moved between the frames
+  EXPECT_NE(frames[0].image.rgb, frames[1].image.rgb);
+
+  const std::filesystem::path png =
+      std::filesystem::temp_directory_path() / "ecaif_frames_test_sheet.png";
+  WriteMotionSequence(frames, png, "S1a: UR5e P7 -> P12");
+  // three 480 x 360 frames in one row; every frame cell holds a rendered scene, not a blank
+  const PngStats sheet = ReadPng(png, 0, 0, 1 << 20, 1 << 20);
+  EXPECT_EQ(sheet.width, 16 + 3 * (480 + 16));
+  EXPECT_GT(sheet.height, 360);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_GT(ReadPng(png, 16 + i * 496, 56, 480, 360).colours, 500u) << "frame " << i;
+  }
+  std::filesystem::remove(png);
+
+  // recording does not change the physics
+  world.set_record_frames(false);
+  world.Reset(scenarios::FindCase(scenario_, "S1a"), 0);
+  world.Apply({R("UR5e"), P("P7")});
+  world.Apply({R("UR5e"), P("P12")});
+  EXPECT_TRUE(world.TakeFrames().empty());
+  const std::vector<double> plain_qpos(
+      world.simulation().data().qpos,
+      world.simulation().data().qpos + world.simulation().model().nq);
+  EXPECT_EQ(plain_qpos, recorded_qpos);
+}
+
+TEST_F(FramesTest, RejectsEmptyAndMismatchedFrames) {
+  const std::filesystem::path png = std::filesystem::temp_directory_path() / "ecaif_never.png";
+  EXPECT_THROW(WriteMotionSequence({}, png, "none"), std::invalid_argument);
+  Frame a;
+  a.image.width = 2;
+  a.image.height = 2;
+  a.image.rgb.assign(12, 100);
+  Frame b = a;
+  b.image.width = 1;
+  b.image.rgb.assign(6, 100);
+  EXPECT_THROW(WriteMotionSequence({a, b}, png, "sizes"), std::invalid_argument);
+  Frame broken = a;
+  broken.image.rgb.resize(5);
+  EXPECT_THROW(WriteMotionSequence({broken}, png, "buffer"), std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(png));
+}
+
+// With ECAIF_MOTION_OUT=path, writes the motion sequence of the S1b EC-AIF episode of seed 0
+// (P7 -> Int -> P5, the paper's Fig. 9) there: docs/figures/motion_S1b.png is made this way.
+TEST_F(FramesTest, WritesTheS1bSequenceWhenAsked) {
+  const char* out = std::getenv("ECAIF_MOTION_OUT");
+  if (out == nullptr) GTEST_SKIP() << "set ECAIF_MOTION_OUT to write the S1b sequence";
+  MujocoWorld world(scenario_);
+  world.set_record_frames(true);
+  const scenarios::Case& s1b = scenarios::FindCase(scenario_, "S1b");
+  const scenarios::CaseModels models =
+      scenarios::BuildCaseModels(scenario_, s1b, scenarios::AgentKind::kEcaif);
+  const scenarios::EpisodeResult result = scenarios::RunEpisode(scenario_, s1b, models, 0, world);
+  ASSERT_TRUE(result.episode.success);
+  WriteMotionSequence(world.TakeFrames(), out,
+                      "S1b, EC-AIF, seed 0: object route " +
+                          scenarios::RouteText(scenario_, result.episode.object_route));
+}
+
+}  // namespace
+}  // namespace ecaif::bench
