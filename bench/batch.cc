@@ -8,10 +8,12 @@
 #include <cstdio>
 #include <ctime>
 #include <exception>
+#include <filesystem>
 #include <mutex>
 #include <thread>
 #include <utility>
 
+#include "bench/frames.h"
 #include "scenarios/mujoco_world.h"
 #include "scenarios/symbolic_world.h"
 
@@ -103,8 +105,11 @@ BatchInfo ResolveBatch(const BatchRequest& request) {
     throw BatchInputError("--threads: expected an integer >= 1, found " +
                           std::to_string(request.threads));
   }
-  if (request.frames) {
-    throw BatchInputError("--frames: rendered motion sequences are not written by this version");
+  if (request.frames && (request.backend != "mujoco" || request.make_world)) {
+    throw BatchInputError("--frames: rendered frames need --backend mujoco");
+  }
+  if (request.frames && request.out_dir.empty()) {
+    throw BatchInputError("--frames: rendered frames need --out DIR");
   }
 
   // the episodes in canonical order
@@ -177,10 +182,22 @@ BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& 
           std::lock_guard<std::mutex> lock(build_mutex);
           world = MakeWorld(request, scenario);
         }
+        // the first seed of each case x agent records its motion when frames are asked for
+        auto* mujoco = dynamic_cast<scenarios::MujocoWorld*>(world.get());
+        const bool record = request.frames && mujoco != nullptr && key.seed == info.first_seed;
+        if (mujoco != nullptr) mujoco->set_record_frames(record);
         report.result = scenarios::RunEpisode(
             scenario, c,
             models[static_cast<std::size_t>(key.case_index) * info.agents.size() + agent], key.seed,
             *world);
+        if (record) {
+          const std::string name = c.name + "_" + scenarios::AgentKindName(key.agent);
+          const std::filesystem::path figures = std::filesystem::path(request.out_dir) / "figures";
+          std::filesystem::create_directories(figures);
+          WriteMotionSequence(mujoco->TakeFrames(), figures / ("frames_" + name + ".png"),
+                              c.name + (key.agent == AgentKind::kEcaif ? " EC-AIF" : " AIF") +
+                                  ", seed " + std::to_string(key.seed));
+        }
       } catch (const std::exception& e) {
         report.error = *e.what() != '\0' ? e.what() : "unknown error";
       } catch (...) {

@@ -62,8 +62,10 @@ struct BatchRequest {
   // Output folder for the files reporter; empty writes no files. RunBatch itself writes
   // nothing: the commands make a FilesReporter for it (bench/reporters.h). Default empty.
   std::string out_dir;
-  // Reserved for rendered motion sequences (OSMesa frames); RunBatch rejects true with a
-  // BatchInputError because no frames are written yet. Default false.
+  // Rendered motion sequences (the paper's Fig. 9): with the MuJoCo backend, the first seed of
+  // every case x agent records a frame after Reset and after every action (OSMesa, no display)
+  // and writes them as one sheet, out_dir/figures/frames_<case>_<agent>.png. Needs out_dir and
+  // backend mujoco (else BatchInputError). Recording does not change the physics. Default false.
   bool frames = false;
   // The command line that made the request, for the manifest; empty when not from the CLI.
   std::vector<std::string> arguments;

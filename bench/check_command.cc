@@ -144,8 +144,9 @@ std::string FormatCheck(const std::vector<CheckLine>& lines) {
                   100 * line.band.min, 100 * line.band.max, verdict);
     out << buffer;
   }
-  out << inside << " inside, " << lines.size() - static_cast<std::size_t>(inside)
-      << " outside or missing\n";
+  // the plain closing line of test runners: bands kept, bands left or missing
+  out << "check: " << inside << " passed, " << lines.size() - static_cast<std::size_t>(inside)
+      << " failed\n";
   return out.str();
 }
 

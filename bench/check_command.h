@@ -61,7 +61,8 @@ std::vector<CheckLine> CheckSuccessRates(const CsvTable& summary,
                                          const std::vector<SuccessBand>& bands);
 
 // Returns the table the command prints: one line per band with runs, rate, interval, band and
-// verdict (ok / OUTSIDE / MISSING), then a closing line "N inside, M outside".
+// verdict (ok / OUTSIDE / MISSING), then a closing line "check: N passed, M failed" (bands kept,
+// bands left or missing).
 std::string FormatCheck(const std::vector<CheckLine>& lines);
 
 // Registers `check`: exit 0 when every rate is inside its band, 1 when one is outside or

@@ -106,8 +106,10 @@ void AddRunCommand(CLI::App& app) {
                       "Scenario override KEY=VALUE, e.g. agent.policy_len=3 (repeatable)");
   command->add_flag("--verbose", *verbose,
                     "Print every decision of every episode (default: only with one seed)");
-  command->add_flag("--frames", batch.frames,
-                    "Rendered motion sequences (reserved: not written by this version)");
+  command->add_flag(
+      "--frames", batch.frames,
+      "With --backend mujoco: render the first seed of each case x agent as a motion sequence, "
+      "figures/frames_<case>_<agent>.png");
   command->callback([request, agent, seed, seed_option, verbose]() {
     request->batch.agents = AgentsOf(*agent);
     if (seed_option->count() > 0) request->batch.first_seed = *seed;
@@ -138,6 +140,9 @@ void AddBenchCommand(CLI::App& app) {
                       "Worker threads, >= 1 (default: the hardware threads, " +
                           std::to_string(batch.threads) + " here)");
   command->add_option("--backend", batch.backend, "World backend: mujoco (default) or symbolic");
+  command->add_flag("--frames", batch.frames,
+                    "Render the first seed of each case x agent as a motion sequence, "
+                    "figures/frames_<case>_<agent>.png");
   CLI::Option* seed_option =
       command->add_option("--seed", *seed, "First seed (default: the scenario's seed)");
   command->add_option("--set", batch.overrides,

@@ -20,6 +20,9 @@ struct SkillRunner::Robot {
   // bodies of the two pads (allowed to touch the object)
   int left_pad_body = -1;
   int right_pad_body = -1;
+  // the bodies from each pad up to the one that carries both fingers (the palm): a held object
+  // may touch any of them, which the IK and planner checks must expect
+  std::vector<int> hand_bodies;
   // index of this robot's hand in WorldSnapshot::hands
   int hand = -1;
   Eigen::VectorXd q_rest;
@@ -27,6 +30,24 @@ struct SkillRunner::Robot {
 };
 
 namespace {
+
+// Returns the bodies on the paths from each pad body up to their lowest common ancestor (the
+// palm), that ancestor included, without duplicates.
+std::vector<int> HandBodies(const mjModel& model, int left_pad, int right_pad) {
+  std::vector<int> left_chain;
+  for (int b = left_pad; b > 0; b = model.body_parentid[b]) left_chain.push_back(b);
+  std::vector<int> bodies;
+  for (int b = right_pad; b > 0; b = model.body_parentid[b]) {
+    const auto common = std::find(left_chain.begin(), left_chain.end(), b);
+    if (common != left_chain.end()) {
+      bodies.insert(bodies.end(), left_chain.begin(), common + 1);
+      return bodies;
+    }
+    bodies.push_back(b);
+  }
+  bodies.insert(bodies.end(), left_chain.begin(), left_chain.end());
+  return bodies;
+}
 
 int RequireId(const mjModel& model, mjtObj type, const std::string& name) {
   const int id = mj_name2id(&model, type, name.c_str());
@@ -151,6 +172,7 @@ SkillRunner::SkillRunner(Simulation& simulation, const std::vector<RobotConfig>&
         model.geom_bodyid[RequireId(model, mjOBJ_GEOM, config.prefix + "_pad_left")];
     robot->right_pad_body =
         model.geom_bodyid[RequireId(model, mjOBJ_GEOM, config.prefix + "_pad_right")];
+    robot->hand_bodies = HandBodies(model, robot->left_pad_body, robot->right_pad_body);
     for (size_t h = 0; h < snapshot.hands.size(); ++h) {
       if (snapshot.hands[h].robot == config.prefix) robot->hand = static_cast<int>(h);
     }
@@ -179,9 +201,19 @@ Eigen::VectorXd SkillRunner::CurrentQ(const Robot& robot) const {
   return GetArmConfiguration(robot.arm, simulation_.data());
 }
 
-bool SkillRunner::Holding(int robot) const {
-  const int hand = robots_.at(robot)->hand;
-  return hand >= 0 && simulation_.Observe().hands[hand].holding;
+bool SkillRunner::Holding(int robot) const { return HoldsObject(*robots_.at(robot)); }
+
+bool SkillRunner::HoldsObject(const Robot& robot) const {
+  return robot.hand >= 0 && simulation_.Observe().hands[robot.hand].holding;
+}
+
+std::vector<std::pair<int, int>> SkillRunner::ExpectedObjectContacts(const Robot& robot,
+                                                                     bool holding) const {
+  // the pads always (they close on the object); the rest of the hand only while it holds it
+  if (!holding) return {{robot.left_pad_body, object_body_}, {robot.right_pad_body, object_body_}};
+  std::vector<std::pair<int, int>> contacts;
+  for (int body : robot.hand_bodies) contacts.emplace_back(body, object_body_);
+  return contacts;
 }
 
 SkillOutcome SkillRunner::SolvePose(Robot& robot, const Eigen::Vector3d& p_WT,
@@ -196,7 +228,7 @@ SkillOutcome SkillRunner::SolvePose(Robot& robot, const Eigen::Vector3d& p_WT,
   pose.yaw = robot.config.grasp_yaw;
   IkOptions ik;
   ik.max_restarts = options_.ik_restarts;
-  ik.allowed_contacts = {{robot.left_pad_body, object_body_}, {robot.right_pad_body, object_body_}};
+  ik.allowed_contacts = ExpectedObjectContacts(robot, HoldsObject(robot));
   std::mt19937_64 rng(seed);
   IkResult result;
   if (yaw && options_.keep_grasp_yaw) {
@@ -303,8 +335,7 @@ SkillResult SkillRunner::PlanAndTrack(Robot& robot, const Eigen::VectorXd& q_goa
   request.q_start = CurrentQ(robot);
   request.q_goal = q_goal;
   request.qpos_world = Eigen::Map<const Eigen::VectorXd>(simulation_.data().qpos, model.nq);
-  request.allowed_contacts = {{robot.left_pad_body, object_body_},
-                              {robot.right_pad_body, object_body_}};
+  request.allowed_contacts = ExpectedObjectContacts(robot, carrying);
   if (carrying) {
     request.carried = AttachObject(model, simulation_.data(), robot.arm, "object");
   }

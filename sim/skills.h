@@ -179,6 +179,10 @@ class SkillRunner {
                          std::uint64_t seed, std::optional<double> yaw, Eigen::VectorXd* q,
                          double* reached_yaw, std::string* detail);
   Eigen::VectorXd CurrentQ(const Robot& robot) const;
+  bool HoldsObject(const Robot& robot) const;
+  // The (body, object body) contacts the IK and planner checks must expect: the pads', and
+  // while `holding`, every hand body's (a held object may settle against the palm).
+  std::vector<std::pair<int, int>> ExpectedObjectContacts(const Robot& robot, bool holding) const;
 
   Simulation& simulation_;
   SkillOptions options_;

@@ -193,6 +193,46 @@ TEST(BatchTest, MujocoResultsDoNotDependOnTheThreadCountOrOnWorldReuse) {
   EXPECT_NE(episodes.rows[0][episodes.Column("sim_time_s")], "0");
 }
 
+TEST(BatchTest, PhysicsDecidesAsTheSymbolicSemanticsInEveryCase) {
+  // the MuJoCo cell must realise SPEC.md's discrete rules: same decisions, same outcomes
+  RunRequest request;
+  request.batch.scenario_path = kPaper;
+  const std::filesystem::path symbolic = FreshDir("ecaif_batch_semantics_symbolic");
+  const std::filesystem::path mujoco = FreshDir("ecaif_batch_semantics_mujoco");
+  ASSERT_EQ(RunInto(request, symbolic, 2), 0);
+  request.batch.backend = "mujoco";
+  ASSERT_EQ(RunInto(request, mujoco, 2), 0);
+  const CsvTable a = WithoutWallClock(symbolic / "decisions.csv");
+  const CsvTable b = WithoutWallClock(mujoco / "decisions.csv");
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  EXPECT_GT(a.rows.size(), 60U);  // 6 cases x 2 agents
+  for (std::size_t r = 0; r < a.rows.size(); ++r)
+    EXPECT_EQ(a.rows[r], b.rows[r]) << "row " << r + 1;
+  EXPECT_EQ(ReadAll(symbolic / "placements.csv"), ReadAll(mujoco / "placements.csv"));
+}
+
+TEST(BatchTest, FramesRenderTheFirstSeedWithoutChangingTheResults) {
+  RunRequest request;
+  request.batch.scenario_path = kPaper;
+  request.batch.backend = "mujoco";
+  request.batch.cases = {"S1a"};
+  request.batch.agents = {scenarios::AgentKind::kEcaif};
+  request.batch.seeds = 2;
+  const std::filesystem::path plain = FreshDir("ecaif_batch_frames_off");
+  const std::filesystem::path framed = FreshDir("ecaif_batch_frames_on");
+  ASSERT_EQ(RunInto(request, plain, 2), 0);
+  request.batch.frames = true;
+  ASSERT_EQ(RunInto(request, framed, 2), 0);
+  ExpectSameResults(plain, framed);
+  // one sheet: the first seed of the one case x agent
+  EXPECT_TRUE(std::filesystem::exists(framed / "figures" / "frames_S1a_ecaif.png"));
+  int sheets = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(framed / "figures")) {
+    sheets += entry.path().filename().string().rfind("frames_", 0) == 0;
+  }
+  EXPECT_EQ(sheets, 1);
+}
+
 TEST(BatchTest, AThrowingEpisodeIsAFailedRowAndTheBatchGoesOn) {
   RunRequest request;
   request.batch.scenario_path = kPaper;

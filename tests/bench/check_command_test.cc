@@ -37,7 +37,7 @@ TEST(CheckTest, JudgesOnTheWilsonInterval) {
   EXPECT_NE(table.find("S1b      ecaif      8   62.5%  [ 30.6%,  86.3%]  [  95%,  100%]  OUTSIDE"),
             std::string::npos)
       << table;
-  EXPECT_NE(table.find("2 inside, 2 outside or missing"), std::string::npos) << table;
+  EXPECT_NE(table.find("check: 2 passed, 2 failed\n"), std::string::npos) << table;
 }
 
 TEST(CheckTest, ReadsTheRepositoryExpectations) {
