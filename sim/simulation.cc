@@ -128,16 +128,35 @@ std::vector<std::string> TakeMujocoMessages() {
   return messages;
 }
 
+namespace {
+
+// Returns MuJoCo's message on one line: its line breaks become "; ", trailing space dropped.
+std::string OneLine(std::string message) {
+  std::string line;
+  for (std::size_t i = 0; i < message.size(); ++i) {
+    if (message[i] != '\n') {
+      line += message[i];
+      continue;
+    }
+    while (!line.empty() && (line.back() == ' ' || line.back() == ':')) line.pop_back();
+    if (i + 1 < message.size()) line += "; ";
+  }
+  while (!line.empty() && line.back() == ' ') line.pop_back();
+  return line;
+}
+
+}  // namespace
+
 MjModelPtr LoadModel(const std::filesystem::path& mjcf) {
   InstallMujocoHandlers();
   char error[1024] = {0};
   mjModel* raw = nullptr;
   const std::string path = mjcf.string();
   if (!GuardedLoad(path.c_str(), error, sizeof(error), &raw)) {
-    throw SimError("cannot load '" + path + "': " + last_error);
+    throw SimError("cannot load '" + path + "': " + OneLine(last_error));
   }
   if (raw == nullptr) {
-    throw SimError("cannot load '" + path + "': " + error);
+    throw SimError("cannot load '" + path + "': " + OneLine(error));
   }
   if (error[0] != '\0') {
     recorded_messages.emplace_back(std::string("load warning in '") + path + "': " + error);

@@ -49,6 +49,15 @@ std::vector<int> HandBodies(const mjModel& model, int left_pad, int right_pad) {
   return bodies;
 }
 
+// Returns true, filling `result` with kOutsideSafetyZone, when the target lies beyond the
+// robot's safety zone; nothing moves then.
+bool OutsideSafetyZone(const RobotConfig& config, const Eigen::Vector2d& p_W, SkillResult* result) {
+  if (!config.safety_x_max || p_W.x() <= *config.safety_x_max) return false;
+  result->outcome = SkillOutcome::kOutsideSafetyZone;
+  result->detail = "target x beyond the safety zone";
+  return true;
+}
+
 int RequireId(const mjModel& model, mjtObj type, const std::string& name) {
   const int id = mj_name2id(&model, type, name.c_str());
   if (id < 0) {
@@ -356,11 +365,7 @@ SkillResult SkillRunner::GoTo(int index, const Eigen::Vector2d& p_W, std::uint64
   Robot& robot = *robots_.at(index);
   const double t0 = simulation_.data().time;
   SkillResult result;
-  if (robot.config.safety_x_max && p_W.x() > *robot.config.safety_x_max) {
-    result.outcome = SkillOutcome::kOutsideSafetyZone;
-    result.detail = "target x beyond the safety zone";
-    return result;
-  }
+  if (OutsideSafetyZone(robot.config, p_W, &result)) return result;
   const Eigen::Vector3d p_pre(p_W.x(), p_W.y(),
                               options_.table_z + options_.grasp_height + options_.approach_height);
   Eigen::VectorXd q_pre;
@@ -381,11 +386,7 @@ SkillResult SkillRunner::Pick(int index, const Eigen::Vector2d& p_W, std::uint64
   const double step = options_.planner_options.max_joint_step;
   SkillResult result;
   // both poses first: a blocked or unreachable target moves nothing
-  if (robot.config.safety_x_max && p_W.x() > *robot.config.safety_x_max) {
-    result.outcome = SkillOutcome::kOutsideSafetyZone;
-    result.detail = "target x beyond the safety zone";
-    return result;
-  }
+  if (OutsideSafetyZone(robot.config, p_W, &result)) return result;
   const double z_grasp = options_.table_z + options_.grasp_height;
   Eigen::VectorXd q_pre, q_grasp;
   double yaw = 0.0;
@@ -442,11 +443,7 @@ SkillResult SkillRunner::Place(int index, const Eigen::Vector2d& p_W, std::uint6
   const double t0 = simulation_.data().time;
   const double step = options_.planner_options.max_joint_step;
   SkillResult result;
-  if (robot.config.safety_x_max && p_W.x() > *robot.config.safety_x_max) {
-    result.outcome = SkillOutcome::kOutsideSafetyZone;
-    result.detail = "target x beyond the safety zone";
-    return result;
-  }
+  if (OutsideSafetyZone(robot.config, p_W, &result)) return result;
   const double z_place = options_.table_z + options_.grasp_height + options_.place_clearance;
   Eigen::VectorXd q_pre, q_place;
   double yaw = 0.0;

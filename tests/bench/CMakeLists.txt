@@ -1,5 +1,6 @@
 ecaif_add_test(ecaif_bench_tests
   SOURCES
+    bad_input_test.cc
     batch_test.cc
     check_command_test.cc
     doctor_command_test.cc

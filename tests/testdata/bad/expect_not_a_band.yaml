@@ -1,0 +1,3 @@
+format: ecaif-expect/1
+cases:
+  S1a: {ecaif: 0.95}
