@@ -23,17 +23,13 @@
 #include "bench/run_command.h"
 #include "scenarios/symbolic_world.h"
 
+#include "tests/bench/test_files.h"
+
 namespace ecaif::bench {
 namespace {
 
-constexpr char kPaper[] = "scenarios/data/paper.yaml";
-
-std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing_files::kPaper;
+using testing_files::ReadAll;
 
 // Removes the folders of FreshDir when the test program ends.
 class TemporaryFolders final : public ::testing::Environment {

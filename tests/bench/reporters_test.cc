@@ -16,17 +16,13 @@
 
 #include "bench/run_command.h"
 
+#include "tests/bench/test_files.h"
+
 namespace ecaif::bench {
 namespace {
 
-constexpr char kPaper[] = "scenarios/data/paper.yaml";
-
-std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing_files::kPaper;
+using testing_files::ReadAll;
 
 // Expects every line of `text` after the header `header` to match `row`, and at least one.
 void ExpectRows(const std::string& text, const std::string& header, const std::string& row,

@@ -10,17 +10,13 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/bench/test_files.h"
+
 namespace ecaif::bench {
 namespace {
 
-constexpr char kPaper[] = "scenarios/data/paper.yaml";
-
-std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing_files::kPaper;
+using testing_files::ReadAll;
 
 std::filesystem::path FreshDir(const std::string& name) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
