@@ -8,12 +8,14 @@ add_library(ecaif_bench
   figures.cc
   frames.cc
   infer_command.cc
+  merge_command.cc
   model_file.cc
   output_files.cc
   report_command.cc
   reporters.cc
   run_command.cc
   statistics.cc
+  sweep.cc
 )
 add_library(ecaif::bench ALIAS ecaif_bench)
 # the commit the build was configured from and whether the tree differed from it (tracked

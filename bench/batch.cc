@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "bench/frames.h"
+#include "bench/sweep.h"
 #include "scenarios/mujoco_world.h"
 #include "scenarios/symbolic_world.h"
 
@@ -57,7 +58,64 @@ void WriteProgress(std::ostream& out, std::size_t done, std::size_t total, doubl
   out << line << std::flush;
 }
 
+// the conditions of `request`: one "default" without a sweep, else one per combination
+std::vector<Condition> ResolveConditions(const BatchRequest& request,
+                                         const scenarios::Scenario& base) {
+  if (request.sweep_path.empty()) return {Condition{"default", {}, base}};
+  std::vector<SweepCombination> combinations;
+  try {
+    combinations = LoadSweep(request.sweep_path);
+  } catch (const SweepError& e) {
+    throw BatchInputError(std::string("--sweep: ") + e.what());
+  }
+  std::vector<Condition> conditions;
+  for (const SweepCombination& combination : combinations) {
+    Condition c;
+    c.overrides = combination.overrides;
+    for (const std::string& o : c.overrides) c.name += (c.name.empty() ? "" : " ") + o;
+    std::vector<std::string> overrides = request.overrides;
+    overrides.insert(overrides.end(), c.overrides.begin(), c.overrides.end());
+    try {
+      c.scenario = scenarios::LoadScenario(request.scenario_path, overrides);
+    } catch (const scenarios::ScenarioError& e) {
+      // name the sweep value that did not apply
+      std::string where = request.sweep_path;
+      const std::string message = e.what();
+      for (std::size_t i = 0; i < c.overrides.size(); ++i) {
+        if (message.find("\"" + c.overrides[i] + "\"") != std::string::npos) {
+          where = combination.locations[i];
+        }
+      }
+      throw BatchInputError("--sweep: " + where + ": " + message);
+    }
+    conditions.push_back(std::move(c));
+  }
+  return conditions;
+}
+
 }  // namespace
+
+Shard ParseShard(const std::string& text) {
+  Shard shard;
+  const std::size_t slash = text.find('/');
+  auto digits = [](const std::string& t) {
+    return !t.empty() && t.size() <= 6 && t.find_first_not_of("0123456789") == std::string::npos;
+  };
+  const bool ok = slash != std::string::npos && digits(text.substr(0, slash)) &&
+                  digits(text.substr(slash + 1));
+  if (ok) {
+    shard.index = std::stoi(text.substr(0, slash));
+    shard.count = std::stoi(text.substr(slash + 1));
+  }
+  if (!ok || shard.index < 1 || shard.index > shard.count || shard.count > 100000) {
+    throw BatchInputError("--shard: expected K/N with 1 <= K <= N, found '" + text + "'");
+  }
+  return shard;
+}
+
+std::string ShardText(const Shard& shard) {
+  return std::to_string(shard.index) + "/" + std::to_string(shard.count);
+}
 
 BatchInfo ResolveBatch(const BatchRequest& request) {
   BatchInfo info;
@@ -111,19 +169,41 @@ BatchInfo ResolveBatch(const BatchRequest& request) {
   if (request.frames && request.out_dir.empty()) {
     throw BatchInputError("--frames: rendered frames need --out DIR");
   }
+  if (request.shard.index < 1 || request.shard.index > request.shard.count) {
+    throw BatchInputError("--shard: expected K/N with 1 <= K <= N, found '" +
+                          ShardText(request.shard) + "'");
+  }
+  if (!std::isfinite(request.episode_time_limit_s) || request.episode_time_limit_s < 0) {
+    throw BatchInputError("--episode-timeout: expected seconds >= 0 (0: no limit), found " +
+                          std::to_string(request.episode_time_limit_s));
+  }
+  info.conditions = ResolveConditions(request, s);
 
-  // the episodes in canonical order
+  // the episodes in canonical order, then this shard's share
   info.first_seed = request.first_seed.value_or(s.seed);
-  for (std::size_t c = 0; c < info.cases.size(); ++c) {
-    for (AgentKind kind : info.agents) {
-      for (int k = 0; k < request.seeds; ++k) {
-        info.episodes.push_back(
-            {static_cast<int>(c), kind, info.first_seed + static_cast<std::uint64_t>(k)});
+  std::size_t position = 0;
+  const auto count = static_cast<std::size_t>(request.shard.count);
+  const auto index = static_cast<std::size_t>(request.shard.index - 1);
+  for (std::size_t k = 0; k < info.conditions.size(); ++k) {
+    for (std::size_t c = 0; c < info.cases.size(); ++c) {
+      for (AgentKind kind : info.agents) {
+        for (int n = 0; n < request.seeds; ++n, ++position) {
+          if (position % count != index) continue;
+          info.episodes.push_back({position, static_cast<int>(k), static_cast<int>(c), kind,
+                                   info.first_seed + static_cast<std::uint64_t>(n)});
+        }
       }
     }
   }
-  info.threads = static_cast<int>(
-      std::min<std::size_t>(static_cast<std::size_t>(request.threads), info.episodes.size()));
+  info.total_episodes = position;
+  if (request.resume_done > info.episodes.size()) {
+    throw BatchInputError("--resume: " + std::to_string(request.resume_done) +
+                          " episodes are done, but the batch has only " +
+                          std::to_string(info.episodes.size()));
+  }
+  info.threads = static_cast<int>(std::max<std::size_t>(
+      1, std::min<std::size_t>(static_cast<std::size_t>(request.threads),
+                               info.episodes.size() - request.resume_done)));
   return info;
 }
 
@@ -141,16 +221,41 @@ BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& 
   // inputs, the models (read-only, shared by the workers) and one world per worker, built here
   // one after another so that a scene that does not load is bad input
   BatchInfo info = ResolveBatch(request);
-  const scenarios::Scenario& scenario = info.scenario;
-  std::vector<scenarios::CaseModels> models;  // [case * agents + agent]
-  for (const scenarios::Case& c : info.cases) {
-    for (AgentKind kind : info.agents) {
-      models.push_back(scenarios::BuildCaseModels(scenario, c, kind));
+  std::vector<scenarios::CaseModels> models;  // [(condition * cases + case) * agents + agent]
+  for (const Condition& condition : info.conditions) {
+    for (const scenarios::Case& c : info.cases) {
+      for (AgentKind kind : info.agents) {
+        models.push_back(scenarios::BuildCaseModels(condition.scenario, c, kind));
+      }
     }
   }
-  std::vector<std::unique_ptr<scenarios::World>> worlds;
+  // conditions that differ only in agent settings share worlds: world_of[k] is the first
+  // condition whose scenario, agent settings aside, equals condition k's
+  std::vector<std::size_t> world_of(info.conditions.size());
+  {
+    std::vector<std::string> world_text;
+    for (std::size_t k = 0; k < info.conditions.size(); ++k) {
+      scenarios::Scenario world_scenario = info.conditions[k].scenario;
+      world_scenario.agent = scenarios::AgentSettings{};
+      world_text.push_back(scenarios::SaveScenario(world_scenario));
+      world_of[k] = static_cast<std::size_t>(
+          std::find(world_text.begin(), world_text.end(), world_text.back()) - world_text.begin());
+    }
+  }
+  // one world per worker and condition of the first episode it may run, built now so that a
+  // scene that does not load is bad input; the others are built when first needed
+  using Worlds = std::vector<std::unique_ptr<scenarios::World>>;  // [world_of index]
+  std::vector<Worlds> worlds(static_cast<std::size_t>(info.threads));
   try {
-    for (int w = 0; w < info.threads; ++w) worlds.push_back(MakeWorld(request, scenario));
+    const std::size_t first_world =
+        request.resume_done < info.episodes.size()
+            ? world_of[static_cast<std::size_t>(
+                  info.episodes[request.resume_done].condition_index)]
+            : 0;
+    for (Worlds& w : worlds) {
+      w.resize(info.conditions.size());
+      w[first_world] = MakeWorld(request, info.conditions[first_world].scenario);
+    }
   } catch (const std::exception& e) {
     throw BatchInputError(std::string("--backend ") + request.backend + ": " + e.what());
   }
@@ -165,31 +270,42 @@ BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& 
   std::mutex mutex;
   std::mutex build_mutex;
   std::condition_variable finished;
-  std::atomic<std::size_t> next{0};
+  const std::size_t first = request.resume_done;
+  std::atomic<std::size_t> next{first};
   std::atomic<bool> stop{false};
-  auto work = [&](std::unique_ptr<scenarios::World> world) {
+  auto work = [&](Worlds owned) {
     while (!stop) {
       const std::size_t i = next++;
       if (i >= total) break;
       const EpisodeKey& key = info.episodes[i];
       const scenarios::Case& c = info.cases[static_cast<std::size_t>(key.case_index)];
       const std::size_t agent = key.agent == info.agents.front() ? 0 : 1;
+      const Condition& condition = info.conditions[static_cast<std::size_t>(key.condition_index)];
+      const std::size_t model_index =
+          (static_cast<std::size_t>(key.condition_index) * info.cases.size() +
+           static_cast<std::size_t>(key.case_index)) *
+              info.agents.size() +
+          agent;
+      std::unique_ptr<scenarios::World>& world =
+          owned[world_of[static_cast<std::size_t>(key.condition_index)]];
       EpisodeReport report;
       report.index = i;
       try {
         if (!world || !request.reuse_worlds) {
           // worlds are built one at a time (a scene loader need not be reentrant)
           std::lock_guard<std::mutex> lock(build_mutex);
-          world = MakeWorld(request, scenario);
+          world = MakeWorld(
+              request,
+              info.conditions[world_of[static_cast<std::size_t>(key.condition_index)]].scenario);
         }
-        // the first seed of each case x agent records its motion when frames are asked for
+        // the first seed of each case x agent (of the first condition) records its motion when
+        // frames are asked for
         auto* mujoco = dynamic_cast<scenarios::MujocoWorld*>(world.get());
-        const bool record = request.frames && mujoco != nullptr && key.seed == info.first_seed;
+        const bool record = request.frames && mujoco != nullptr && key.seed == info.first_seed &&
+                            key.condition_index == 0;
         if (mujoco != nullptr) mujoco->set_record_frames(record);
-        report.result = scenarios::RunEpisode(
-            scenario, c,
-            models[static_cast<std::size_t>(key.case_index) * info.agents.size() + agent], key.seed,
-            *world);
+        report.result =
+            scenarios::RunEpisode(condition.scenario, c, models[model_index], key.seed, *world);
         if (record) {
           const std::string name = c.name + "_" + scenarios::AgentKindName(key.agent);
           const std::filesystem::path figures = std::filesystem::path(request.out_dir) / "figures";
@@ -221,13 +337,13 @@ BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& 
   };
   std::vector<std::thread> threads;
   threads.reserve(worlds.size());
-  for (auto& world : worlds) threads.emplace_back(work, std::move(world));
+  for (Worlds& w : worlds) threads.emplace_back(work, std::move(w));
 
   // delivery in canonical order: wait for the next slot, whatever finished before it
   BatchTotals totals;
   Clock::time_point last_progress = start;
   try {
-    for (std::size_t i = 0; i < total; ++i) {
+    for (std::size_t i = first; i < total; ++i) {
       EpisodeReport report;
       {
         std::unique_lock<std::mutex> lock(mutex);
@@ -241,7 +357,7 @@ BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& 
       // the progress line, at most ten times a second and always for the last episode
       const Clock::time_point now = Clock::now();
       if (progress != nullptr && (i + 1 == total || now - last_progress >= kProgressInterval)) {
-        WriteProgress(*progress, i + 1, total, Seconds(now - start));
+        WriteProgress(*progress, i + 1 - first, total - first, Seconds(now - start));
         last_progress = now;
       }
     }

@@ -4,11 +4,14 @@
 // (scenarios/episode_runner.h) on K worker threads, delivered to reporters in one canonical
 // order (benchmark's Reporter shape: begin, one call per run, end).
 //
-// Canonical order: the cases in request order (the scenario's order when none is named), within
-// a case the agents EC-AIF then the baseline, within an agent the seeds ascending. An episode's
-// seed is first_seed + k for k = 0 .. seeds - 1, whatever the thread count, and every worker
-// owns its own world, so every column of every output except the wall-clock ones (wall_time_s,
-// latency_us and what is derived from them) is the same, byte for byte, for any K.
+// Canonical order: the conditions of a sweep in sweep order (one condition, "default", without
+// a sweep), within a condition the cases in request order (the scenario's order when none is
+// named), within a case the agents EC-AIF then the baseline, within an agent the seeds
+// ascending. An episode's seed is first_seed + k for k = 0 .. seeds - 1, whatever the thread
+// count, the shard or the number of shards, and every worker owns its own world, so every
+// column of every output except the wall-clock ones (wall_time_s, latency_us and what is
+// derived from them) is the same, byte for byte, for any K, and a merge of the shards of a batch
+// (bench/merge.h) equals the batch run in one process.
 
 #include <cstdint>
 #include <functional>
@@ -33,6 +36,21 @@ class BatchInputError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
+
+// One shard of a batch: shard `index` of `count` runs the episodes of the canonical list whose
+// 0-based position i has i % count == index - 1 (round robin, so that every shard gets a share
+// of every case). 1 <= index <= count; the default 1/1 is the whole batch.
+struct Shard {
+  int index = 1;
+  int count = 1;
+};
+
+// Parses "K/N" (decimal integers, 1 <= K <= N <= 100000). Throws BatchInputError
+// "--shard: expected K/N with 1 <= K <= N, found 'TEXT'" otherwise.
+Shard ParseShard(const std::string& text);
+
+// Returns "K/N".
+std::string ShardText(const Shard& shard);
 
 // Builds a world for the scenario; used instead of the backend when set (tests inject worlds).
 using WorldFactory = std::function<std::unique_ptr<scenarios::World>(const scenarios::Scenario&)>;
@@ -73,12 +91,40 @@ struct BatchRequest {
   // (a world is rebuilt only after an episode threw). False: a fresh world per episode (the
   // reference that tests compare reuse against).
   bool reuse_worlds = true;
+  // The part of the episode list to run (Shard). Default: all of it.
+  Shard shard;
+  // A sweep file (bench/sweep.h): every combination of its values is one condition, applied as
+  // overrides after `overrides`. Empty (the default): one condition, "default".
+  std::string sweep_path;
+  // Per-episode wall-clock limit, seconds (> 0), or 0 (the default) for none: an episode that
+  // runs longer ends as a failed row (scenarios::EpisodeOptions).
+  double episode_time_limit_s = 0.0;
+  // Episodes at the start of this request's episode list (BatchInfo::episodes) that an earlier,
+  // interrupted run already delivered (--resume): RunBatch starts after them and reporters get
+  // only the rest. 0 (the default) runs everything.
+  std::size_t resume_done = 0;
   // When set, builds every world instead of `backend` (which is then only recorded).
   WorldFactory make_world;
 };
 
+// One condition of a batch: the scenario with a sweep's combination of values applied.
+struct Condition {
+  // The overrides joined by spaces ("agent.gamma=4 agent.policy_len=2"), or "default" without a
+  // sweep: the `condition` column of every output.
+  std::string name;
+  // The sweep's overrides of this condition ("KEY=VALUE"), applied after the request's; empty
+  // without a sweep.
+  std::vector<std::string> overrides;
+  // The resolved scenario of this condition (file, request overrides, condition overrides).
+  scenarios::Scenario scenario;
+};
+
 // One episode of the batch.
 struct EpisodeKey {
+  // Position in the whole batch's canonical list (before sharding).
+  std::size_t position = 0;
+  // Index into BatchInfo::conditions.
+  int condition_index = 0;
   // Index into BatchInfo::cases.
   int case_index = 0;
   // The agent kind.
@@ -89,8 +135,11 @@ struct EpisodeKey {
 
 // What reporters know before the first episode; valid until End returns.
 struct BatchInfo {
-  // The resolved scenario (file, then overrides).
+  // The resolved scenario (file, then the request's overrides; no sweep values): the grid,
+  // robots and cases every condition shares.
   scenarios::Scenario scenario;
+  // The conditions in canonical order; at least one.
+  std::vector<Condition> conditions;
   // The request as given.
   BatchRequest request;
   // The cases that run, in canonical order (pointers into `scenario`'s cases are not kept:
@@ -102,15 +151,18 @@ struct BatchInfo {
   std::uint64_t first_seed = 0;
   // Worker threads actually started: min(request.threads, number of episodes).
   int threads = 1;
-  // Every episode in canonical order.
+  // The episodes of this shard in canonical order (every episode without sharding), including
+  // the request's resume_done first ones, which RunBatch does not run again.
   std::vector<EpisodeKey> episodes;
+  // Episodes of the whole batch, every shard together.
+  std::size_t total_episodes = 0;
   // Wall-clock start of the batch, UTC, ISO 8601 ("2026-12-12T10:34:33Z").
   std::string start_time;
 };
 
 // One finished episode as reporters receive it.
 struct EpisodeReport {
-  // Position in BatchInfo::episodes.
+  // Position in BatchInfo::episodes (>= request.resume_done).
   std::size_t index = 0;
   // The episode; when it threw, only the case name, agent and seed of `result.episode` are set
   // and `result.decisions` is empty.
@@ -121,7 +173,7 @@ struct EpisodeReport {
 
 // What reporters know after the last episode.
 struct BatchTotals {
-  // Episodes run, and how many of them threw.
+  // Episodes run by this call (not the resume_done ones), and how many of them threw.
   int episodes = 0;
   int failed = 0;
   // Wall time of the whole batch, seconds.
@@ -156,7 +208,9 @@ BatchInfo ResolveBatch(const BatchRequest& request);
 // it only when it is a terminal).
 // Throws BatchInputError for bad input: a scenario that does not load or an override that does
 // not apply, an unknown or repeated case, no or repeated agents, an unknown backend, seeds < 1,
-// threads < 1, frames, or a world that cannot be built (a MuJoCo scene that does not load).
+// threads < 1, frames, a sweep file that does not load or whose values do not apply, a
+// negative or non-finite episode time limit, resume_done beyond the episode list, or a world
+// that cannot be built (a MuJoCo scene that does not load).
 // Exceptions from reporters propagate after the workers have stopped.
 BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& reporters,
                      std::ostream* progress = nullptr);

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -96,7 +97,11 @@ std::vector<SuccessBand> LoadExpectations(const std::filesystem::path& path) {
 }
 
 std::vector<CheckLine> CheckSuccessRates(const CsvTable& summary,
-                                         const std::vector<SuccessBand>& bands) {
+                                         const std::vector<SuccessBand>& bands,
+                                         const std::string& condition) {
+  const auto& header = summary.header;
+  const bool has_condition = std::find(header.begin(), header.end(), "condition") != header.end();
+  const std::size_t condition_column = has_condition ? summary.Column("condition") : 0;
   const std::size_t case_column = summary.Column("case");
   const std::size_t agent_column = summary.Column("agent");
   const std::size_t runs_column = summary.Column("runs");
@@ -107,7 +112,8 @@ std::vector<CheckLine> CheckSuccessRates(const CsvTable& summary,
     line.band = band;
     for (std::size_t r = 0; r < summary.rows.size(); ++r) {
       if (summary.rows[r][case_column] != band.case_name ||
-          summary.rows[r][agent_column] != band.agent)
+          summary.rows[r][agent_column] != band.agent ||
+          (has_condition && summary.rows[r][condition_column] != condition))
         continue;
       line.runs = IntegerCell(summary, r, runs_column);
       line.successes = IntegerCell(summary, r, successes_column);
@@ -153,17 +159,21 @@ std::string FormatCheck(const std::vector<CheckLine>& lines) {
 void AddCheckCommand(CLI::App& app) {
   auto dir = std::make_shared<std::string>();
   auto expect = std::make_shared<std::string>();
+  auto condition = std::make_shared<std::string>("default");
   CLI::App* command = app.add_subcommand("check",
                                          "Compare a run's success rates (DIR/summary.csv) with "
                                          "expected bands; exit 1 when one leaves its band");
   command->add_option("DIR", *dir, "Run folder with summary.csv")->required();
   command->add_option("--expect", *expect, "Expected bands (YAML, e.g. bench/expected.yaml)")
       ->required();
-  command->callback([dir, expect]() {
+  command->add_option("--condition", *condition,
+                      "The condition of a sweep whose rates are checked (default: default, the "
+                      "run without a sweep)");
+  command->callback([dir, expect, condition]() {
     try {
       const std::vector<SuccessBand> bands = LoadExpectations(*expect);
       const CsvTable summary = ReadCsvFile(std::filesystem::path(*dir) / "summary.csv");
-      const std::vector<CheckLine> lines = CheckSuccessRates(summary, bands);
+      const std::vector<CheckLine> lines = CheckSuccessRates(summary, bands, *condition);
       std::cout << FormatCheck(lines);
       for (const CheckLine& line : lines) {
         if (line.verdict != Verdict::kInside) std::exit(1);

@@ -55,10 +55,12 @@ struct CheckLine {
   Proportion rate;  // with its 95% Wilson interval
 };
 
-// Checks every band against a summary.csv table (columns case, agent, runs, successes). A band
-// whose case and agent have no row is kMissing. Throws CsvError on a malformed table.
+// Checks every band against the rows of condition `condition` of a summary.csv table (columns
+// condition, case, agent, runs, successes; a table without a condition column has only one). A
+// band whose case and agent have no row is kMissing. Throws CsvError on a malformed table.
 std::vector<CheckLine> CheckSuccessRates(const CsvTable& summary,
-                                         const std::vector<SuccessBand>& bands);
+                                         const std::vector<SuccessBand>& bands,
+                                         const std::string& condition = "default");
 
 // Returns the table the command prints: one line per band with runs, rate, interval, band and
 // verdict (ok / OUTSIDE / MISSING), then a closing line "check: N passed, M failed" (bands kept,

@@ -5,6 +5,7 @@
 #include "bench/check_command.h"
 #include "bench/doctor_command.h"
 #include "bench/infer_command.h"
+#include "bench/merge_command.h"
 #include "bench/report_command.h"
 #include "bench/run_command.h"
 
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   ecaif::bench::AddInferCommand(app);
   ecaif::bench::AddRunCommand(app);
   ecaif::bench::AddBenchCommand(app);
+  ecaif::bench::AddMergeCommand(app);
   ecaif::bench::AddReportCommand(app);
   ecaif::bench::AddCheckCommand(app);
   ecaif::bench::AddDoctorCommand(app);

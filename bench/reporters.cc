@@ -30,13 +30,14 @@
 namespace ecaif::bench {
 
 const char kEpisodesCsvHeader[] =
-    "case,agent,seed,success,timesteps,sim_time_s,wall_time_s,failures,object_route,"
+    "condition,case,agent,seed,success,timesteps,sim_time_s,wall_time_s,failures,object_route,"
     "final_target,failed,error_message";
 const char kDecisionsCsvHeader[] =
-    "case,agent,seed,timestep,controller,action,sent,probability,G,latency_us,outcome";
-const char kPlacementsCsvHeader[] = "case,agent,where,count";
+    "condition,case,agent,seed,timestep,controller,action,sent,probability,G,latency_us,outcome";
+const char kPlacementsCsvHeader[] = "condition,case,agent,where,count";
 const char kSummaryCsvHeader[] =
-    "case,agent,runs,successes,success_rate,ci_low,ci_high,mean_timesteps,median_decision_us";
+    "condition,case,agent,runs,successes,success_rate,ci_low,ci_high,mean_timesteps,"
+    "median_decision_us";
 
 namespace {
 
@@ -88,8 +89,9 @@ double Median(std::vector<double> values) {
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-// the aggregates of one case x agent
+// the aggregates of one condition x case x agent
 struct Group {
+  std::string condition;
   std::string case_name;
   std::string agent;
   const scenarios::Case* scenario_case = nullptr;
@@ -101,6 +103,50 @@ struct Group {
   std::vector<int> placements;          // per grid point
   std::vector<std::vector<int>> trace;  // [timestep][trace row]
 };
+
+// `text` with every line break replaced by a space (error messages stay on one CSV line)
+std::string OneLine(std::string text) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return text;
+}
+
+// the lines of `text` that end in '\n', without it
+std::vector<std::string> CompleteLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::size_t begin = 0;
+  for (std::size_t end = text.find('\n'); end != std::string::npos;
+       begin = end + 1, end = text.find('\n', begin)) {
+    lines.push_back(text.substr(begin, end - begin));
+  }
+  return lines;
+}
+
+std::string ReadText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// the condition, case, agent and seed of a row of episodes.csv or decisions.csv (both start
+// with them), parsed alone under `header`
+std::string RowKey(const std::string& header, const std::string& line, const std::string& where) {
+  const CsvTable table = ParseCsv(header + "\n" + line + "\n", where);
+  const std::vector<std::string>& row = table.rows.at(0);
+  return row[table.Column("condition")] + "|" + row[table.Column("case")] + "|" +
+         row[table.Column("agent")] + "|" + row[table.Column("seed")];
+}
+
+std::string EpisodeKeyText(const BatchInfo& info, const EpisodeKey& key) {
+  return info.conditions[static_cast<std::size_t>(key.condition_index)].name + "|" +
+         info.cases[static_cast<std::size_t>(key.case_index)].name + "|" +
+         scenarios::AgentKindName(key.agent) + "|" + std::to_string(key.seed);
+}
+
+}  // namespace
 
 std::string Sha256Hex(const std::string& text) {
   unsigned char digest[EVP_MAX_MD_SIZE];
@@ -117,6 +163,8 @@ std::string Sha256Hex(const std::string& text) {
   return hex;
 }
 
+namespace {
+
 // Debian's ompl/config.h leaves OMPL_VERSION empty; the numbers are always set
 std::string OmplVersion() {
   if (*OMPL_VERSION != '\0') return OMPL_VERSION;
@@ -126,11 +174,12 @@ std::string OmplVersion() {
 
 }  // namespace
 
-std::string DecisionRows(const Scenario& s, const EpisodeResult& r) {
+std::string DecisionRows(const Scenario& s, const std::string& condition, const EpisodeResult& r) {
   std::string rows;
   const scenarios::EpisodeRecord& e = r.episode;
   for (const DecisionRecord& d : r.decisions) {
-    rows += CsvField(e.case_name) + "," + scenarios::AgentKindName(e.agent) + "," +
+    rows += CsvField(condition) + "," + CsvField(e.case_name) + "," +
+            scenarios::AgentKindName(e.agent) + "," +
             std::to_string(e.seed) + "," + std::to_string(d.timestep) + "," +
             s.robots[static_cast<std::size_t>(d.controller)].name + "," +
             CsvField(scenarios::ActionName(s, d.action)) + "," + (d.sent ? "1" : "0") + "," +
@@ -140,42 +189,57 @@ std::string DecisionRows(const Scenario& s, const EpisodeResult& r) {
   return rows;
 }
 
-std::string EpisodeRow(const Scenario& s, const EpisodeResult& r, const std::string& error) {
+std::string EpisodeRow(const Scenario& s, const std::string& condition, const EpisodeResult& r,
+                       const std::string& error) {
   const scenarios::EpisodeRecord& e = r.episode;
   const bool failed = !error.empty();
-  return CsvField(e.case_name) + "," + scenarios::AgentKindName(e.agent) + "," +
+  return CsvField(condition) + "," + CsvField(e.case_name) + "," +
+         scenarios::AgentKindName(e.agent) + "," +
          std::to_string(e.seed) + "," + (e.success ? "1" : "0") + "," +
          std::to_string(e.timesteps) + "," + CsvNumber(e.sim_time_s, 6) + "," +
          CsvNumber(e.wall_time_s, 6) + "," + std::to_string(e.failures) + "," +
          CsvField(scenarios::RouteText(s, e.object_route)) + "," +
          (failed ? "" : scenarios::PointLabel(s.grid, e.final_target)) + "," +
-         (failed ? "1" : "0") + "," + CsvField(error) + "\n";
+         (failed ? "1" : "0") + "," + CsvField(OneLine(error)) + "\n";
 }
 
 ConsoleReporter::ConsoleReporter(std::ostream& out, ConsoleDetail detail)
     : out_(out), detail_(detail) {}
 
 void ConsoleReporter::Begin(const BatchInfo& info) {
-  scenario_ = info.scenario;
+  info_ = info;
   tallies_.clear();
-  out_ << "scenario " << scenario_.name << " (" << scenario_.source << "): " << info.episodes.size()
-       << " episodes on " << info.request.backend << ", " << info.threads
+  const scenarios::Scenario& s = info.scenario;
+  const std::size_t to_run = info.episodes.size() - info.request.resume_done;
+  out_ << "scenario " << s.name << " (" << s.source << "): " << to_run << " episodes";
+  if (info.conditions.size() > 1) out_ << " in " << info.conditions.size() << " conditions";
+  if (info.request.shard.count > 1) {
+    out_ << " (shard " << ShardText(info.request.shard) << " of " << info.total_episodes << ")";
+  }
+  if (info.request.resume_done > 0) {
+    out_ << " (resumed: " << info.request.resume_done << " already done)";
+  }
+  out_ << " on " << info.request.backend << ", " << info.threads
        << (info.threads == 1 ? " thread\n" : " threads\n");
 }
 
 void ConsoleReporter::Episode(const EpisodeReport& report) {
-  const Scenario& s = scenario_;
+  const Scenario& s = info_.scenario;
   const scenarios::EpisodeRecord& e = report.result.episode;
   const std::string agent = scenarios::AgentKindName(e.agent);
-  if (tallies_.empty() || tallies_.back().case_name != e.case_name ||
-      tallies_.back().agent != agent) {
-    tallies_.push_back({e.case_name, agent});
+  const std::string& condition =
+      info_.conditions[static_cast<std::size_t>(info_.episodes[report.index].condition_index)]
+          .name;
+  if (tallies_.empty() || tallies_.back().condition != condition ||
+      tallies_.back().case_name != e.case_name || tallies_.back().agent != agent) {
+    tallies_.push_back({condition, e.case_name, agent});
   }
   Tally& tally = tallies_.back();
   ++tally.runs;
   tally.successes += report.error.empty() && e.success ? 1 : 0;
   tally.failed += report.error.empty() ? 0 : 1;
   if (detail_ == ConsoleDetail::kTotals) return;
+  if (info_.conditions.size() > 1) out_ << "[" << condition << "] ";
   out_ << e.case_name << " " << agent << " seed " << e.seed << ": ";
   if (!report.error.empty()) {
     out_ << "FAILED: " << report.error << "\n";
@@ -200,8 +264,14 @@ void ConsoleReporter::Episode(const EpisodeReport& report) {
 }
 
 void ConsoleReporter::End(const BatchTotals& totals) {
-  out_ << "case    agent   runs  successes  rate    95% interval     failed\n";
-  for (const Tally& t : tallies_) {
+  std::string condition;
+  for (std::size_t i = 0; i < tallies_.size(); ++i) {
+    const Tally& t = tallies_[i];
+    if (i == 0 || t.condition != condition) {
+      condition = t.condition;
+      if (info_.conditions.size() > 1) out_ << "condition " << condition << "\n";
+      out_ << "case    agent   runs  successes  rate    95% interval     failed\n";
+    }
     const Proportion p = WilsonInterval(t.successes, t.runs);
     char line[160];
     std::snprintf(line, sizeof(line), "%-7s %-7s %4d  %9d  %5.1f%%  [%5.1f%%, %5.1f%%]  %6d\n",
@@ -213,29 +283,132 @@ void ConsoleReporter::End(const BatchTotals& totals) {
        << CsvNumber(totals.wall_time_s, 4) << " s\n";
 }
 
-FilesReporter::FilesReporter(std::filesystem::path dir) : dir_(std::move(dir)) {}
+std::string PartialName(const std::string& csv_name) { return csv_name + ".partial"; }
+
+PartialRun ScanPartialRun(const std::filesystem::path& dir, const BatchInfo& info) {
+  // the partial files, or the final ones when a kill came between the final renames
+  auto pick = [&](const std::string& name) {
+    const std::filesystem::path partial = dir / PartialName(name);
+    return std::filesystem::exists(partial) ? partial : dir / name;
+  };
+  const std::filesystem::path episodes_path = pick("episodes.csv");
+  const std::filesystem::path decisions_path = pick("decisions.csv");
+  const std::vector<std::string> episode_lines = CompleteLines(ReadText(episodes_path));
+  const std::vector<std::string> decision_lines = CompleteLines(ReadText(decisions_path));
+  auto check_header = [](const std::vector<std::string>& lines, const std::filesystem::path& path,
+                         const char* header) {
+    if (lines.empty() || lines[0] != header) {
+      throw std::runtime_error(path.string() + ":1: expected the header " + header +
+                               (lines.empty() ? ", found none" : ", found '" + lines[0] + "'"));
+    }
+  };
+  check_header(episode_lines, episodes_path, kEpisodesCsvHeader);
+  check_header(decision_lines, decisions_path, kDecisionsCsvHeader);
+
+  PartialRun run;
+  run.episodes_csv = std::string(kEpisodesCsvHeader) + "\n";
+  run.decisions_csv = std::string(kDecisionsCsvHeader) + "\n";
+  std::vector<std::string> done;  // the keys of the complete episodes, in order
+  for (std::size_t i = 1; i < episode_lines.size(); ++i) {
+    const std::string where = episodes_path.string() + ":" + std::to_string(i + 1);
+    const std::string key = RowKey(kEpisodesCsvHeader, episode_lines[i], where);
+    if (done.size() >= info.episodes.size() ||
+        key != EpisodeKeyText(info, info.episodes[done.size()])) {
+      throw std::runtime_error(
+          where + ": expected the episode " +
+          (done.size() < info.episodes.size() ? EpisodeKeyText(info, info.episodes[done.size()])
+                                              : std::string("(none: the batch is complete)")) +
+          " (condition|case|agent|seed), found " + key + ": the folder holds another batch");
+    }
+    done.push_back(key);
+    run.episodes_csv += episode_lines[i] + "\n";
+  }
+  run.episodes = done.size();
+  // decisions come in episode order, before their episode's row
+  std::size_t episode = 0;
+  for (std::size_t i = 1; i < decision_lines.size(); ++i) {
+    const std::string where = decisions_path.string() + ":" + std::to_string(i + 1);
+    std::string key;
+    try {
+      key = RowKey(kDecisionsCsvHeader, decision_lines[i], where);
+    } catch (const CsvError&) {
+      break;  // a row of the interrupted episode
+    }
+    while (episode < done.size() && done[episode] != key) ++episode;
+    if (episode == done.size()) break;  // the decisions of an episode that did not finish
+    run.decisions_csv += decision_lines[i] + "\n";
+  }
+  return run;
+}
+
+FilesReporter::FilesReporter(std::filesystem::path dir, std::optional<PartialRun> resume)
+    : dir_(std::move(dir)), resume_(std::move(resume)) {}
 
 void FilesReporter::Begin(const BatchInfo& info) {
   info_ = info;
-  episodes_ = std::string(kEpisodesCsvHeader) + "\n";
-  decisions_ = std::string(kDecisionsCsvHeader) + "\n";
+  std::filesystem::create_directories(dir_);
+  scenario_yaml_ = scenarios::SaveScenario(info_.scenario);
+  if (resume_) {
+    episodes_ = resume_->episodes_csv;
+    decisions_ = resume_->decisions_csv;
+  } else {
+    episodes_ = std::string(kEpisodesCsvHeader) + "\n";
+    decisions_ = std::string(kDecisionsCsvHeader) + "\n";
+    WriteFileAtomically(dir_ / "scenario.yaml", scenario_yaml_);
+    ManifestCounts counts;
+    counts.status = "running";
+    WriteFileAtomically(dir_ / "manifest.json", ManifestJson(info_, nullptr, counts, scenario_yaml_));
+  }
+  // the partial files hold exactly the rows kept so far, then grow by appending
+  const std::string episodes_name = PartialName("episodes.csv");
+  const std::string decisions_name = PartialName("decisions.csv");
+  WriteFileAtomically(dir_ / decisions_name, decisions_);
+  WriteFileAtomically(dir_ / episodes_name, episodes_);
+  decisions_out_.open(dir_ / decisions_name, std::ios::binary | std::ios::app);
+  episodes_out_.open(dir_ / episodes_name, std::ios::binary | std::ios::app);
+  if (!decisions_out_ || !episodes_out_) {
+    throw std::runtime_error((dir_ / episodes_name).string() + ": cannot be opened for appending");
+  }
+}
+
+void FilesReporter::Append(std::ofstream& out, const std::string& name, const std::string& text) {
+  out << text;
+  out.flush();
+  if (!out) throw std::runtime_error((dir_ / name).string() + ": cannot be written");
 }
 
 void FilesReporter::Episode(const EpisodeReport& report) {
-  if (report.error.empty()) decisions_ += DecisionRows(info_.scenario, report.result);
-  episodes_ += EpisodeRow(info_.scenario, report.result, report.error);
+  const std::string& condition =
+      info_.conditions[static_cast<std::size_t>(info_.episodes[report.index].condition_index)]
+          .name;
+  const std::string decisions =
+      report.error.empty() ? DecisionRows(info_.scenario, condition, report.result) : "";
+  const std::string episode = EpisodeRow(info_.scenario, condition, report.result, report.error);
+  // decisions first: a complete episode row means that its decisions are on disk
+  Append(decisions_out_, PartialName("decisions.csv"), decisions);
+  Append(episodes_out_, PartialName("episodes.csv"), episode);
+  decisions_ += decisions;
+  episodes_ += episode;
 }
 
 void FilesReporter::End(const BatchTotals& totals) {
-  // the primary rows, then what derives from them, then the manifest that completes the folder
-  std::filesystem::create_directories(dir_);
-  const std::string scenario_yaml = scenarios::SaveScenario(info_.scenario);
-  WriteFileAtomically(dir_ / "scenario.yaml", scenario_yaml);
-  WriteFileAtomically(dir_ / "episodes.csv", episodes_);
-  WriteFileAtomically(dir_ / "decisions.csv", decisions_);
-  WriteDerivedOutputs(info_.scenario, ParseCsv(episodes_, (dir_ / "episodes.csv").string()),
-                      ParseCsv(decisions_, (dir_ / "decisions.csv").string()), dir_);
-  WriteFileAtomically(dir_ / "manifest.json", ManifestJson(info_, totals, scenario_yaml));
+  // what derives from the rows, then the rows made final, then the manifest that completes the
+  // folder
+  episodes_out_.close();
+  decisions_out_.close();
+  const CsvTable episodes = ParseCsv(episodes_, (dir_ / "episodes.csv").string());
+  const CsvTable decisions = ParseCsv(decisions_, (dir_ / "decisions.csv").string());
+  WriteDerivedOutputs(info_.scenario, episodes, decisions, dir_);
+  RenameAtomically(dir_ / PartialName("decisions.csv"), dir_ / "decisions.csv");
+  RenameAtomically(dir_ / PartialName("episodes.csv"), dir_ / "episodes.csv");
+  ManifestCounts counts;
+  counts.episodes = episodes.rows.size();
+  const std::size_t failed_column = episodes.Column("failed");
+  for (const std::vector<std::string>& row : episodes.rows) {
+    counts.failed += row[failed_column] == "0" ? 0 : 1;
+  }
+  counts.resumed = resume_ ? resume_->episodes : 0;
+  WriteFileAtomically(dir_ / "manifest.json", ManifestJson(info_, &totals, counts, scenario_yaml_));
 }
 
 void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvTable& decisions,
@@ -257,7 +430,8 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
 
   // episodes.csv: one group per case x agent, in order of appearance
   std::vector<Group> groups;
-  std::map<std::pair<std::string, std::string>, std::size_t> group_of;
+  std::map<std::tuple<std::string, std::string, std::string>, std::size_t> group_of;
+  const std::size_t e_condition = episodes.Column("condition");
   const std::size_t e_case = episodes.Column("case");
   const std::size_t e_agent = episodes.Column("agent");
   const std::size_t e_seed = episodes.Column("seed");
@@ -269,7 +443,8 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
     std::size_t group;
     int timesteps;
   };
-  std::map<std::tuple<std::string, std::string, std::string>, Run> runs;  // completed episodes
+  using EpisodeId = std::tuple<std::string, std::string, std::string, std::string>;
+  std::map<EpisodeId, Run> runs;  // completed episodes
   for (std::size_t i = 0; i < episodes.rows.size(); ++i) {
     const std::vector<std::string>& row = episodes.rows[i];
     const std::string where = episodes.source + ":" + std::to_string(i + 2);
@@ -277,10 +452,11 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
       throw std::runtime_error(where + ": expected agent ecaif or aif, found '" + row[e_agent] +
                                "'");
     }
-    const auto key = std::make_pair(row[e_case], row[e_agent]);
+    const auto key = std::make_tuple(row[e_condition], row[e_case], row[e_agent]);
     auto found = group_of.find(key);
     if (found == group_of.end()) {
       Group g;
+      g.condition = row[e_condition];
       g.case_name = row[e_case];
       g.agent = row[e_agent];
       for (const scenarios::Case& c : s.cases) {
@@ -308,7 +484,8 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
     }
     ++g.completed;
     g.timesteps += timesteps;
-    runs[{row[e_case], row[e_agent], row[e_seed]}] = {found->second, static_cast<int>(timesteps)};
+    runs[{row[e_condition], row[e_case], row[e_agent], row[e_seed]}] = {
+        found->second, static_cast<int>(timesteps)};
     // the route's points, each occurrence once (consecutive repeats are not in a route)
     std::size_t begin = 0;
     const std::string& route = row[e_route];
@@ -326,6 +503,7 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
   }
 
   // decisions.csv: latencies per group, the sent action per episode and timestep
+  const std::size_t d_condition = decisions.Column("condition");
   const std::size_t d_case = decisions.Column("case");
   const std::size_t d_agent = decisions.Column("agent");
   const std::size_t d_seed = decisions.Column("seed");
@@ -333,14 +511,15 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
   const std::size_t d_action = decisions.Column("action");
   const std::size_t d_sent = decisions.Column("sent");
   const std::size_t d_latency = decisions.Column("latency_us");
-  std::map<std::tuple<std::string, std::string, std::string>, std::map<int, int>> sent;
+  std::map<EpisodeId, std::map<int, int>> sent;
   for (std::size_t i = 0; i < decisions.rows.size(); ++i) {
     const std::vector<std::string>& row = decisions.rows[i];
     const std::string where = decisions.source + ":" + std::to_string(i + 2);
-    const auto found = group_of.find({row[d_case], row[d_agent]});
+    const auto found = group_of.find({row[d_condition], row[d_case], row[d_agent]});
     if (found == group_of.end()) {
-      throw std::runtime_error(where + ": expected a case and agent of episodes.csv, found " +
-                               row[d_case] + " " + row[d_agent]);
+      throw std::runtime_error(where + ": expected a condition, case and agent of episodes.csv, " +
+                               "found " + row[d_condition] + " " + row[d_case] + " " +
+                               row[d_agent]);
     }
     groups[found->second].latencies_us.push_back(ParseReal(row[d_latency], where + ": latency_us"));
     if (ParseInteger(row[d_sent], where + ": sent") == 0) continue;
@@ -350,7 +529,8 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
                                row[d_action] + "'");
     }
     const long timestep = ParseInteger(row[d_timestep], where + ": timestep");
-    sent[{row[d_case], row[d_agent], row[d_seed]}][static_cast<int>(timestep)] = action->second;
+    sent[{row[d_condition], row[d_case], row[d_agent], row[d_seed]}][static_cast<int>(timestep)] =
+        action->second;
   }
   for (const auto& [key, run] : runs) {
     Group& g = groups[run.group];
@@ -371,14 +551,15 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
   std::vector<RateBar> bars;
   for (const Group& g : groups) {
     for (std::size_t w = 0; w < num_points; ++w) {
-      placements += CsvField(g.case_name) + "," + g.agent + "," +
+      placements += CsvField(g.condition) + "," + CsvField(g.case_name) + "," + g.agent + "," +
                     scenarios::PointLabel(s.grid, static_cast<int>(w)) + "," +
                     std::to_string(g.placements[w]) + "\n";
     }
     const Proportion p = WilsonInterval(g.successes, g.runs);
     const double mean_timesteps =
         g.completed > 0 ? static_cast<double>(g.timesteps) / g.completed : 0.0;
-    summary += CsvField(g.case_name) + "," + g.agent + "," + std::to_string(g.runs) + "," +
+    summary += CsvField(g.condition) + "," + CsvField(g.case_name) + "," + g.agent + "," +
+               std::to_string(g.runs) + "," +
                std::to_string(g.successes) + "," + CsvNumber(p.rate, 6) + "," +
                CsvNumber(p.low, 6) + "," + CsvNumber(p.high, 6) + "," +
                CsvNumber(mean_timesteps, 6) + "," + CsvNumber(Median(g.latencies_us), 6) + "\n";
@@ -387,7 +568,22 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
   WriteFileAtomically(dir / "placements.csv", placements);
   WriteFileAtomically(dir / "summary.csv", summary);
 
-  // figures: a heatmap and a trace per group, one success chart
+  // figures: a heatmap and a trace per group, one success chart per condition; conditions are
+  // named in files and titles only when there is a sweep
+  std::vector<std::string> conditions;  // in order of appearance
+  for (const Group& g : groups) {
+    if (std::find(conditions.begin(), conditions.end(), g.condition) == conditions.end()) {
+      conditions.push_back(g.condition);
+    }
+  }
+  const bool named = conditions.size() > 1 || (conditions.size() == 1 && conditions[0] != "default");
+  auto prefix = [&](const std::string& condition) {
+    const auto n = std::find(conditions.begin(), conditions.end(), condition) - conditions.begin();
+    return named ? "c" + std::to_string(n + 1) + "_" : std::string();
+  };
+  auto title_prefix = [&](const std::string& condition) {
+    return named ? "[" + condition + "] " : std::string();
+  };
   const std::filesystem::path figures = dir / "figures";
   std::filesystem::create_directories(figures);
   std::vector<GridCell> cells;
@@ -396,27 +592,36 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
                      s.grid.points[w].xy[1]});
   }
   for (const Group& g : groups) {
-    const std::string stem = g.case_name + "_" + g.agent;
+    const std::string stem = prefix(g.condition) + g.case_name + "_" + g.agent;
+    const std::string name = title_prefix(g.condition) + g.case_name + " " + AgentTitle(g.agent);
     const std::string runs_text =
         std::to_string(g.completed) + (g.completed == 1 ? " run" : " runs");
     HeatmapFigure heatmap;
-    heatmap.title = g.case_name + " " + AgentTitle(g.agent) + ": object placements, " + runs_text;
+    heatmap.title = name + ": object placements, " + runs_text;
     heatmap.cells = cells;
     heatmap.counts = g.placements;
     heatmap.target = FinalTarget(*g.scenario_case);
     WriteHeatmap(heatmap, figures / ("heatmap_" + stem + ".png"));
     ActionTraceFigure trace;
-    trace.title =
-        g.case_name + " " + AgentTitle(g.agent) + ": sent action per timestep, " + runs_text;
+    trace.title = name + ": sent action per timestep, " + runs_text;
     trace.actions = trace_labels;
     trace.counts = g.trace;
     trace.runs = g.completed;
     WriteActionTrace(trace, figures / ("trace_" + stem + ".png"));
   }
-  int most_runs = 0;
-  for (const Group& g : groups) most_runs = std::max(most_runs, g.runs);
-  WriteSuccessChart("Success rate per case, " + std::to_string(most_runs) + " seeds", bars,
-                    figures / "success.png");
+  for (std::size_t k = 0; k < conditions.size(); ++k) {
+    int most_runs = 0;
+    std::vector<RateBar> condition_bars;
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+      if (groups[i].condition != conditions[k]) continue;
+      most_runs = std::max(most_runs, groups[i].runs);
+      condition_bars.push_back(bars[i]);
+    }
+    const std::string file = named ? "success_c" + std::to_string(k + 1) + ".png" : "success.png";
+    WriteSuccessChart(title_prefix(conditions[k]) + "Success rate per case, " +
+                          std::to_string(most_runs) + " seeds",
+                      condition_bars, figures / file);
+  }
 }
 
 void PrepareOutputDir(const std::filesystem::path& dir) {
@@ -435,9 +640,11 @@ void PrepareOutputDir(const std::filesystem::path& dir) {
   std::filesystem::remove(probe, error);
 }
 
-std::string ManifestJson(const BatchInfo& info, const BatchTotals& totals,
-                         const std::string& scenario_yaml) {
+std::string ManifestJson(const BatchInfo& info, const BatchTotals* totals,
+                         const ManifestCounts& counts, const std::string& scenario_yaml) {
+  const BatchRequest& request = info.request;
   nlohmann::ordered_json m;
+  m["status"] = counts.status;
   m["ecaif_version"] = ECAIF_VERSION;
   m["git_commit"] = ECAIF_GIT_COMMIT;
   m["git_dirty"] = ECAIF_GIT_DIRTY != 0;
@@ -445,22 +652,47 @@ std::string ManifestJson(const BatchInfo& info, const BatchTotals& totals,
   m["ompl_version"] = OmplVersion();
   m["scenario"] = {{"name", info.scenario.name},
                    {"path", info.scenario.source},
-                   {"request_path", info.request.scenario_path},
-                   {"overrides", info.request.overrides},
+                   {"request_path", request.scenario_path},
+                   {"overrides", request.overrides},
                    {"resolved_file", "scenario.yaml"},
                    {"sha256", Sha256Hex(scenario_yaml)}};
-  m["arguments"] = info.request.arguments;
-  m["backend"] = info.request.backend;
+  m["arguments"] = request.arguments;
+  m["backend"] = request.backend;
   std::vector<std::string> cases;
   std::vector<std::string> agents;
+  std::vector<std::string> conditions;
   for (const scenarios::Case& c : info.cases) cases.push_back(c.name);
   for (scenarios::AgentKind a : info.agents) agents.push_back(scenarios::AgentKindName(a));
+  for (const Condition& c : info.conditions) conditions.push_back(c.name);
   m["cases"] = cases;
   m["agents"] = agents;
+  m["conditions"] = conditions;
   m["first_seed"] = info.first_seed;
-  m["seeds"] = info.request.seeds;
-  m["episodes"] = totals.episodes;
-  m["failed_episodes"] = totals.failed;
+  m["seeds"] = request.seeds;
+  m["shard"] = ShardText(request.shard);
+  m["total_episodes"] = info.total_episodes;
+  // what --resume needs to run the same batch again (paths absolute)
+  std::vector<std::string> request_agents;
+  for (scenarios::AgentKind a : request.agents) request_agents.push_back(AgentKindName(a));
+  m["request"] = {
+      {"scenario_path", info.scenario.source.empty() ? request.scenario_path
+                                                     : info.scenario.source},
+      {"overrides", request.overrides},
+      {"cases", request.cases},
+      {"agents", request_agents},
+      {"backend", request.backend},
+      {"first_seed", info.first_seed},
+      {"seeds", request.seeds},
+      {"threads", request.threads},
+      {"shard", ShardText(request.shard)},
+      {"sweep_path", request.sweep_path.empty()
+                         ? std::string()
+                         : std::filesystem::absolute(request.sweep_path).lexically_normal().string()},
+      {"episode_time_limit_s", request.episode_time_limit_s},
+      {"frames", request.frames}};
+  m["episodes"] = counts.episodes;
+  m["failed_episodes"] = counts.failed;
+  m["resumed_episodes"] = counts.resumed;
   m["threads"] = info.threads;
   char host[256] = {0};
   if (gethostname(host, sizeof(host) - 1) != 0) host[0] = '\0';
@@ -473,9 +705,48 @@ std::string ManifestJson(const BatchInfo& info, const BatchTotals& totals,
   m["machine"] = {
       {"hostname", host}, {"nproc", std::thread::hardware_concurrency()}, {"uname", uname_text}};
   m["start_time"] = info.start_time;
-  m["end_time"] = totals.end_time;
-  m["wall_time_s"] = totals.wall_time_s;
+  m["end_time"] = totals != nullptr ? totals->end_time : std::string();
+  m["wall_time_s"] = totals != nullptr ? totals->wall_time_s : 0.0;
   return m.dump(2) + "\n";
+}
+
+BatchRequest ReadManifestRequest(const std::filesystem::path& dir) {
+  const std::filesystem::path path = dir / "manifest.json";
+  nlohmann::json m;
+  try {
+    m = nlohmann::json::parse(ReadText(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path.string() + ": expected a manifest (JSON), " + e.what());
+  }
+  BatchRequest request;
+  const std::string where = path.string() + ": request.";
+  try {
+    const nlohmann::json& r = m.at("request");
+    request.scenario_path = r.at("scenario_path").get<std::string>();
+    request.overrides = r.at("overrides").get<std::vector<std::string>>();
+    request.cases = r.at("cases").get<std::vector<std::string>>();
+    request.agents.clear();
+    for (const std::string& a : r.at("agents").get<std::vector<std::string>>()) {
+      request.agents.push_back(a == "aif" ? scenarios::AgentKind::kBaseline
+                                          : scenarios::AgentKind::kEcaif);
+    }
+    request.backend = r.at("backend").get<std::string>();
+    request.first_seed = r.at("first_seed").get<std::uint64_t>();
+    request.seeds = r.at("seeds").get<int>();
+    request.threads = r.at("threads").get<int>();
+    try {
+      request.shard = ParseShard(r.at("shard").get<std::string>());
+    } catch (const BatchInputError& e) {
+      throw std::runtime_error(where + "shard: " + e.what());
+    }
+    request.sweep_path = r.at("sweep_path").get<std::string>();
+    request.episode_time_limit_s = r.at("episode_time_limit_s").get<double>();
+    request.frames = r.at("frames").get<bool>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(where.substr(0, where.size() - 1) + ": " + e.what());
+  }
+  request.out_dir = dir.string();
+  return request;
 }
 
 std::vector<std::string> ProcessArguments() {

@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <memory>
 #include <ostream>
 #include <stdexcept>
@@ -41,19 +43,86 @@ std::ostream* ProgressStream(ConsoleDetail detail) {
 
 }  // namespace
 
+namespace {
+
+// the batch of an interrupted run folder and what it left (throws std::runtime_error)
+struct ResumePlan {
+  BatchRequest batch;
+  PartialRun partial;
+  bool complete = false;
+};
+
+ResumePlan PlanResume(const RunRequest& request) {
+  const std::filesystem::path dir(request.resume_dir);
+  if (!std::filesystem::is_regular_file(dir / "manifest.json")) {
+    throw std::runtime_error(request.resume_dir +
+                             ": expected a run folder with manifest.json, found none");
+  }
+  ResumePlan plan;
+  plan.batch = ReadManifestRequest(dir);
+  if (request.resume_threads) plan.batch.threads = *request.resume_threads;
+  plan.batch.arguments = request.batch.arguments;
+  const BatchInfo info = ResolveBatch(plan.batch);
+  // the same inputs as when the run started
+  std::ifstream saved(dir / "scenario.yaml", std::ios::binary);
+  std::ostringstream saved_text;
+  saved_text << saved.rdbuf();
+  if (!saved || saved_text.str() != scenarios::SaveScenario(info.scenario)) {
+    throw std::runtime_error(request.resume_dir + "/scenario.yaml: differs from " +
+                             plan.batch.scenario_path +
+                             " resolved now (the scenario changed since the run started); "
+                             "start a new run instead");
+  }
+  std::ifstream manifest(dir / "manifest.json", std::ios::binary);
+  std::ostringstream manifest_text;
+  manifest_text << manifest.rdbuf();
+  plan.complete = manifest_text.str().find("\"status\": \"complete\"") != std::string::npos;
+  if (!plan.complete) plan.partial = ScanPartialRun(dir, info);
+  plan.batch.resume_done = plan.partial.episodes;
+  return plan;
+}
+
+// true when `dir` holds a run that did not finish
+bool HoldsInterruptedRun(const std::filesystem::path& dir) {
+  return std::filesystem::exists(dir / PartialName("episodes.csv")) ||
+         std::filesystem::exists(dir / PartialName("decisions.csv"));
+}
+
+}  // namespace
+
 int RunScenarios(const RunRequest& request, std::ostream& out, std::ostream& err,
                  std::ostream* progress) {
   const std::string prefix = "ecaif " + request.command + ": ";
+  BatchRequest batch = request.batch;
+  std::optional<PartialRun> partial;
   // inputs, then the output folder: every problem here is the user's, on one line
   try {
-    ResolveBatch(request.batch);
+    if (!request.resume_dir.empty()) {
+      ResumePlan plan = PlanResume(request);
+      if (plan.complete) {
+        out << request.resume_dir << ": the run is complete; nothing to resume\n";
+        return 0;
+      }
+      batch = std::move(plan.batch);
+      partial = std::move(plan.partial);
+    } else {
+      ResolveBatch(batch);
+    }
   } catch (const BatchInputError& e) {
-    err << prefix << e.what() << "\n";
+    err << prefix << (request.resume_dir.empty() ? "" : "--resume: ") << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    err << prefix << "--resume: " << e.what() << "\n";
     return 2;
   }
-  if (!request.batch.out_dir.empty()) {
+  if (!batch.out_dir.empty()) {
     try {
-      PrepareOutputDir(request.batch.out_dir);
+      if (!partial && HoldsInterruptedRun(batch.out_dir)) {
+        throw std::runtime_error(batch.out_dir +
+                                 ": holds an interrupted run; complete it with --resume " +
+                                 batch.out_dir + " or choose another folder");
+      }
+      PrepareOutputDir(batch.out_dir);
     } catch (const std::exception& e) {
       err << prefix << "--out: " << e.what() << "\n";
       return 2;
@@ -64,12 +133,12 @@ int RunScenarios(const RunRequest& request, std::ostream& out, std::ostream& err
   ConsoleReporter console(out, request.detail);
   std::vector<Reporter*> reporters = {&console};
   std::unique_ptr<FilesReporter> files;
-  if (!request.batch.out_dir.empty()) {
-    files = std::make_unique<FilesReporter>(request.batch.out_dir);
+  if (!batch.out_dir.empty()) {
+    files = std::make_unique<FilesReporter>(batch.out_dir, std::move(partial));
     reporters.push_back(files.get());
   }
   try {
-    const BatchTotals totals = RunBatch(request.batch, reporters, progress);
+    const BatchTotals totals = RunBatch(batch, reporters, progress);
     return totals.failed > 0 ? 1 : 0;
   } catch (const BatchInputError& e) {
     err << prefix << e.what() << "\n";
@@ -80,15 +149,54 @@ int RunScenarios(const RunRequest& request, std::ostream& out, std::ostream& err
   }
 }
 
+namespace {
+
+// the options `run` and `bench` share for scale-out and recovery
+void AddScaleOutOptions(CLI::App* command, RunRequest& request, std::string& shard) {
+  BatchRequest& batch = request.batch;
+  command->add_option("--shard", shard,
+                      "Run only shard K of N of the episode list (K/N, 1 <= K <= N); join the "
+                      "shards' folders with `ecaif merge`");
+  command->add_option("--sweep", batch.sweep_path,
+                      "Sweep file (YAML, format ecaif-sweep/1): every combination of its agent./"
+                      "faults. values is one condition");
+  command->add_option("--episode-timeout", batch.episode_time_limit_s,
+                      "Wall-clock limit per episode, s (default 0: none); a longer episode is a "
+                      "failed row");
+  command->add_option("--resume", request.resume_dir,
+                      "Complete the interrupted run in DIR (its manifest's batch; other options "
+                      "but --threads are ignored)");
+}
+
+// the parts of the request the callbacks complete; false (after a message) on bad input
+bool FinishRequest(RunRequest& request, const std::string& shard, const CLI::Option* threads) {
+  request.batch.arguments = ProcessArguments();
+  if (!request.resume_dir.empty() && threads->count() > 0) {
+    request.resume_threads = request.batch.threads;
+  }
+  if (shard.empty()) return true;
+  try {
+    request.batch.shard = ParseShard(shard);
+  } catch (const BatchInputError& e) {
+    std::cerr << "ecaif " << request.command << ": " << e.what() << "\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 void AddRunCommand(CLI::App& app) {
   auto request = std::make_shared<RunRequest>();
   auto agent = std::make_shared<std::string>("both");
   auto seed = std::make_shared<std::uint64_t>(0);
   auto verbose = std::make_shared<bool>(false);
+  auto shard = std::make_shared<std::string>();
   BatchRequest& batch = request->batch;
   CLI::App* command = app.add_subcommand(
       "run", "Run scenario cases with EC-AIF and/or the agent-centric baseline (Algorithm 1)");
-  command->add_option("SCENARIO", batch.scenario_path, "Scenario file (YAML)")->required();
+  command->add_option("SCENARIO", batch.scenario_path,
+                      "Scenario file (YAML); required unless --resume is given");
   command->add_option("--case", batch.cases, "Case(s) to run, in this order (default: all)");
   command->add_option("--agent", *agent, "ecaif, aif or both (default; EC-AIF first)")
       ->check(CLI::IsMember({"ecaif", "aif", "both"}));
@@ -97,8 +205,8 @@ void AddRunCommand(CLI::App& app) {
       command->add_option("--seed", *seed, "First seed (default: the scenario's seed)");
   command->add_option("--seeds", batch.seeds,
                       "Seeds per case and agent: seed .. seed+N-1 (default 1)");
-  command->add_option("--threads", batch.threads,
-                      "Worker threads, >= 1 (default 1); results do not depend on it");
+  CLI::Option* threads_option = command->add_option(
+      "--threads", batch.threads, "Worker threads, >= 1 (default 1); results do not depend on it");
   command->add_option("--out", batch.out_dir,
                       "Output folder: episodes.csv, decisions.csv, placements.csv, summary.csv, "
                       "scenario.yaml, manifest.json, figures/ (default: no files)");
@@ -110,13 +218,18 @@ void AddRunCommand(CLI::App& app) {
       "--frames", batch.frames,
       "With --backend mujoco: render the first seed of each case x agent as a motion sequence, "
       "figures/frames_<case>_<agent>.png");
-  command->callback([request, agent, seed, seed_option, verbose]() {
+  AddScaleOutOptions(command, *request, *shard);
+  command->callback([request, agent, seed, seed_option, verbose, shard, threads_option]() {
     request->batch.agents = AgentsOf(*agent);
     if (seed_option->count() > 0) request->batch.first_seed = *seed;
-    request->batch.arguments = ProcessArguments();
     request->detail = *verbose || request->batch.seeds == 1 ? ConsoleDetail::kDecisions
                                                             : ConsoleDetail::kEpisodes;
     request->command = "run";
+    if (!FinishRequest(*request, *shard, threads_option)) std::exit(2);
+    if (request->batch.scenario_path.empty() && request->resume_dir.empty()) {
+      std::cerr << "ecaif run: SCENARIO: expected a scenario file (or --resume DIR), found none\n";
+      std::exit(2);
+    }
     const int code = RunScenarios(*request, std::cout, std::cerr, ProgressStream(request->detail));
     if (code != 0) std::exit(code);
   });
@@ -125,6 +238,7 @@ void AddRunCommand(CLI::App& app) {
 void AddBenchCommand(CLI::App& app) {
   auto request = std::make_shared<RunRequest>();
   auto seed = std::make_shared<std::uint64_t>(0);
+  auto shard = std::make_shared<std::string>();
   BatchRequest& batch = request->batch;
   batch.scenario_path = PaperScenarioPath();
   batch.backend = "mujoco";
@@ -136,9 +250,10 @@ void AddBenchCommand(CLI::App& app) {
       "The default matrix: every case of the paper's scenario x EC-AIF and the baseline x N seeds");
   command->add_option("--out", batch.out_dir, "Output folder (default runs/bench)");
   command->add_option("--seeds", batch.seeds, "Seeds per case and agent (default 100)");
-  command->add_option("--threads", batch.threads,
-                      "Worker threads, >= 1 (default: the hardware threads, " +
-                          std::to_string(batch.threads) + " here)");
+  CLI::Option* threads_option =
+      command->add_option("--threads", batch.threads,
+                          "Worker threads, >= 1 (default: the hardware threads, " +
+                              std::to_string(batch.threads) + " here)");
   command->add_option("--backend", batch.backend, "World backend: mujoco (default) or symbolic");
   command->add_flag("--frames", batch.frames,
                     "Render the first seed of each case x agent as a motion sequence, "
@@ -149,11 +264,12 @@ void AddBenchCommand(CLI::App& app) {
                       "Scenario override KEY=VALUE, e.g. agent.policy_len=3 (repeatable)");
   command->add_option("--scenario", batch.scenario_path,
                       "Scenario file (default: scenarios/data/paper.yaml)");
-  command->callback([request, seed, seed_option]() {
+  AddScaleOutOptions(command, *request, *shard);
+  command->callback([request, seed, seed_option, shard, threads_option]() {
     if (seed_option->count() > 0) request->batch.first_seed = *seed;
-    request->batch.arguments = ProcessArguments();
     request->detail = ConsoleDetail::kTotals;
     request->command = "bench";
+    if (!FinishRequest(*request, *shard, threads_option)) std::exit(2);
     const int code = RunScenarios(*request, std::cout, std::cerr, ProgressStream(request->detail));
     if (code != 0) std::exit(code);
   });

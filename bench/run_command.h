@@ -6,6 +6,7 @@
 // scenario.yaml, manifest.json, figures/).
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -24,14 +25,23 @@ struct RunRequest {
   ConsoleDetail detail = ConsoleDetail::kEpisodes;
   // The command's name in error messages ("run", "bench").
   std::string command = "run";
+  // --resume DIR: complete the interrupted run in DIR instead of `batch` (whose fields other
+  // than threads are then ignored): the batch of DIR/manifest.json, after the episodes whose
+  // rows are already on disk (ScanPartialRun). Empty (the default): a new run.
+  std::string resume_dir;
+  // With resume_dir: worker threads to use instead of the manifest's (results do not depend on
+  // them); unset keeps the manifest's.
+  std::optional<int> resume_threads;
 };
 
 // Runs `request`, printing to `out` and problems to `err`; `progress`, when not null, receives
 // the progress line (bench/batch.h). Checks the input, then the output folder, before any
 // episode runs. Returns the exit code: 0 when every episode ran (successful or not), 1 when some
 // episode threw (its row has failed=1) or a result file could not be written, 2 on bad input
-// (scenario file, override, case, agent, backend, seeds, threads, an --out folder that cannot
-// be written), with one line "ecaif COMMAND: ..." on `err` and no file written.
+// (scenario file, override, case, agent, backend, seeds, threads, shard, sweep, an --out folder
+// that cannot be written or holds an interrupted run; for --resume a folder without a manifest,
+// with another scenario now, or a finished run), with one line "ecaif COMMAND: ..." on `err`
+// and no file written.
 int RunScenarios(const RunRequest& request, std::ostream& out, std::ostream& err,
                  std::ostream* progress = nullptr);
 

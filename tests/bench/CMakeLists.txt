@@ -8,7 +8,9 @@ ecaif_add_test(ecaif_bench_tests
     frames_test.cc
     model_file_test.cc
     reporters_test.cc
+    resume_test.cc
     run_command_test.cc
+    scale_out_test.cc
   LIBS ecaif_bench PkgConfig::CAIRO)
 target_compile_definitions(ecaif_bench_tests PRIVATE ECAIF_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(ecaif_bench_tests ecaif)

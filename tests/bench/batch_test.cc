@@ -23,6 +23,7 @@
 #include "bench/run_command.h"
 #include "scenarios/symbolic_world.h"
 
+#include "tests/bench/run_folders.h"
 #include "tests/bench/test_files.h"
 
 namespace ecaif::bench {
@@ -30,65 +31,10 @@ namespace {
 
 using testing_files::kPaper;
 using testing_files::ReadAll;
-
-// Removes the folders of FreshDir when the test program ends.
-class TemporaryFolders final : public ::testing::Environment {
- public:
-  void TearDown() override {
-    for (const auto& dir : folders) std::filesystem::remove_all(dir);
-  }
-  std::vector<std::filesystem::path> folders;
-};
-
-TemporaryFolders* const kFolders =
-    static_cast<TemporaryFolders*>(::testing::AddGlobalTestEnvironment(new TemporaryFolders));
-
-// A new empty folder path, unique to this process (ctest runs tests in parallel).
-std::filesystem::path FreshDir(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  kFolders->folders.push_back(dir);
-  return dir;
-}
-
-// The table of a CSV file with the wall-clock columns emptied.
-CsvTable WithoutWallClock(const std::filesystem::path& path) {
-  CsvTable table = ParseCsv(ReadAll(path), path.string());
-  for (const char* name : {"wall_time_s", "latency_us", "median_decision_us"}) {
-    for (std::size_t c = 0; c < table.header.size(); ++c) {
-      if (table.header[c] != name) continue;
-      for (auto& row : table.rows) row[c].clear();
-    }
-  }
-  return table;
-}
-
-// Runs `request` into `dir` with `threads` workers; returns the exit code.
-int RunInto(RunRequest request, const std::filesystem::path& dir, int threads) {
-  request.batch.out_dir = dir.string();
-  request.batch.threads = threads;
-  request.detail = ConsoleDetail::kTotals;
-  std::ostringstream out, err;
-  const int code = RunScenarios(request, out, err);
-  EXPECT_TRUE(err.str().empty()) << err.str();
-  return code;
-}
-
-// Expects the CSV files of two run folders to be equal apart from the wall-clock columns.
-void ExpectSameResults(const std::filesystem::path& a, const std::filesystem::path& b) {
-  for (const char* file : {"episodes.csv", "decisions.csv", "placements.csv", "summary.csv"}) {
-    const CsvTable ta = WithoutWallClock(a / file);
-    const CsvTable tb = WithoutWallClock(b / file);
-    EXPECT_EQ(ta.header, tb.header) << file;
-    ASSERT_EQ(ta.rows.size(), tb.rows.size()) << file;
-    for (std::size_t r = 0; r < ta.rows.size(); ++r) {
-      EXPECT_EQ(ta.rows[r], tb.rows[r]) << file << " row " << r + 1;
-    }
-  }
-  EXPECT_EQ(ReadAll(a / "placements.csv"), ReadAll(b / "placements.csv"));
-  EXPECT_EQ(ReadAll(a / "scenario.yaml"), ReadAll(b / "scenario.yaml"));
-}
+using run_folders::ExpectSameResults;
+using run_folders::FreshDir;
+using run_folders::RunInto;
+using run_folders::WithoutWallClock;
 
 // A symbolic world whose Reset throws for one seed, as a physical world might fail.
 class ThrowingWorld final : public scenarios::World {
@@ -242,12 +188,12 @@ TEST(BatchTest, AThrowingEpisodeIsAFailedRowAndTheBatchGoesOn) {
   EXPECT_EQ(RunInto(request, dir, 2), 1);
   const std::string episodes = ReadAll(dir / "episodes.csv");
   EXPECT_TRUE(std::regex_search(
-      episodes, std::regex("\nS1a,ecaif,0,1,2,0,[^,]+,0,P7 -> P12,P12,0,\n"
-                           "S1a,ecaif,1,0,0,0,[^,]+,0,,,1,\"simulated fault, \"\"seed\"\" 1\"\n"
-                           "S1a,ecaif,2,1,2,0,[^,]+,0,P7 -> P12,P12,0,\n$")))
+      episodes, std::regex("\ndefault,S1a,ecaif,0,1,2,0,[^,]+,0,P7 -> P12,P12,0,\n"
+                           "default,S1a,ecaif,1,0,0,0,[^,]+,0,,,1,\"simulated fault, \"\"seed\"\" 1\"\n"
+                           "default,S1a,ecaif,2,1,2,0,[^,]+,0,P7 -> P12,P12,0,\n$")))
       << episodes;
   // the summary counts the failed episode as a run without success
-  EXPECT_NE(ReadAll(dir / "summary.csv").find("\nS1a,ecaif,3,2,0.666667,"), std::string::npos);
+  EXPECT_NE(ReadAll(dir / "summary.csv").find("\ndefault,S1a,ecaif,3,2,0.666667,"), std::string::npos);
 }
 
 TEST(BatchTest, ReportRebuildsTheDerivedFilesExactly) {

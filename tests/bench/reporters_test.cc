@@ -73,49 +73,51 @@ const std::string kCase = "S[12][abc]";
 
 TEST_F(RunFolderTest, EpisodesCsv) {
   EXPECT_EQ(std::string(kEpisodesCsvHeader),
-            "case,agent,seed,success,timesteps,sim_time_s,wall_time_s,failures,object_route,"
-            "final_target,failed,error_message");
+            "condition,case,agent,seed,success,timesteps,sim_time_s,wall_time_s,failures,"
+            "object_route,final_target,failed,error_message");
   ExpectRows(ReadAll(dir_ / "episodes.csv"), kEpisodesCsvHeader,
-             kCase + "," + kAgent + ",[0-9]+,[01],[0-9]+," + kNumber + "," + kNumber + ",[0-9]+," +
+             "default," + kCase + "," + kAgent + ",[0-9]+,[01],[0-9]+," + kNumber + "," + kNumber + ",[0-9]+," +
                  kLabel + "( -> " + kLabel + ")*," + kLabel + ",0,",
              "episodes.csv");
 }
 
 TEST_F(RunFolderTest, DecisionsCsv) {
   EXPECT_EQ(std::string(kDecisionsCsvHeader),
-            "case,agent,seed,timestep,controller,action,sent,probability,G,latency_us,outcome");
+            "condition,case,agent,seed,timestep,controller,action,sent,probability,G,latency_us,"
+            "outcome");
   ExpectRows(ReadAll(dir_ / "decisions.csv"), kDecisionsCsvHeader,
-             kCase + "," + kAgent + ",[0-9]+,[0-9]+,(UR5e|COBOTTA),\"(Move\\((UR5e|COBOTTA)," +
+             "default," + kCase + "," + kAgent + ",[0-9]+,[0-9]+,(UR5e|COBOTTA),\"(Move\\((UR5e|COBOTTA)," +
                  kLabel + "\\)|Stop\\((UR5e|COBOTTA)\\))\",[01]," + kNumber + "," + kNumber + "," +
                  kNumber + ",(moved|grasped|placed|infeasible|blocked|nothing|not_sent)",
              "decisions.csv");
 }
 
 TEST_F(RunFolderTest, PlacementsCsv) {
-  EXPECT_EQ(std::string(kPlacementsCsvHeader), "case,agent,where,count");
+  EXPECT_EQ(std::string(kPlacementsCsvHeader), "condition,case,agent,where,count");
   const std::string text = ReadAll(dir_ / "placements.csv");
-  ExpectRows(text, kPlacementsCsvHeader, kCase + "," + kAgent + "," + kLabel + ",[0-9]+",
+  ExpectRows(text, kPlacementsCsvHeader, "default," + kCase + "," + kAgent + "," + kLabel + ",[0-9]+",
              "placements.csv");
   // 2 cases x 2 agents x 15 points; the paper's hot cells: S1b EC-AIF at P7, Int, P5 and the
   // baseline at P7 only
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 60);
-  for (const char* hot : {"S1b,ecaif,P7,2\n", "S1b,ecaif,Int,2\n", "S1b,ecaif,P5,2\n",
-                          "S1b,aif,P7,2\n", "S1b,aif,P5,0\n", "S1b,ecaif,P12,0\n"}) {
+  for (const char* hot :
+       {"default,S1b,ecaif,P7,2\n", "default,S1b,ecaif,Int,2\n", "default,S1b,ecaif,P5,2\n",
+        "default,S1b,aif,P7,2\n", "default,S1b,aif,P5,0\n", "default,S1b,ecaif,P12,0\n"}) {
     EXPECT_NE(text.find(hot), std::string::npos) << hot;
   }
 }
 
 TEST_F(RunFolderTest, SummaryCsv) {
   EXPECT_EQ(std::string(kSummaryCsvHeader),
-            "case,agent,runs,successes,success_rate,ci_low,ci_high,mean_timesteps,"
+            "condition,case,agent,runs,successes,success_rate,ci_low,ci_high,mean_timesteps,"
             "median_decision_us");
   const std::string text = ReadAll(dir_ / "summary.csv");
   ExpectRows(text, kSummaryCsvHeader,
-             kCase + "," + kAgent + ",2,[0-2]," + kNumber + "," + kNumber + "," + kNumber + "," +
+             "default," + kCase + "," + kAgent + ",2,[0-2]," + kNumber + "," + kNumber + "," + kNumber + "," +
                  kNumber + "," + kNumber,
              "summary.csv");
-  EXPECT_TRUE(std::regex_search(text, std::regex("\nS1b,ecaif,2,2,1,0.34238,1,4,")));
-  EXPECT_TRUE(std::regex_search(text, std::regex("\nS1b,aif,2,0,0,0,0.65762,10,")));
+  EXPECT_TRUE(std::regex_search(text, std::regex("\ndefault,S1b,ecaif,2,2,1,0.34238,1,4,")));
+  EXPECT_TRUE(std::regex_search(text, std::regex("\ndefault,S1b,aif,2,0,0,0,0.65762,10,")));
 }
 
 TEST_F(RunFolderTest, ScenarioManifestAndFigures) {

@@ -45,16 +45,16 @@ TEST(RunCommandTest, WritesTracesAndCsvFiles) {
   const std::string number = R"(-?[0-9.]+(e[-+][0-9]+)?)";
   EXPECT_TRUE(
       std::regex_search(decisions, std::regex("^" + std::string(kDecisionsCsvHeader) + "\n" +
-                                              "S1b,ecaif,0,0,UR5e,\"Move\\(UR5e,P7\\)\",1," +
+                                              "default,S1b,ecaif,0,0,UR5e,\"Move\\(UR5e,P7\\)\",1," +
                                               number + "," + number + "," + number + ",grasped\n")))
       << decisions;
   EXPECT_TRUE(std::regex_search(
-      decisions, std::regex("\nS1b,ecaif,0,2,UR5e,\"Move\\(COBOTTA,Int\\)\",0,[^\n]*,not_sent\n"
-                            "S1b,ecaif,0,2,COBOTTA,\"Move\\(COBOTTA,Int\\)\",1,[^\n]*,grasped\n")));
+      decisions, std::regex("\ndefault,S1b,ecaif,0,2,UR5e,\"Move\\(COBOTTA,Int\\)\",0,[^\n]*,not_sent\n"
+                            "default,S1b,ecaif,0,2,COBOTTA,\"Move\\(COBOTTA,Int\\)\",1,[^\n]*,grasped\n")));
   EXPECT_TRUE(std::regex_search(
       episodes,
-      std::regex("^" + std::string(kEpisodesCsvHeader) + "\n" + "S1b,ecaif,0,1,4,0," + number +
-                 ",0,P7 -> Int -> P5,P5,0,\n" + "S1b,aif,0,0,10,0," + number + ",0,P7,P5,0,\n$")))
+      std::regex("^" + std::string(kEpisodesCsvHeader) + "\n" + "default,S1b,ecaif,0,1,4,0," +
+                 number + ",0,P7 -> Int -> P5,P5,0,\n" + "default,S1b,aif,0,0,10,0," + number + ",0,P7,P5,0,\n$")))
       << episodes;
   // the resolved scenario goes with the results
   EXPECT_NE(
@@ -98,7 +98,7 @@ TEST(RunCommandTest, CsvQuotesFieldsWithCommas) {
   scenarios::EpisodeResult r;
   r.episode.case_name = "S1a";
   const scenarios::Scenario s = scenarios::LoadScenario(kPaper);
-  const std::string row = EpisodeRow(s, r, "bad, \"thing\"");
+  const std::string row = EpisodeRow(s, "default", r, "bad, \"thing\"");
   EXPECT_TRUE(std::regex_search(row, std::regex(",1,\"bad, \"\"thing\"\"\"\n$"))) << row;
 }
 
