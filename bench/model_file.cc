@@ -345,7 +345,10 @@ ModelFile ParseModelFile(const std::string& text, const std::string& source_name
   try {
     core::ValidateModel(file.model);
   } catch (const std::invalid_argument& e) {
-    throw ModelFileError(source_name + ": model." + e.what());
+    // ValidateModel names arrays ("B[1][1]: ...") or the model as a whole ("model: ...")
+    const std::string what = e.what();
+    throw ModelFileError(source_name + ": " + (what.rfind("model: ", 0) == 0 ? "" : "model.") +
+                         what);
   }
 
   // agent options and policies

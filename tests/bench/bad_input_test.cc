@@ -11,6 +11,7 @@
 
 #include "bench/check_command.h"
 #include "bench/model_file.h"
+#include "bench/sweep.h"
 #include "scenarios/mujoco_world.h"
 #include "scenarios/scenario.h"
 
@@ -42,6 +43,8 @@ std::string Message(const std::filesystem::path& input) {
       LoadModelFile(input);
     } else if (name.rfind("expect_", 0) == 0) {
       LoadExpectations(input);
+    } else if (name.rfind("sweep_", 0) == 0) {
+      LoadSweep(input.string());
     }
   } catch (const std::exception& e) {
     return e.what();
