@@ -16,3 +16,22 @@ foreach(module core sim scenarios bench)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# Scale-out integration tests (tests/integration/, shell; `ctest -L integration`, or
+# scripts/test-slurm, which installs what they need): merged shards == one process through the
+# real `ecaif` command line, without a scheduler and under a real single-node Slurm (slurm-wlm
+# and munge, started and stopped by the test; root). Off by default: the GoogleTest suite
+# covers sharding and merging in-process (tests/bench/scale_out_test.cc).
+option(ECAIF_SLURM_TESTS "Register the shell integration tests (root; Debian slurm-wlm, munge, gawk)" OFF)
+if(ECAIF_SLURM_TESTS)
+  add_test(NAME merge_shards
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/integration/merge_shards_test.sh $<TARGET_FILE:ecaif>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(merge_shards PROPERTIES LABELS "integration" TIMEOUT 300
+                       SKIP_RETURN_CODE 77)
+  add_test(NAME slurm_integration
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/integration/slurm_test.sh $<TARGET_FILE:ecaif>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm_integration PROPERTIES LABELS "integration;slurm" TIMEOUT 1800
+                       SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endif()
