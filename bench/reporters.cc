@@ -431,7 +431,16 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
   // episodes.csv: one group per case x agent, in order of appearance
   std::vector<Group> groups;
   std::map<std::tuple<std::string, std::string, std::string>, std::size_t> group_of;
-  const std::size_t e_condition = episodes.Column("condition");
+  // run folders written before conditions existed have no condition column: one condition
+  const auto condition_of = [](const CsvTable& table) {
+    const auto& h = table.header;
+    const bool has = std::find(h.begin(), h.end(), "condition") != h.end();
+    return [has, column = has ? table.Column("condition") : 0](
+               const std::vector<std::string>& row) -> std::string {
+      return has ? row[column] : "default";
+    };
+  };
+  const auto e_condition = condition_of(episodes);
   const std::size_t e_case = episodes.Column("case");
   const std::size_t e_agent = episodes.Column("agent");
   const std::size_t e_seed = episodes.Column("seed");
@@ -452,11 +461,11 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
       throw std::runtime_error(where + ": expected agent ecaif or aif, found '" + row[e_agent] +
                                "'");
     }
-    const auto key = std::make_tuple(row[e_condition], row[e_case], row[e_agent]);
+    const auto key = std::make_tuple(e_condition(row), row[e_case], row[e_agent]);
     auto found = group_of.find(key);
     if (found == group_of.end()) {
       Group g;
-      g.condition = row[e_condition];
+      g.condition = e_condition(row);
       g.case_name = row[e_case];
       g.agent = row[e_agent];
       for (const scenarios::Case& c : s.cases) {
@@ -484,7 +493,7 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
     }
     ++g.completed;
     g.timesteps += timesteps;
-    runs[{row[e_condition], row[e_case], row[e_agent], row[e_seed]}] = {
+    runs[{e_condition(row), row[e_case], row[e_agent], row[e_seed]}] = {
         found->second, static_cast<int>(timesteps)};
     // the route's points, each occurrence once (consecutive repeats are not in a route)
     std::size_t begin = 0;
@@ -503,7 +512,7 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
   }
 
   // decisions.csv: latencies per group, the sent action per episode and timestep
-  const std::size_t d_condition = decisions.Column("condition");
+  const auto d_condition = condition_of(decisions);
   const std::size_t d_case = decisions.Column("case");
   const std::size_t d_agent = decisions.Column("agent");
   const std::size_t d_seed = decisions.Column("seed");
@@ -515,10 +524,10 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
   for (std::size_t i = 0; i < decisions.rows.size(); ++i) {
     const std::vector<std::string>& row = decisions.rows[i];
     const std::string where = decisions.source + ":" + std::to_string(i + 2);
-    const auto found = group_of.find({row[d_condition], row[d_case], row[d_agent]});
+    const auto found = group_of.find({d_condition(row), row[d_case], row[d_agent]});
     if (found == group_of.end()) {
       throw std::runtime_error(where + ": expected a condition, case and agent of episodes.csv, " +
-                               "found " + row[d_condition] + " " + row[d_case] + " " +
+                               "found " + d_condition(row) + " " + row[d_case] + " " +
                                row[d_agent]);
     }
     groups[found->second].latencies_us.push_back(ParseReal(row[d_latency], where + ": latency_us"));
@@ -529,7 +538,7 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
                                row[d_action] + "'");
     }
     const long timestep = ParseInteger(row[d_timestep], where + ": timestep");
-    sent[{row[d_condition], row[d_case], row[d_agent], row[d_seed]}][static_cast<int>(timestep)] =
+    sent[{d_condition(row), row[d_case], row[d_agent], row[d_seed]}][static_cast<int>(timestep)] =
         action->second;
   }
   for (const auto& [key, run] : runs) {
