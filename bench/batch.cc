@@ -304,8 +304,10 @@ BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& 
         const bool record = request.frames && mujoco != nullptr && key.seed == info.first_seed &&
                             key.condition_index == 0;
         if (mujoco != nullptr) mujoco->set_record_frames(record);
-        report.result =
-            scenarios::RunEpisode(condition.scenario, c, models[model_index], key.seed, *world);
+        scenarios::EpisodeOptions options;
+        options.wall_time_limit_s = request.episode_time_limit_s;
+        report.result = scenarios::RunEpisode(condition.scenario, c, models[model_index], key.seed,
+                                              *world, options);
         if (record) {
           const std::string name = c.name + "_" + scenarios::AgentKindName(key.agent);
           const std::filesystem::path figures = std::filesystem::path(request.out_dir) / "figures";

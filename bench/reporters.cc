@@ -31,7 +31,8 @@ namespace ecaif::bench {
 
 const char kEpisodesCsvHeader[] =
     "condition,case,agent,seed,success,timesteps,sim_time_s,wall_time_s,failures,object_route,"
-    "final_target,failed,error_message";
+    "final_target,slips,disturbances,noisy_observations,dropped_observations,failed,"
+    "error_message";
 const char kDecisionsCsvHeader[] =
     "condition,case,agent,seed,timestep,controller,action,sent,probability,G,latency_us,outcome";
 const char kPlacementsCsvHeader[] = "condition,case,agent,where,count";
@@ -200,7 +201,9 @@ std::string EpisodeRow(const Scenario& s, const std::string& condition, const Ep
          CsvNumber(e.wall_time_s, 6) + "," + std::to_string(e.failures) + "," +
          CsvField(scenarios::RouteText(s, e.object_route)) + "," +
          (failed ? "" : scenarios::PointLabel(s.grid, e.final_target)) + "," +
-         (failed ? "1" : "0") + "," + CsvField(OneLine(error)) + "\n";
+         std::to_string(e.slips) + "," + std::to_string(e.disturbances) + "," +
+         std::to_string(e.noisy_observations) + "," + std::to_string(e.dropped_observations) +
+         "," + (failed ? "1" : "0") + "," + CsvField(OneLine(error)) + "\n";
 }
 
 ConsoleReporter::ConsoleReporter(std::ostream& out, ConsoleDetail detail)

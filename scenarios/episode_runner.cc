@@ -1,6 +1,8 @@
 #include "scenarios/episode_runner.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -15,12 +17,59 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
+// one hand or object value through both observation faults
+std::optional<int> PerturbValue(std::optional<int> value, const FaultSettings& faults,
+                                int num_points, ObservationFaultStreams* streams,
+                                ObservationFaultCounts* counts) {
+  // fixed draws per value: noise (whether, which other point), then drop (whether)
+  const double noise_u = core::UniformUnit(streams->noise);
+  const double other_u = core::UniformUnit(streams->noise);
+  const double drop_u = core::UniformUnit(streams->drop);
+  if (value && num_points > 1 && noise_u < faults.observation_noise) {
+    const int shift = 1 + std::min(num_points - 2, static_cast<int>(other_u * (num_points - 1)));
+    value = (*value + shift) % num_points;
+    if (counts != nullptr) ++counts->noisy;
+  }
+  if (value && drop_u < faults.dropped_observations) {
+    value.reset();
+    if (counts != nullptr) ++counts->dropped;
+  }
+  return value;
+}
+
+// throws EpisodeTimeout when the episode has run past its limit
+void CheckDeadline(const EpisodeOptions& options, Clock::time_point start, int tau) {
+  if (options.wall_time_limit_s <= 0) return;
+  if (Seconds(Clock::now() - start) <= options.wall_time_limit_s) return;
+  char limit[32];
+  std::snprintf(limit, sizeof(limit), "%g", options.wall_time_limit_s);
+  throw EpisodeTimeout(std::string("episode exceeded its wall-clock limit of ") + limit +
+                       " s at timestep " + std::to_string(tau));
+}
+
 void AppendRoute(const WorldObservation& obs, std::vector<int>* route) {
   if (obs.objects.empty() || !obs.objects[0]) return;
   if (route->empty() || route->back() != *obs.objects[0]) route->push_back(*obs.objects[0]);
 }
 
 }  // namespace
+
+ObservationFaultStreams::ObservationFaultStreams(std::uint64_t seed)
+    : noise(MixSeed(seed, kFaultStreamObservationNoise)),
+      drop(MixSeed(seed, kFaultStreamDroppedObservations)) {}
+
+WorldObservation PerturbObservation(const WorldObservation& truth, const FaultSettings& faults,
+                                    int num_points, ObservationFaultStreams* streams,
+                                    ObservationFaultCounts* counts) {
+  WorldObservation seen = truth;
+  for (std::optional<int>& hand : seen.hands) {
+    hand = PerturbValue(hand, faults, num_points, streams, counts);
+  }
+  for (std::optional<int>& object : seen.objects) {
+    object = PerturbValue(object, faults, num_points, streams, counts);
+  }
+  return seen;
+}
 
 CaseModels BuildCaseModels(const Scenario& scenario, const Case& c, AgentKind kind) {
   CaseModels models;
@@ -36,7 +85,7 @@ std::string DecisionOutcomeName(const DecisionRecord& decision) {
 }
 
 EpisodeResult RunEpisode(const Scenario& scenario, const Case& c, const CaseModels& models,
-                         std::uint64_t seed, World& world) {
+                         std::uint64_t seed, World& world, const EpisodeOptions& options) {
   if (models.controllers.size() != scenario.robots.size()) {
     throw std::invalid_argument("RunEpisode: expected one model per robot (" +
                                 std::to_string(scenario.robots.size()) + "), found " +
@@ -56,8 +105,14 @@ EpisodeResult RunEpisode(const Scenario& scenario, const Case& c, const CaseMode
   std::vector<std::optional<ControllerModel>> rewritten(n);
   for (std::size_t i = 0; i < n; ++i) controllers[i] = &models.controllers[i];
   std::vector<core::AgentBeliefs> beliefs(n);
-  const core::AgentOptions options = MakeAgentOptions(scenario.agent);
+  const core::AgentOptions agent_options = MakeAgentOptions(scenario.agent);
   core::Rng rng(seed);
+  // the observation faults draw from their own streams; off, the agents see the truth
+  const bool perturb =
+      scenario.faults.observation_noise > 0 || scenario.faults.dropped_observations > 0;
+  ObservationFaultStreams fault_streams(seed);
+  ObservationFaultCounts fault_counts;
+  const int num_points = static_cast<int>(scenario.grid.points.size());
 
   world.Reset(c, seed);
   int target = c.target;
@@ -65,6 +120,7 @@ EpisodeResult RunEpisode(const Scenario& scenario, const Case& c, const CaseMode
   ep.success = world.IsSuccess(target);
 
   for (int tau = 0; tau < c.T && !ep.success; ++tau) {
+    world.BeginTimestep(tau);
     // events of this timestep, in file order
     for (const Event& e : c.events) {
       if (e.at != tau) continue;
@@ -80,12 +136,16 @@ EpisodeResult RunEpisode(const Scenario& scenario, const Case& c, const CaseMode
       }
     }
     // observe o_tau, then the controllers in order until one moves
-    const WorldObservation obs = world.Observe();
+    const WorldObservation truth = world.Observe();
+    const WorldObservation obs = perturb ? PerturbObservation(truth, scenario.faults, num_points,
+                                                              &fault_streams, &fault_counts)
+                                         : truth;
     for (std::size_t i = 0; i < n; ++i) {
+      CheckDeadline(options, start, tau);
       const ControllerModel& cm = *controllers[i];
       const core::Observation o = ToModelObservation(cm, obs);
       const Clock::time_point t0 = Clock::now();
-      const core::Decision d = core::Decide(cm.model, options, beliefs[i], o, rng);
+      const core::Decision d = core::Decide(cm.model, agent_options, beliefs[i], o, rng);
       const double latency_us = 1e6 * Seconds(Clock::now() - t0);
       // its own choice forms its next prior (pymdp Agent.action)
       beliefs[i] = core::Remember(d, d.action);
@@ -100,6 +160,7 @@ EpisodeResult RunEpisode(const Scenario& scenario, const Case& c, const CaseMode
       rec.sent = rec.action.robot == cm.controller && !rec.action.is_stop();
       if (rec.sent) {
         const ActionResult outcome = world.Apply(rec.action);
+        CheckDeadline(options, start, tau);
         rec.outcome = outcome.outcome;
         rec.outcome_text = outcome.text;
         if (outcome.outcome == Outcome::kFailed) ++ep.failures;
@@ -119,6 +180,11 @@ EpisodeResult RunEpisode(const Scenario& scenario, const Case& c, const CaseMode
     ep.success = world.IsSuccess(target);
   }
   ep.final_target = target;
+  const InjectedFaults injected = world.injected_faults();
+  ep.slips = injected.slips;
+  ep.disturbances = injected.disturbances;
+  ep.noisy_observations = fault_counts.noisy;
+  ep.dropped_observations = fault_counts.dropped;
   ep.sim_time_s = world.sim_time();
   ep.wall_time_s = Seconds(Clock::now() - start);
   return result;

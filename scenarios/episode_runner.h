@@ -5,8 +5,10 @@
 //   for each controller: create its generative model       (BuildCaseModels, reused by episodes)
 //   observe o_0
 //   for tau = 0 .. T-1:
+//     world.BeginTimestep(tau)                              (faults between timesteps)
 //     fire the case's events at tau (set_target rewrites every model's C; set_posture goes to
 //     the world)
+//     observe o_tau; the agents see it through the observation faults (PerturbObservation)
 //     for each controller in robot order:
 //       infer states, infer policies, choose an action     (core::Decide)
 //       if the action moves this controller: send it to the world and break
@@ -22,6 +24,8 @@
 // docs/method.md discusses what this means when a prediction is wrong.
 
 #include <cstdint>
+#include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -84,6 +88,13 @@ struct EpisodeRecord {
   double wall_time_s = 0.0;
   // Number of sent actions whose outcome was kFailed.
   int failures = 0;
+  // Injected faults (scenario `faults`): grasp slips and disturbances (World::injected_faults),
+  // observed values that reported another point, and observed values that went missing; all 0
+  // with faults off.
+  int slips = 0;
+  int disturbances = 0;
+  int noisy_observations = 0;
+  int dropped_observations = 0;
   // Grid indices of object 0: where it started, then every different point it was observed at
   // after a timestep (consecutive repeats dropped), e.g. P7, Int, P5 for S1b.
   std::vector<int> object_route;
@@ -101,12 +112,65 @@ struct EpisodeResult {
   std::vector<DecisionRecord> decisions;
 };
 
+// Options of one episode that are not scenario data.
+struct EpisodeOptions {
+  // Wall-clock limit of the episode, s, >= 0; 0 (the default) sets none. RunEpisode checks it
+  // before each decision and after each World::Apply, and throws EpisodeTimeout when the time
+  // since the episode started exceeds it (a step in progress is not interrupted).
+  double wall_time_limit_s = 0.0;
+};
+
+// Thrown by RunEpisode when an episode runs past EpisodeOptions::wall_time_limit_s. what() is
+// e.g. "episode exceeded its wall-clock limit of 0.001 s at timestep 3".
+class EpisodeTimeout : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Counts of the observation faults (FaultSettings::observation_noise, dropped_observations)
+// applied by PerturbObservation.
+struct ObservationFaultCounts {
+  // Values that reported another grid point.
+  int noisy = 0;
+  // Values that went missing.
+  int dropped = 0;
+};
+
+// The random streams of the observation faults, one per fault, each a std::mt19937_64 seeded
+// from the episode seed and a constant of its own (MixSeed, scenarios/scenario.h), so that
+// turning one fault on does not change the draws of the other.
+struct ObservationFaultStreams {
+  // Draws of observation_noise (whether, and which other point) and of dropped_observations.
+  std::mt19937_64 noise;
+  std::mt19937_64 drop;
+  // Seeds both streams from `seed`.
+  explicit ObservationFaultStreams(std::uint64_t seed);
+};
+
+// Returns what the agents observe of `truth` under the observation faults of `faults` for a
+// grid of `num_points` points: each hand and object value (postures are always known) is first
+// replaced with probability observation_noise by a uniformly drawn other grid point (a value
+// that is std::nullopt stays so; with one point there is no other), then dropped (std::nullopt,
+// which ToModelObservation turns into core::kMissingObservation) with probability
+// dropped_observations. Every value takes two draws from streams->noise and one from
+// streams->drop whatever the settings and the values, so the draws of one observation never
+// depend on anything but the count of observations before it. Adds what it did to `counts`
+// when not null. With both probabilities 0 it returns a copy of `truth` (the draws are taken
+// all the same; RunEpisode does not call it then).
+WorldObservation PerturbObservation(const WorldObservation& truth, const FaultSettings& faults,
+                                    int num_points, ObservationFaultStreams* streams,
+                                    ObservationFaultCounts* counts);
+
 // Runs one episode of case `c` in `world` (which it resets with `seed`) with `models` (left
 // unchanged: a set_target event rewrites the C of an episode-local copy) and one core::Rng
-// seeded with `seed` for every draw of the episode.
-// Throws std::invalid_argument when `models` has not one model per robot.
+// seeded with `seed` for the agents' draws. World::BeginTimestep is called at the start of every
+// timestep. The agents see each observation through PerturbObservation (scenario.faults, streams
+// seeded from `seed`), while the episode record (route, placements, success) keeps the world's
+// true observations. Throws std::invalid_argument when `models` has not one model per robot,
+// EpisodeTimeout past options.wall_time_limit_s, and lets the world's exceptions (WorldFault)
+// through.
 EpisodeResult RunEpisode(const Scenario& scenario, const Case& c, const CaseModels& models,
-                         std::uint64_t seed, World& world);
+                         std::uint64_t seed, World& world, const EpisodeOptions& options = {});
 
 // Returns the object's route as labels joined by " -> " (e.g. "P7 -> Int -> P5").
 std::string RouteText(const Scenario& scenario, const std::vector<int>& route);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -11,6 +12,7 @@
 #include <mujoco/mujoco.h>
 #include <Eigen/Geometry>
 
+#include "core/action_selection.h"
 #include "sim/arm.h"
 
 namespace ecaif::scenarios {
@@ -51,12 +53,17 @@ std::string RobotPrefix(const Robot& robot) {
   return prefix;
 }
 
-// splitmix64
-std::uint64_t Mix(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (stream + 1);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
+// MuJoCo's messages on one line, or what the status says when MuJoCo wrote none
+std::string FaultCause(const std::vector<std::string>& messages, sim::SimStatus status) {
+  std::string cause;
+  for (const std::string& message : messages) {
+    std::string line = message;
+    std::replace(line.begin(), line.end(), '\n', ' ');
+    cause += (cause.empty() ? "" : "; ") + line;
+  }
+  if (!cause.empty()) return cause;
+  return status == sim::SimStatus::kUnstable ? "NaN, Inf or huge value in the state"
+                                             : "MuJoCo counted a warning";
 }
 
 bool InsideZone(const SafetyZone& zone, double x, double y) {
@@ -116,6 +123,11 @@ MujocoWorld::MujocoWorld(Scenario scenario, const MujocoWorldOptions& options)
   observer_.table_z = scenario_.grid.table_z;
   observer_.noise_std = options_.noise_std;
   options_.skills.table_z = scenario_.grid.table_z;
+  if (scenario_.faults.planner_time_limit > 0) {
+    options_.skills.plan_time_limit = scenario_.faults.planner_time_limit;
+  }
+  object_body_ = mj_name2id(&model, mjOBJ_BODY, "object");
+  if (object_body_ <= 0) throw std::invalid_argument("MujocoWorld: the scene has no body 'object'");
 
   hand_info_.resize(snapshot.hands.size());
   sim::MjDataPtr scratch(mj_makeData(&model));
@@ -220,7 +232,10 @@ void MujocoWorld::Reset(const Case& c, std::uint64_t seed) {
   skill_count_ = 0;
   last_skills_.clear();
   last_posture_result_ = sim::SkillResult{};
-  noise_rng_ = std::make_unique<std::mt19937_64>(Mix(seed, 1));
+  noise_rng_ = std::make_unique<std::mt19937_64>(MixSeed(seed, 1));
+  slip_rng_.seed(MixSeed(seed, kFaultStreamGraspSlip));
+  disturbance_rng_.seed(MixSeed(seed, kFaultStreamDisturbance));
+  injected_ = InjectedFaults{};
 
   // the keyframe, then the initial state of the case (arms at rest in their postures, servos
   // holding them, the object's seeded start pose); the skill runner is rebuilt afterwards so
@@ -238,7 +253,7 @@ void MujocoWorld::Reset(const Case& c, std::uint64_t seed) {
       state.ctrl[binding.servos[j]] = q[j];
     }
   }
-  std::mt19937_64 rng(Mix(seed, 0));
+  std::mt19937_64 rng(MixSeed(seed, 0));
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const double dx = options_.jitter_xy * unit(rng);
   const double dy = options_.jitter_xy * unit(rng);
@@ -254,7 +269,7 @@ void MujocoWorld::Reset(const Case& c, std::uint64_t seed) {
   state.qpos[object_qpos_ + 5] = q1.y();
   state.qpos[object_qpos_ + 6] = q1.z();
   // one friction factor per group, from its own stream of the seed
-  std::mt19937_64 friction_rng(Mix(seed, 2));
+  std::mt19937_64 friction_rng(MixSeed(seed, 2));
   for (const auto& group : friction_groups_) {
     const double factor = 1.0 + options_.friction_jitter * unit(friction_rng);
     for (const auto& [geom, nominal] : group) simulation_->SetGeomFriction(geom, factor * nominal);
@@ -263,7 +278,9 @@ void MujocoWorld::Reset(const Case& c, std::uint64_t seed) {
   simulation_->RestoreState(state);
   const int settle_steps =
       static_cast<int>(std::round(options_.settle_time / simulation_->model().opt.timestep));
+  time_origin_ = simulation_->data().time;
   simulation_->Step(settle_steps);
+  CheckPhysics("Reset (settling)");
   time_origin_ = simulation_->data().time;
   object_rest_z_ = simulation_->data().qpos[object_qpos_ + 2];
 
@@ -278,6 +295,8 @@ void MujocoWorld::Reset(const Case& c, std::uint64_t seed) {
     configs.push_back(config);
   }
   skills_ = std::make_unique<sim::SkillRunner>(*simulation_, configs, options_.skills);
+  nominal_rest_.clear();
+  for (int r = 0; r < num_robots; ++r) nominal_rest_.push_back(skills_->rest_configuration(r));
   applied_ = 0;
   frames_.clear();
   RecordFrame("t=0 start");
@@ -309,7 +328,7 @@ WorldObservation MujocoWorld::Observe() const {
   return obs;
 }
 
-std::uint64_t MujocoWorld::NextSeed() { return Mix(seed_, 1000 + skill_count_++); }
+std::uint64_t MujocoWorld::NextSeed() { return MixSeed(seed_, 1000 + skill_count_++); }
 
 ActionResult MujocoWorld::Apply(const RobotAction& action) {
   const ActionResult result = ApplyAction(action);
@@ -338,9 +357,11 @@ ActionResult MujocoWorld::ApplyAction(const RobotAction& action) {
   const int r = robots_[action.robot].skill_index;
   const bool holding = skills_->Holding(r);
   const Eigen::Vector2d p_W(point.xy[0], point.xy[1]);
+  const std::string name = ActionName(scenario_, action);
   const sim::SkillResult skill =
-      holding ? skills_->Place(r, p_W, NextSeed()) : skills_->Pick(r, p_W, NextSeed());
+      holding ? skills_->Place(r, p_W, NextSeed(), NextSlip()) : skills_->Pick(r, p_W, NextSeed());
   last_skills_.push_back(skill);
+  CheckPhysics(name);
   const std::string verb = robot.name + (holding ? " placing at " : " picking at ") + label;
   const bool moved = skill.sim_time > 0.0;
   switch (skill.outcome) {
@@ -376,6 +397,7 @@ ActionResult MujocoWorld::ApplyAction(const RobotAction& action) {
   if (skill.outcome != sim::SkillOutcome::kUnstable && !skills_->Holding(r)) {
     const sim::SkillResult back = skills_->ReturnToRest(r, NextSeed());
     last_skills_.push_back(back);
+    CheckPhysics(name + " (return to rest)");
     text += back.outcome == sim::SkillOutcome::kOk
                 ? "; returned to rest"
                 : std::string("; return to rest: ") + sim::SkillOutcomeName(back.outcome) + " (" +
@@ -394,7 +416,10 @@ void MujocoWorld::SetPosture(int robot, int posture) {
   const Eigen::VectorXd& q = robots_[robot].posture_q[posture];
   last_posture_result_ = sim::SkillResult{};
   if (q.size() == 0) return;
+  nominal_rest_[robot] = q;
   last_posture_result_ = skills_->SetRestPosture(robots_[robot].skill_index, q, NextSeed());
+  CheckPhysics(scenario_.robots[robot].name + " posture " +
+               scenario_.robots[robot].postures[posture].name);
   RecordFrame("t=" + std::to_string(applied_) + " " + scenario_.robots[robot].name + " posture " +
               scenario_.robots[robot].postures[posture].name);
 }
@@ -420,5 +445,103 @@ bool MujocoWorld::IsSuccess(int target) const {
 }
 
 double MujocoWorld::sim_time() const { return simulation_->data().time - time_origin_; }
+
+void MujocoWorld::CheckPhysics(const std::string& during) const {
+  const sim::SimStatus status = simulation_->Status();
+  if (status == sim::SimStatus::kOk) return;
+  char time[48];
+  std::snprintf(time, sizeof(time), "%.3f", simulation_->first_fault_time() - time_origin_);
+  throw WorldFault(std::string("MuJoCo ") +
+                   (status == sim::SimStatus::kUnstable ? "unstable" : "warning") + " during " +
+                   during + " at sim time " + time +
+                   " s: " + FaultCause(sim::TakeMujocoMessages(), status));
+}
+
+std::optional<sim::GripSlip> MujocoWorld::NextSlip() {
+  const GraspSlipFault& fault = scenario_.faults.grasp_slip;
+  if (fault.probability <= 0) return std::nullopt;
+  // two draws per carry: whether, and when in the carry
+  const double happens = core::UniformUnit(slip_rng_);
+  const double start = core::UniformUnit(slip_rng_);
+  if (happens >= fault.probability) return std::nullopt;
+  ++injected_.slips;
+  sim::GripSlip slip;
+  slip.start_fraction = start;
+  slip.force_scale = fault.force_scale;
+  slip.duration = fault.duration;
+  return slip;
+}
+
+void MujocoWorld::BeginTimestep(int tau) {
+  const DisturbanceFault& fault = scenario_.faults.disturbance;
+  if (fault.probability <= 0) return;
+  // the same draws every timestep: whether, the push, and one offset per joint of the robot
+  const double happens = core::UniformUnit(disturbance_rng_);
+  const double push = core::UniformUnit(disturbance_rng_);
+  const double angle = core::UniformUnit(disturbance_rng_);
+  Eigen::VectorXd offset;
+  if (fault.robot >= 0) {
+    offset.resize(robots_[fault.robot].arm.size());
+    for (int j = 0; j < offset.size(); ++j) {
+      offset[j] = fault.joint_offset * (2.0 * core::UniformUnit(disturbance_rng_) - 1.0);
+    }
+  }
+  if (happens >= fault.probability) return;
+  ++injected_.disturbances;
+  const std::string during = "a disturbance before timestep " + std::to_string(tau);
+  if (fault.object_push > 0) {
+    PushObject(fault.object_push * push, 2.0 * 3.14159265358979323846 * angle);
+    CheckPhysics(during + " (object push)");
+  }
+  if (fault.robot >= 0 && fault.joint_offset > 0 && !skills_->Holding(fault.robot)) {
+    const RobotBinding& binding = robots_[fault.robot];
+    const mjModel& model = simulation_->model();
+    Eigen::VectorXd q = nominal_rest_[fault.robot] + offset;
+    // stay inside the joint limits
+    for (int j = 0; j < binding.arm.size(); ++j) {
+      const int joint = mj_name2id(&model, mjOBJ_JOINT, binding.arm.joint_names[j].c_str());
+      if (joint >= 0 && model.jnt_limited[joint]) {
+        q[j] = std::clamp(q[j], model.jnt_range[2 * joint], model.jnt_range[2 * joint + 1]);
+      }
+    }
+    last_posture_result_ = skills_->SetRestPosture(binding.skill_index, q, NextSeed());
+    CheckPhysics(during + " (" + scenario_.robots[fault.robot].name + " rest offset)");
+  }
+}
+
+void MujocoWorld::PushObject(double distance, double angle) {
+  for (std::size_t r = 0; r < robots_.size(); ++r) {
+    if (skills_->Holding(static_cast<int>(r))) return;
+  }
+  const mjModel& model = simulation_->model();
+  const mjData& data = simulation_->data();
+  const double dt = model.opt.timestep;
+  const double mass = model.body_mass[object_body_];
+  // sliding friction of the object on the table (MuJoCo takes the larger coefficient)
+  const int geom = mj_name2id(&model, mjOBJ_GEOM, "object_geom");
+  const int table = mj_name2id(&model, mjOBJ_GEOM, "table");
+  double mu = geom >= 0 ? model.geom_friction[3 * geom] : 0.0;
+  if (table >= 0) mu = std::max(mu, model.geom_friction[3 * table]);
+  const double weight = mass * -model.opt.gravity[2];
+  const Eigen::Vector2d p0(data.qpos[object_qpos_], data.qpos[object_qpos_ + 1]);
+  const Eigen::Vector2d goal = p0 + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+  const int push_steps = static_cast<int>(std::round(options_.push_time / dt));
+  for (int k = 0; k < push_steps; ++k) {
+    const Eigen::Vector2d p(data.qpos[object_qpos_], data.qpos[object_qpos_ + 1]);
+    const Eigen::Vector2d v(data.qvel[model.jnt_dofadr[model.body_jntadr[object_body_]]],
+                            data.qvel[model.jnt_dofadr[model.body_jntadr[object_body_]] + 1]);
+    const Eigen::Vector2d error = goal - p;
+    Eigen::Vector2d f = mass * (options_.push_kp * error - options_.push_kd * v);
+    if (error.norm() > 1e-3) f += mu * weight * error.normalized();
+    // the force acts at the centre of mass; the torque moves its line of action down to the
+    // table plane, where friction acts, so that the push does not tip the object
+    const Eigen::Vector3d f_W(f.x(), f.y(), 0.0);
+    const Eigen::Vector3d r_W(0.0, 0.0, scenario_.grid.table_z - data.xipos[3 * object_body_ + 2]);
+    simulation_->SetBodyWrench(object_body_, f_W, r_W.cross(f_W));
+    if (simulation_->Step(1) == sim::SimStatus::kUnstable) break;
+  }
+  simulation_->SetBodyWrench(object_body_, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  simulation_->Step(static_cast<int>(std::round(options_.push_settle_time / dt)));
+}
 
 }  // namespace ecaif::scenarios

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -55,6 +56,16 @@ struct MujocoWorldOptions {
   // Observation noise: standard deviation (m, >= 0) of the Gaussian noise on every observed x
   // and y, drawn from an RNG seeded by Reset's seed; 0 (the default) observes exactly.
   double noise_std = 0.0;
+  // How a disturbance pushes the object (FaultSettings::disturbance.object_push): a horizontal
+  // force at the object's centre of mass, with the torque that puts its line of action on the
+  // table plane (so the push does not tip the object), servoing the object towards the pushed
+  // position (gains 1/s^2 and 1/s, times the object's mass, plus its sliding friction) for
+  // push_time s, after which the force is removed and the object left to come to rest for
+  // push_settle_time s.
+  double push_kp = 100.0;
+  double push_kd = 20.0;
+  double push_time = 0.5;
+  double push_settle_time = 0.3;
 
   // The validated per-robot settings, sim::DefaultRobotConfig of "cobotta" and "ur5e".
   static std::map<std::string, sim::RobotConfig> DefaultRobotConfigs();
@@ -88,12 +99,13 @@ class MujocoWorld final : public World {
   MujocoWorld& operator=(const MujocoWorld&) = delete;
 
   // Restores the keyframe, puts every robot whose initial posture (the case's) has a q in that
-  // configuration, jitters the object's start pose and the object and pad friction from `seed`
-  // alone (MujocoWorldOptions; the friction is set from the nominal values of the loaded model
-  // each time, so nothing carries over from an earlier episode) and lets the physics settle for
-  // settle_time. sim_time() restarts at 0: a reused world then behaves exactly like a new one
-  // reset with the same case and seed. Throws std::invalid_argument when the case's posture list
-  // does not have one valid entry per robot.
+  // configuration, seeds the fault streams of the scenario's `faults` from `seed`, jitters the
+  // object's start pose and the object and pad friction from `seed` alone (MujocoWorldOptions; the
+  // friction is set from the nominal values of the loaded model each time, so nothing carries over
+  // from an earlier episode) and lets the physics settle for settle_time. sim_time() restarts at 0:
+  // a reused world then behaves exactly like a new one reset with the same case and seed. Throws
+  // std::invalid_argument when the case's posture list does not have one valid entry per robot,
+  // WorldFault when the settling is unstable.
   void Reset(const Case& c, std::uint64_t seed) override;
 
   // Reads the simulation through sim::Discretize with the scenario's grid and tolerance: the
@@ -109,15 +121,17 @@ class MujocoWorld final : public World {
   // returns to rest (kMoved). No IK solution before any motion: kInfeasible; a blocked pose or
   // no collision-free path before any motion: kBlocked (the hand, holding or not, stays where
   // it was). Anything that fails part way (grasp lost, timeout, a path not found after the arm
-  // moved, unstable physics) is kFailed with the skill's detail; a robot that is then not
-  // holding the object tries to return to rest. Throws std::invalid_argument for a robot or
-  // point index out of range.
+  // moved) is kFailed with the skill's detail; a robot that is then not holding the object
+  // tries to return to rest. A carry may suffer a seeded grasp slip (the scenario's
+  // faults.grasp_slip; sim::GripSlip). Throws std::invalid_argument for a robot or point index
+  // out of range, and WorldFault when the physics became unstable or MuJoCo warned (see
+  // WorldFault; then, and after any other call that throws WorldFault, only Reset may follow).
   ActionResult Apply(const RobotAction& action) override;
 
   // Makes the posture's q the robot's rest configuration and moves there physically
   // (sim::SkillRunner::SetRestPosture); a posture without q only changes the observed posture
   // index. The outcome of the motion is kept in last_posture_result(). Throws
-  // std::invalid_argument for indices out of range.
+  // std::invalid_argument for indices out of range, WorldFault as Apply.
   void SetPosture(int robot, int posture) override;
 
   // True when object 0 lies on the table (its centre within 3 mm of its resting height) within
@@ -127,6 +141,16 @@ class MujocoWorld final : public World {
 
   // Simulated time since the end of Reset's settling, s.
   double sim_time() const override;
+
+  // The disturbance of the scenario's `faults` (FaultSettings::disturbance): with its
+  // probability, pushes a resting object (MujocoWorldOptions::push_*) and offsets the
+  // configured robot's rest configuration (unless it holds the object), which then moves there
+  // physically (sim::SkillRunner::SetRestPosture). Draws the same numbers from its own stream
+  // every timestep, whatever happens. Nothing when the disturbance is off.
+  void BeginTimestep(int tau) override;
+
+  // Grasp slips and disturbances injected since the last Reset.
+  InjectedFaults injected_faults() const override { return injected_; }
 
   // The outcome of the last SetPosture motion (kOk with sim_time 0 before any).
   const sim::SkillResult& last_posture_result() const { return last_posture_result_; }
@@ -152,6 +176,10 @@ class MujocoWorld final : public World {
   // The simulation, read-only (for rendering and tests).
   const sim::Simulation& simulation() const { return *simulation_; }
 
+  // The options in effect: those given, with the skills' table_z from the grid and their
+  // plan_time_limit from faults.planner_time_limit when that is set.
+  const MujocoWorldOptions& options() const { return options_; }
+
  private:
   struct RobotBinding;
 
@@ -161,6 +189,14 @@ class MujocoWorld final : public World {
   ActionResult ApplyAction(const RobotAction& action);
   // Renders the current state and appends it to frames_ with `label`, when recording.
   void RecordFrame(const std::string& label);
+  // Throws WorldFault naming `during` and MuJoCo's messages when the simulation's status is not
+  // kOk.
+  void CheckPhysics(const std::string& during) const;
+  // The grasp slip of the next carry, drawn from the slip stream (two draws per carry).
+  std::optional<sim::GripSlip> NextSlip();
+  // Pushes the object towards p_W + distance * (cos angle, sin angle) (MujocoWorldOptions::
+  // push_*), unless a hand holds it.
+  void PushObject(double distance, double angle);
 
   Scenario scenario_;
   MujocoWorldOptions options_;
@@ -181,6 +217,13 @@ class MujocoWorld final : public World {
   // with the nominal coefficients of the loaded model
   std::vector<std::vector<std::pair<int, Eigen::Vector3d>>> friction_groups_;
   mutable std::unique_ptr<std::mt19937_64> noise_rng_;
+  // fault streams (seeded at Reset), counts, and each robot's rest configuration before any
+  // disturbance (its posture's)
+  std::mt19937_64 slip_rng_;
+  std::mt19937_64 disturbance_rng_;
+  InjectedFaults injected_;
+  std::vector<Eigen::VectorXd> nominal_rest_;
+  int object_body_ = -1;
   sim::SkillResult last_posture_result_;
   std::vector<sim::SkillResult> last_skills_;
   bool record_frames_ = false;

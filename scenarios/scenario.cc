@@ -678,13 +678,85 @@ void ParseCases(const Context& ctx, const YAML::Node& node, ParseState* state) {
   }
 }
 
+// --- faults -----------------------------------------------------------------
+
+double ReadProbability(const Context& ctx, const YAML::Node& node, const std::string& path) {
+  return ReadDoubleIn(ctx, node, path, 0.0, false, 1.0, false);
+}
+
+void ParseGraspSlip(const Context& ctx, const YAML::Node& node, GraspSlipFault* f) {
+  const std::string path = "faults.grasp_slip";
+  CheckMap(ctx, node, path, {"probability", "force_scale", "duration"});
+  if (YAML::Node v = node["probability"]; v.IsDefined())
+    f->probability = ReadProbability(ctx, v, path + ".probability");
+  if (YAML::Node v = node["force_scale"]; v.IsDefined())
+    f->force_scale = ReadDoubleIn(ctx, v, path + ".force_scale", 0.0, false, 1.0, true);
+  if (YAML::Node v = node["duration"]; v.IsDefined())
+    f->duration = ReadDoubleIn(ctx, v, path + ".duration", 0.0, true, 1e3, false);
+}
+
+void ParseDisturbance(const Context& ctx, const YAML::Node& node, const Scenario& s,
+                      DisturbanceFault* f) {
+  const std::string path = "faults.disturbance";
+  CheckMap(ctx, node, path, {"probability", "object_push", "robot", "joint_offset"});
+  if (YAML::Node v = node["probability"]; v.IsDefined())
+    f->probability = ReadProbability(ctx, v, path + ".probability");
+  if (YAML::Node v = node["object_push"]; v.IsDefined())
+    f->object_push = ReadDoubleIn(ctx, v, path + ".object_push", 0.0, false, 1.0, false);
+  if (YAML::Node v = node["robot"]; v.IsDefined()) {
+    const std::string name = v.IsNull() ? std::string() : ReadString(ctx, v, path + ".robot");
+    f->robot = name.empty() ? -1 : FindRobot(s, name);
+    if (!name.empty() && f->robot < 0) {
+      std::vector<std::string> names;
+      for (const Robot& r : s.robots) names.push_back(r.name);
+      Fail(ctx, v,
+           "expected a robot name (" + Join(names) + ") or nothing for " + path +
+               ".robot, found '" + name + "'");
+    }
+  }
+  if (YAML::Node v = node["joint_offset"]; v.IsDefined())
+    f->joint_offset = ReadDoubleIn(ctx, v, path + ".joint_offset", 0.0, false, 3.2, false);
+}
+
+void ParseFaults(const Context& ctx, const YAML::Node& node, const Scenario& s, FaultSettings* f) {
+  CheckMap(ctx, node, "faults",
+           {"grasp_slip", "observation_noise", "dropped_observations", "planner_time_limit",
+            "disturbance"});
+  if (YAML::Node v = node["grasp_slip"]; v.IsDefined()) ParseGraspSlip(ctx, v, &f->grasp_slip);
+  if (YAML::Node v = node["observation_noise"]; v.IsDefined())
+    f->observation_noise = ReadProbability(ctx, v, "faults.observation_noise");
+  if (YAML::Node v = node["dropped_observations"]; v.IsDefined())
+    f->dropped_observations = ReadProbability(ctx, v, "faults.dropped_observations");
+  if (YAML::Node v = node["planner_time_limit"]; v.IsDefined()) {
+    f->planner_time_limit =
+        ReadDoubleIn(ctx, v, "faults.planner_time_limit", 0.0, false, 1e3, false);
+  }
+  if (YAML::Node v = node["disturbance"]; v.IsDefined())
+    ParseDisturbance(ctx, v, s, &f->disturbance);
+}
+
+// true when every fault setting has its default value
+bool DefaultFaults(const FaultSettings& f) {
+  const FaultSettings d;
+  return f.grasp_slip.probability == d.grasp_slip.probability &&
+         f.grasp_slip.force_scale == d.grasp_slip.force_scale &&
+         f.grasp_slip.duration == d.grasp_slip.duration &&
+         f.observation_noise == d.observation_noise &&
+         f.dropped_observations == d.dropped_observations &&
+         f.planner_time_limit == d.planner_time_limit &&
+         f.disturbance.probability == d.disturbance.probability &&
+         f.disturbance.object_push == d.disturbance.object_push &&
+         f.disturbance.robot == d.disturbance.robot &&
+         f.disturbance.joint_offset == d.disturbance.joint_offset;
+}
+
 // --- top level --------------------------------------------------------------
 
 void ParseTop(const Context& ctx, const YAML::Node& root, ParseState* state) {
   Scenario* s = state->scenario;
   CheckMap(ctx, root, "the scenario",
            {"format", "name", "description", "scene", "grid", "robots", "objects", "cases", "agent",
-            "seed"});
+            "faults", "seed"});
   if (YAML::Node v = Get(ctx, root, "format", "the scenario", true); v.IsDefined()) {
     const std::string format = ReadString(ctx, v, "format");
     if (ctx.partial || format != kScenarioFormat) {
@@ -704,6 +776,7 @@ void ParseTop(const Context& ctx, const YAML::Node& root, ParseState* state) {
   if (YAML::Node v = Get(ctx, root, "objects", "the scenario", true); v.IsDefined())
     ParseObjects(ctx, v, s);
   if (YAML::Node v = root["agent"]; v.IsDefined()) ParseAgent(ctx, v, &s->agent);
+  if (YAML::Node v = root["faults"]; v.IsDefined()) ParseFaults(ctx, v, *s, &s->faults);
   if (YAML::Node v = root["seed"]; v.IsDefined()) {
     std::uint64_t seed = 0;
     if (!v.IsScalar() || v.Scalar().rfind('-', 0) == 0 ||
@@ -924,6 +997,29 @@ std::string SaveScenario(const Scenario& s) {
   out << YAML::Key << "c_value" << YAML::Value << FormatDouble(a.c_value);
   out << YAML::EndMap;
 
+  // faults, only when some setting is not the default
+  if (!DefaultFaults(s.faults)) {
+    const FaultSettings& f = s.faults;
+    out << YAML::Key << "faults" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "grasp_slip" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "probability" << YAML::Value << FormatDouble(f.grasp_slip.probability);
+    out << YAML::Key << "force_scale" << YAML::Value << FormatDouble(f.grasp_slip.force_scale);
+    out << YAML::Key << "duration" << YAML::Value << FormatDouble(f.grasp_slip.duration);
+    out << YAML::EndMap;
+    out << YAML::Key << "observation_noise" << YAML::Value << FormatDouble(f.observation_noise);
+    out << YAML::Key << "dropped_observations" << YAML::Value
+        << FormatDouble(f.dropped_observations);
+    out << YAML::Key << "planner_time_limit" << YAML::Value << FormatDouble(f.planner_time_limit);
+    out << YAML::Key << "disturbance" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "probability" << YAML::Value << FormatDouble(f.disturbance.probability);
+    out << YAML::Key << "object_push" << YAML::Value << FormatDouble(f.disturbance.object_push);
+    out << YAML::Key << "robot" << YAML::Value
+        << (f.disturbance.robot >= 0 ? s.robots[f.disturbance.robot].name : std::string());
+    out << YAML::Key << "joint_offset" << YAML::Value << FormatDouble(f.disturbance.joint_offset);
+    out << YAML::EndMap;
+    out << YAML::EndMap;
+  }
+
   // cases
   out << YAML::Key << "cases" << YAML::Value << YAML::BeginSeq;
   for (const Case& c : s.cases) {
@@ -957,6 +1053,13 @@ std::string SaveScenario(const Scenario& s) {
   out << YAML::EndSeq;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
+}
+
+std::uint64_t MixSeed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
 }
 
 int FindPoint(const Grid& grid, std::string_view name) {

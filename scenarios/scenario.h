@@ -177,6 +177,72 @@ struct AgentSettings {
   double c_value = 1.0;
 };
 
+// A grasp slip fault (MuJoCo backend only; the symbolic world ignores it): during a carry (a
+// Move while the robot holds the object) the grip force drops for a while, so the object may
+// really fall.
+struct GraspSlipFault {
+  // Probability per carry that a slip happens, [0, 1]; 0 (the default) turns it off.
+  double probability = 0.0;
+  // Grip force multiplier during the slip, [0, 1) (0: the gripper goes slack).
+  double force_scale = 0.0;
+  // Length of the slip, simulated s, > 0; it starts at a seeded time inside the carry motion.
+  double duration = 0.3;
+};
+
+// A disturbance between timesteps (MuJoCo backend only; the symbolic world ignores it): with
+// `probability` per timestep, the object is pushed (a force applied for a short time, not a
+// teleport) and/or a robot's rest configuration is offset (it moves there physically).
+struct DisturbanceFault {
+  // Probability per timestep, [0, 1]; 0 (the default) turns it off.
+  double probability = 0.0;
+  // Largest push of the object, m, >= 0: the push aims at a seeded distance in [0, object_push]
+  // in a seeded direction on the table; 0 pushes nothing. A held object is not pushed.
+  double object_push = 0.0;
+  // Index of the robot whose rest configuration is offset, or -1 for none (the file names it;
+  // an empty name is none).
+  int robot = -1;
+  // Largest offset per joint of that robot's rest configuration from its posture's, rad, >= 0;
+  // each joint's offset is seeded, uniform in [-joint_offset, joint_offset]. A robot holding the
+  // object is not disturbed.
+  double joint_offset = 0.0;
+};
+
+// Faults injected into episodes, all seeded (each from its own stream of the episode seed, so
+// that turning one on does not change the draws of another) and off by default: with every
+// fault off an episode is exactly what it was before faults existed.
+struct FaultSettings {
+  // A grip force drop during carries (MuJoCo only).
+  GraspSlipFault grasp_slip;
+  // Per observed hand or object value and observation given to the agents: the probability that
+  // it reports a uniformly drawn other grid point instead, [0, 1] (a value observed as off the
+  // grid stays so). Both backends; the episode record keeps the true observations.
+  double observation_noise = 0.0;
+  // Per observed hand or object value and observation given to the agents: the probability that
+  // it is missing (core::kMissingObservation, a flat likelihood), [0, 1]. Both backends.
+  double dropped_observations = 0.0;
+  // Wall-time limit of the motion planner per path, s, >= 0; 0 keeps the skills' default
+  // (sim::SkillOptions::plan_time_limit). MuJoCo only.
+  double planner_time_limit = 0.0;
+  // A push of the object or an offset of a robot's rest configuration between timesteps.
+  DisturbanceFault disturbance;
+
+  // True when some fault is on (a probability or the planner limit is not 0).
+  bool any() const {
+    return grasp_slip.probability > 0 || observation_noise > 0 || dropped_observations > 0 ||
+           planner_time_limit > 0 || disturbance.probability > 0;
+  }
+};
+
+// Returns the seed of random stream `stream` of a seed: splitmix64 of the two. Every fault
+// draws from its own stream of the episode seed (the kFaultStream* constants), so that one seed
+// gives one result whatever the thread count and turning one fault on leaves the draws of the
+// others alone; the MuJoCo world seeds its jitter and its skills' streams the same way.
+std::uint64_t MixSeed(std::uint64_t seed, std::uint64_t stream);
+inline constexpr std::uint64_t kFaultStreamObservationNoise = 0x6f62736e6f697365ULL;
+inline constexpr std::uint64_t kFaultStreamDroppedObservations = 0x6f627364726f7073ULL;
+inline constexpr std::uint64_t kFaultStreamGraspSlip = 0x6772617370736c70ULL;
+inline constexpr std::uint64_t kFaultStreamDisturbance = 0x6469737475726262ULL;
+
 // A resolved scenario.
 struct Scenario {
   // Always kScenarioFormat after loading.
@@ -199,6 +265,8 @@ struct Scenario {
   std::vector<Case> cases;
   // Settings shared by every controller.
   AgentSettings agent;
+  // Injected faults (the file's `faults` section); all off by default.
+  FaultSettings faults;
   // Seed of the first episode (a run with N seeds uses seed .. seed + N - 1).
   std::uint64_t seed = 0;
 };
@@ -219,7 +287,8 @@ Scenario ParseScenario(const std::string& yaml, const std::string& label,
                        const std::string& base_dir, const std::vector<std::string>& overrides = {});
 
 // Returns the resolved scenario as YAML text in the file format (every default written out,
-// paths absolute); ParseScenario of it gives back an equal scenario.
+// paths absolute; the `faults` section only when some fault is on, so that a run without faults
+// writes what it wrote before faults existed); ParseScenario of it gives back an equal scenario.
 std::string SaveScenario(const Scenario& scenario);
 
 // Returns the grid index of the point whose name or alias is `name`, or -1 when there is none.

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,27 @@ struct WorldObservation {
   std::vector<int> postures;
 };
 
+// Thrown by a world when its physics can no longer be trusted: a MuJoCo instability (bad
+// qacc, NaN or huge values in the state) or a MuJoCo warning that makes the simulation
+// unreliable (contact or constraint buffer full, bad inertia, bad ctrl). what() names the cause,
+// e.g. "MuJoCo unstable during Move(UR5e,P7) at sim time 0.116 s: Nan, Inf or huge value in QACC
+// at DOF 0. The simulation is unstable. Time = 0.3160." (sim time as World::sim_time(), since
+// Reset; MuJoCo's own Time since the keyframe). The episode cannot go on; the world must be
+// rebuilt or reset before it is used again. The batch turns it into a failed row.
+class WorldFault : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// How many faults a world injected since its last Reset (scenario `faults`; see FaultSettings).
+struct InjectedFaults {
+  // Grasp slips started during carries.
+  int slips = 0;
+  // Disturbances between timesteps (a push of the object, an offset of a robot's rest
+  // configuration, or both, count as one).
+  int disturbances = 0;
+};
+
 // A world. Not thread-safe; one per episode at a time.
 class World {
  public:
@@ -90,6 +112,14 @@ class World {
 
   // Simulated time since Reset, seconds (0 in the symbolic world, which has no physics).
   virtual double sim_time() const = 0;
+
+  // Called by the episode runner at the start of timestep `tau` (0-based), before the case's
+  // events and the observation: the place for faults between timesteps (the MuJoCo world's
+  // disturbance). The default does nothing.
+  virtual void BeginTimestep(int tau) { static_cast<void>(tau); }
+
+  // The faults injected since the last Reset; the default (a world that injects none) is zeros.
+  virtual InjectedFaults injected_faults() const { return {}; }
 };
 
 }  // namespace ecaif::scenarios

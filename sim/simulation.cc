@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -34,50 +35,27 @@ extern "C" void HandleMujocoWarning(const char* message) {
   recorded_messages.emplace_back(message);
 }
 
-// The guarded frames below hold no object with a destructor: longjmp may leave them.
+// Runs `call` with MuJoCo errors caught: an error raised inside jumps back here and the
+// function returns false. The guarded frame holds no object with a destructor (longjmp may leave
+// it), and neither may `call`: a lambda capturing by reference that only calls into MuJoCo.
+template <typename Call>
+bool Guarded(const Call& call) {
+  std::jmp_buf jump;
+  std::jmp_buf* previous = active_jump;
+  active_jump = &jump;
+  if (setjmp(jump) != 0) {
+    active_jump = previous;
+    return false;
+  }
+  call();
+  active_jump = previous;
+  return true;
+}
+
 using StepFunction = void (*)(const mjModel*, mjData*);
 
-bool GuardedStep(StepFunction function, const mjModel* model, mjData* data) {
-  std::jmp_buf jump;
-  std::jmp_buf* previous = active_jump;
-  active_jump = &jump;
-  if (setjmp(jump) != 0) {
-    active_jump = previous;
-    return false;
-  }
-  function(model, data);
-  active_jump = previous;
-  return true;
-}
-
-bool GuardedLoad(const char* path, char* error, int error_size, mjModel** model) {
-  std::jmp_buf jump;
-  std::jmp_buf* previous = active_jump;
-  active_jump = &jump;
-  if (setjmp(jump) != 0) {
-    active_jump = previous;
-    return false;
-  }
-  *model = mj_loadXML(path, nullptr, error, error_size);
-  active_jump = previous;
-  return true;
-}
-
-bool GuardedMakeData(const mjModel* model, mjData** data) {
-  std::jmp_buf jump;
-  std::jmp_buf* previous = active_jump;
-  active_jump = &jump;
-  if (setjmp(jump) != 0) {
-    active_jump = previous;
-    return false;
-  }
-  *data = mj_makeData(model);
-  active_jump = previous;
-  return true;
-}
-
 void CallOrThrow(StepFunction function, const mjModel* model, mjData* data, const char* what) {
-  if (!GuardedStep(function, model, data)) {
+  if (!Guarded([&] { function(model, data); })) {
     recorded_messages.emplace_back(last_error);
     throw SimError(std::string("MuJoCo error in ") + what + ": " + last_error);
   }
@@ -152,7 +130,8 @@ MjModelPtr LoadModel(const std::filesystem::path& mjcf) {
   char error[1024] = {0};
   mjModel* raw = nullptr;
   const std::string path = mjcf.string();
-  if (!GuardedLoad(path.c_str(), error, sizeof(error), &raw)) {
+  const char* file = path.c_str();
+  if (!Guarded([&] { raw = mj_loadXML(file, nullptr, error, sizeof(error)); })) {
     throw SimError("cannot load '" + path + "': " + OneLine(last_error));
   }
   if (raw == nullptr) {
@@ -179,7 +158,8 @@ const char* SimStatusName(SimStatus status) {
 Simulation Simulation::Load(const std::filesystem::path& mjcf, const std::string& keyframe) {
   MjModelPtr model = LoadModel(mjcf);
   mjData* raw = nullptr;
-  if (!GuardedMakeData(model.get(), &raw) || raw == nullptr) {
+  const mjModel* m = model.get();
+  if (!Guarded([&] { raw = mj_makeData(m); }) || raw == nullptr) {
     throw SimError("cannot make data for '" + mjcf.string() + "': " + last_error);
   }
   Simulation simulation(std::move(model), MjDataPtr(raw));
@@ -223,6 +203,8 @@ void Simulation::ResetToKeyframe(const std::string& name) {
   if (key < 0) {
     throw SimError("no keyframe '" + name + "' in the model");
   }
+  EndForceWindows();
+  first_fault_time_ = std::numeric_limits<double>::quiet_NaN();
   mj_resetDataKeyframe(model_.get(), data_.get(), key);
   Forward();
 }
@@ -260,6 +242,70 @@ void Simulation::SetGeomFriction(int geom_id, const Eigen::Vector3d& friction) {
   std::copy_n(friction.data(), 3, model_->geom_friction + 3 * geom_id);
 }
 
+void Simulation::ScaleActuatorForce(int actuator_id, double scale, double t_end) {
+  if (actuator_id < 0 || actuator_id >= model_->nu) {
+    throw std::out_of_range("actuator id " + std::to_string(actuator_id) + " not in [0, " +
+                            std::to_string(model_->nu) + ")");
+  }
+  if (!std::isfinite(scale) || scale < 0 || std::isnan(t_end)) {
+    throw std::invalid_argument(
+        "ScaleActuatorForce: expected a finite scale >= 0 and an end time, got " +
+        std::to_string(scale) + " until " + std::to_string(t_end));
+  }
+  ForceWindow window;
+  window.actuator = actuator_id;
+  window.scale = scale;
+  window.t_end = t_end;
+  const auto same = std::find_if(force_windows_.begin(), force_windows_.end(),
+                                 [&](const ForceWindow& w) { return w.actuator == actuator_id; });
+  if (same != force_windows_.end()) {
+    // keep the nominal values the first window saved
+    window.nominal = same->nominal;
+    *same = window;
+    return;
+  }
+  const mjtNum* gain = model_->actuator_gainprm + mjNGAIN * actuator_id;
+  const mjtNum* bias = model_->actuator_biasprm + mjNBIAS * actuator_id;
+  const mjtNum* range = model_->actuator_forcerange + 2 * actuator_id;
+  window.nominal = {gain[0], bias[0], bias[1], bias[2], range[0], range[1]};
+  force_windows_.push_back(window);
+}
+
+void Simulation::ApplyForceWindows() {
+  const double now = data_->time;
+  for (auto it = force_windows_.begin(); it != force_windows_.end();) {
+    const double scale = now < it->t_end ? it->scale : 1.0;
+    const int id = it->actuator;
+    model_->actuator_gainprm[mjNGAIN * id] = scale * it->nominal[0];
+    for (int k = 0; k < 3; ++k) {
+      model_->actuator_biasprm[mjNBIAS * id + k] = scale * it->nominal[1 + k];
+    }
+    // a force-limited actuator: the limits scale too (the force is scale x nominal either way)
+    model_->actuator_forcerange[2 * id] = scale * it->nominal[4];
+    model_->actuator_forcerange[2 * id + 1] = scale * it->nominal[5];
+    it = now < it->t_end ? it + 1 : force_windows_.erase(it);
+  }
+}
+
+void Simulation::EndForceWindows() {
+  for (ForceWindow& window : force_windows_)
+    window.t_end = -std::numeric_limits<double>::infinity();
+  ApplyForceWindows();
+}
+
+void Simulation::SetBodyWrench(int body_id, const Eigen::Vector3d& f_W,
+                               const Eigen::Vector3d& tau_W) {
+  if (body_id <= 0 || body_id >= model_->nbody) {
+    throw std::out_of_range("body id " + std::to_string(body_id) + " not in [1, " +
+                            std::to_string(model_->nbody) + ")");
+  }
+  if (!f_W.allFinite() || !tau_W.allFinite()) {
+    throw std::invalid_argument("SetBodyWrench: expected a finite force and torque");
+  }
+  std::copy_n(f_W.data(), 3, data_->xfrc_applied + 6 * body_id);
+  std::copy_n(tau_W.data(), 3, data_->xfrc_applied + 6 * body_id + 3);
+}
+
 void Simulation::ApplyGravityCompensation() {
   for (int dof : compensated_dofs_) {
     data_->qfrc_applied[dof] = data_->qfrc_bias[dof];
@@ -268,11 +314,15 @@ void Simulation::ApplyGravityCompensation() {
 
 SimStatus Simulation::Step(int steps) {
   for (int i = 0; i < steps; ++i) {
+    if (!force_windows_.empty()) ApplyForceWindows();
+    const double t_start = data_->time;
     // step1 computes qfrc_bias of the current state; compensate before integrating
     CallOrThrow(mj_step1, model_.get(), data_.get(), "mj_step1");
     ApplyGravityCompensation();
     CallOrThrow(mj_step2, model_.get(), data_.get(), "mj_step2");
-    if (Status() == SimStatus::kUnstable) {
+    const SimStatus status = Status();
+    if (status != SimStatus::kOk && std::isnan(first_fault_time_)) first_fault_time_ = t_start;
+    if (status == SimStatus::kUnstable) {
       return SimStatus::kUnstable;
     }
   }
@@ -292,7 +342,7 @@ SimStatus Simulation::Status() const {
     }
   }
   for (int w = 0; w < mjNWARNING; ++w) {
-    if (d.warning[w].number > 0) {
+    if (w != mjWARN_VGEOMFULL && d.warning[w].number > 0) {
       return SimStatus::kWarning;
     }
   }

@@ -1,7 +1,9 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -133,14 +135,38 @@ class Simulation {
   // std::out_of_range for a bad id, std::invalid_argument for a negative or non-finite value.
   void SetGeomFriction(int geom_id, const Eigen::Vector3d& friction);
 
+  // Scales the force of actuator `actuator_id` (0 <= id < model.nu) by `scale` (finite, >= 0)
+  // for every step that starts before simulated time `t_end` (s): its gain, its bias and, when
+  // it is force-limited, its force range are the model's nominal values times `scale`, so the
+  // force it applies is `scale` times the nominal one (0 makes it slack). From the first step
+  // that starts at or after t_end on, the nominal values are back. A new window for the same
+  // actuator replaces the old one; ResetToKeyframe ends every window. A grasp slip is one such
+  // window on a gripper (sim/skills.h, GripSlip). Throws std::out_of_range for a bad id,
+  // std::invalid_argument for a negative or non-finite scale.
+  void ScaleActuatorForce(int actuator_id, double scale, double t_end);
+
+  // Applies the force f_W (N) and torque tau_W (N m), both in the world frame, at the centre of
+  // mass of body `body_id` (0 < id < model.nbody) on every following step (MuJoCo's
+  // xfrc_applied) until it is set again; zeros remove it, and ResetToKeyframe clears it. A
+  // disturbance pushing the object uses it. Throws std::out_of_range for a bad id,
+  // std::invalid_argument for a non-finite value.
+  void SetBodyWrench(int body_id, const Eigen::Vector3d& f_W, const Eigen::Vector3d& tau_W);
+
   // Advances the simulation by `steps` physics steps (>= 0) with gravity compensation. Stops
   // early and returns kUnstable when the state becomes unusable; throws SimError when MuJoCo
   // raises an error.
   SimStatus Step(int steps = 1);
 
-  // Health of the current state: kUnstable on NaN/huge values or a bad-qacc warning count,
-  // kWarning on any other MuJoCo warning count, else kOk.
+  // Health of the current state: kUnstable on NaN/huge values or a bad-qpos, bad-qvel or
+  // bad-qacc warning count, kWarning on any other MuJoCo warning count (contact or constraint
+  // buffer full, bad inertia, bad ctrl) except mjWARN_VGEOMFULL (a buffer of the renderer's
+  // scene, which says nothing about the physics), else kOk. Counts restart at ResetToKeyframe.
   SimStatus Status() const;
+
+  // Simulated time (s) at the start of the first step since the last ResetToKeyframe after which
+  // Status() was no longer kOk; NaN while every step so far ended kOk. (MuJoCo resets the data
+  // on a bad qacc, time included, so the time of the fault is kept here.)
+  double first_fault_time() const { return first_fault_time_; }
 
   // Copies the full dynamic state (see SimState).
   SimState SaveState() const;
@@ -159,8 +185,23 @@ class Simulation {
   void ApplyGravityCompensation();
   void Forward();
 
+  // A window of ScaleActuatorForce: the actuator, its scale and end time, and its nominal gain
+  // (gainprm[0]), bias (biasprm[0..2]) and force range (lower, upper).
+  struct ForceWindow {
+    int actuator = -1;
+    double scale = 1.0;
+    double t_end = 0.0;
+    std::array<mjtNum, 6> nominal{};
+  };
+  // Sets the scaled or nominal values of every window for a step starting now; drops the
+  // windows that have ended.
+  void ApplyForceWindows();
+  void EndForceWindows();
+
   MjModelPtr model_;
   MjDataPtr data_;
+  std::vector<ForceWindow> force_windows_;
+  double first_fault_time_ = std::numeric_limits<double>::quiet_NaN();
   // dof addresses that receive gravity compensation
   std::vector<int> compensated_dofs_;
   // ids of the tool sites, left and right pads of every hand, and the object body and geom

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 #include <stdexcept>
 #include <utility>
@@ -275,7 +276,7 @@ void SkillRunner::RunGripper(Robot& robot, double ctrl) {
 }
 
 SkillOutcome SkillRunner::Track(Robot& robot, const std::vector<Eigen::VectorXd>& path,
-                                double speed, std::string* detail) {
+                                double speed, std::string* detail, const GripSlip* slip) {
   const mjModel& model = simulation_.model();
   const double dt = model.opt.timestep;
   // arc length (max-norm, rad) at every path point
@@ -293,7 +294,19 @@ SkillOutcome SkillRunner::Track(Robot& robot, const std::vector<Eigen::VectorXd>
   }
   size_t segment = 0;
   const int steps = total > 0 ? static_cast<int>(std::ceil(duration / dt)) : 0;
+  // an injected slip starts at its fraction of the trajectory (on the first step for a path
+  // too short to have steps)
+  const int slip_step =
+      slip != nullptr ? 1 + static_cast<int>(std::floor(slip->start_fraction * steps)) : -1;
+  if (slip != nullptr && steps == 0) {
+    simulation_.ScaleActuatorForce(robot.gripper, slip->force_scale,
+                                   simulation_.data().time + slip->duration);
+  }
   for (int k = 1; k <= steps; ++k) {
+    if (k == slip_step) {
+      simulation_.ScaleActuatorForce(robot.gripper, slip->force_scale,
+                                     simulation_.data().time + slip->duration);
+    }
     const double t = k * dt;
     const double s = TrapezoidArc(t, total, speed, options_.acceleration);
     const double s_next = TrapezoidArc(t + dt, total, speed, options_.acceleration);
@@ -338,7 +351,8 @@ SkillOutcome SkillRunner::Track(Robot& robot, const std::vector<Eigen::VectorXd>
 }
 
 SkillResult SkillRunner::PlanAndTrack(Robot& robot, const Eigen::VectorXd& q_goal, bool carrying,
-                                      double speed, std::uint64_t seed, SkillResult result) {
+                                      double speed, std::uint64_t seed, SkillResult result,
+                                      const GripSlip* slip) {
   const mjModel& model = simulation_.model();
   MotionPlanRequest request;
   request.q_start = CurrentQ(robot);
@@ -357,7 +371,7 @@ SkillResult SkillRunner::PlanAndTrack(Robot& robot, const Eigen::VectorXd& q_goa
     result.detail = std::string("plan ") + PlanStatusName(plan.status) + " " + plan.message;
     return result;
   }
-  result.outcome = Track(robot, plan.dense_path, speed, &result.detail);
+  result.outcome = Track(robot, plan.dense_path, speed, &result.detail, slip);
   return result;
 }
 
@@ -380,48 +394,60 @@ SkillResult SkillRunner::GoTo(int index, const Eigen::Vector2d& p_W, std::uint64
   return result;
 }
 
+SkillOutcome SkillRunner::SolveAboveAndAt(Robot& robot, const Eigen::Vector2d& p_W, double z,
+                                          std::uint64_t seed, Eigen::VectorXd* q_above,
+                                          Eigen::VectorXd* q_at, std::string* detail) {
+  double yaw = 0.0;
+  const SkillOutcome above =
+      SolvePose(robot, {p_W.x(), p_W.y(), z + options_.approach_height}, CurrentQ(robot),
+                Mix(seed, 0), std::nullopt, q_above, &yaw, detail);
+  if (above != SkillOutcome::kOk) return above;
+  return SolvePose(robot, {p_W.x(), p_W.y(), z}, *q_above, Mix(seed, 1), yaw, q_at, nullptr,
+                   detail);
+}
+
+SkillOutcome SkillRunner::DescendGripLift(Robot& robot, const Eigen::VectorXd& q_above,
+                                          const Eigen::VectorXd& q_at, double descend_speed,
+                                          double grip_ctrl,
+                                          const std::function<double()>& after_grip,
+                                          std::string* detail) {
+  const double step = options_.planner_options.max_joint_step;
+  const SkillOutcome down = Track(robot, Interpolate(q_above, q_at, step), descend_speed, detail);
+  if (down != SkillOutcome::kOk) return down;
+  RunGripper(robot, grip_ctrl);
+  const double lift_speed = after_grip();
+  return Track(robot, Interpolate(q_at, q_above, step), lift_speed, detail);
+}
+
 SkillResult SkillRunner::Pick(int index, const Eigen::Vector2d& p_W, std::uint64_t seed) {
   Robot& robot = *robots_.at(index);
   const double t0 = simulation_.data().time;
-  const double step = options_.planner_options.max_joint_step;
   SkillResult result;
   // both poses first: a blocked or unreachable target moves nothing
   if (OutsideSafetyZone(robot.config, p_W, &result)) return result;
-  const double z_grasp = options_.table_z + options_.grasp_height;
   Eigen::VectorXd q_pre, q_grasp;
-  double yaw = 0.0;
-  result.outcome =
-      SolvePose(robot, {p_W.x(), p_W.y(), z_grasp + options_.approach_height}, CurrentQ(robot),
-                Mix(seed, 0), std::nullopt, &q_pre, &yaw, &result.detail);
-  if (result.outcome == SkillOutcome::kOk) {
-    result.outcome = SolvePose(robot, {p_W.x(), p_W.y(), z_grasp}, q_pre, Mix(seed, 1), yaw,
-                               &q_grasp, nullptr, &result.detail);
-  }
+  result.outcome = SolveAboveAndAt(robot, p_W, options_.table_z + options_.grasp_height, seed,
+                                   &q_pre, &q_grasp, &result.detail);
   if (result.outcome != SkillOutcome::kOk) {
     result.sim_time = simulation_.data().time - t0;
     return result;
   }
-  // approach with the gripper open, descend, close
+  // approach with the gripper open, descend, close, lift
   simulation_.SetControl(robot.gripper, robot.config.gripper_open);
   result = PlanAndTrack(robot, q_pre, false, robot.config.free_speed, Mix(seed, 2), result);
+  bool grasped = false;
   if (result.outcome == SkillOutcome::kOk) {
-    result.outcome = Track(robot, Interpolate(q_pre, q_grasp, step), robot.config.approach_speed,
-                           &result.detail);
+    result.outcome = DescendGripLift(
+        robot, q_pre, q_grasp, robot.config.approach_speed, 0.0,
+        [&] {
+          const HandSnapshot hand = simulation_.Observe().hands[robot.hand];
+          grasped = hand.holding && hand.gripper_opening > options_.min_grasp_opening;
+          // nothing between the fingers: reopen, lift, go back to rest (SPEC.md rule 5)
+          if (!grasped) RunGripper(robot, robot.config.gripper_open);
+          return grasped ? robot.config.lift_speed : robot.config.approach_speed;
+        },
+        &result.detail);
   }
-  if (result.outcome != SkillOutcome::kOk) {
-    result.sim_time = simulation_.data().time - t0;
-    return result;
-  }
-  RunGripper(robot, 0.0);
-  const HandSnapshot hand = simulation_.Observe().hands[robot.hand];
-  const bool grasped = hand.holding && hand.gripper_opening > options_.min_grasp_opening;
-  if (!grasped) {
-    // nothing between the fingers: reopen, lift, go back to rest (SPEC.md rule 5)
-    RunGripper(robot, robot.config.gripper_open);
-  }
-  result.outcome =
-      Track(robot, Interpolate(q_grasp, q_pre, step),
-            grasped ? robot.config.lift_speed : robot.config.approach_speed, &result.detail);
   if (result.outcome != SkillOutcome::kOk) {
     result.sim_time = simulation_.data().time - t0;
     return result;
@@ -438,43 +464,32 @@ SkillResult SkillRunner::Pick(int index, const Eigen::Vector2d& p_W, std::uint64
   return result;
 }
 
-SkillResult SkillRunner::Place(int index, const Eigen::Vector2d& p_W, std::uint64_t seed) {
+SkillResult SkillRunner::Place(int index, const Eigen::Vector2d& p_W, std::uint64_t seed,
+                               const std::optional<GripSlip>& slip) {
   Robot& robot = *robots_.at(index);
   const double t0 = simulation_.data().time;
-  const double step = options_.planner_options.max_joint_step;
   SkillResult result;
   if (OutsideSafetyZone(robot.config, p_W, &result)) return result;
-  const double z_place = options_.table_z + options_.grasp_height + options_.place_clearance;
   Eigen::VectorXd q_pre, q_place;
-  double yaw = 0.0;
-  result.outcome =
-      SolvePose(robot, {p_W.x(), p_W.y(), z_place + options_.approach_height}, CurrentQ(robot),
-                Mix(seed, 0), std::nullopt, &q_pre, &yaw, &result.detail);
-  if (result.outcome == SkillOutcome::kOk) {
-    result.outcome = SolvePose(robot, {p_W.x(), p_W.y(), z_place}, q_pre, Mix(seed, 1), yaw,
-                               &q_place, nullptr, &result.detail);
-  }
+  result.outcome = SolveAboveAndAt(
+      robot, p_W, options_.table_z + options_.grasp_height + options_.place_clearance, seed, &q_pre,
+      &q_place, &result.detail);
   if (result.outcome != SkillOutcome::kOk) {
     result.sim_time = simulation_.data().time - t0;
     return result;
   }
   // carry gently, set down, release, lift, rest
-  result = PlanAndTrack(robot, q_pre, true, robot.config.carry_speed, Mix(seed, 2), result);
+  result = PlanAndTrack(robot, q_pre, true, robot.config.carry_speed, Mix(seed, 2), result,
+                        slip ? &*slip : nullptr);
   if (result.outcome == SkillOutcome::kOk && !Holding(index)) {
     result.outcome = SkillOutcome::kGraspLost;
     result.detail = "object slipped while carrying";
   }
   if (result.outcome == SkillOutcome::kOk) {
-    result.outcome =
-        Track(robot, Interpolate(q_pre, q_place, step), robot.config.lift_speed, &result.detail);
+    result.outcome = DescendGripLift(
+        robot, q_pre, q_place, robot.config.lift_speed, robot.config.gripper_open,
+        [&] { return robot.config.approach_speed; }, &result.detail);
   }
-  if (result.outcome != SkillOutcome::kOk) {
-    result.sim_time = simulation_.data().time - t0;
-    return result;
-  }
-  RunGripper(robot, robot.config.gripper_open);
-  result.outcome =
-      Track(robot, Interpolate(q_place, q_pre, step), robot.config.approach_speed, &result.detail);
   if (result.outcome == SkillOutcome::kOk) {
     result =
         PlanAndTrack(robot, robot.q_rest, false, robot.config.free_speed, Mix(seed, 3), result);

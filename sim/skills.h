@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -121,6 +122,20 @@ struct SkillOptions {
   bool keep_grasp_yaw = true;
 };
 
+// A grasp slip, a fault injected into a carry: the gripper's force drops to `force_scale` times
+// its nominal value (Simulation::ScaleActuatorForce: gain, bias and force limit) for
+// `duration` s of simulated time, from `start_fraction` of the carry trajectory's duration on.
+// The gripper's command stays closed; the physics decides whether the object stays between the
+// fingers, and the force comes back after the window (re-gripping whatever is still there).
+struct GripSlip {
+  // Start of the slip as a fraction of the carry trajectory's duration, [0, 1).
+  double start_fraction = 0.0;
+  // Grip force multiplier during the slip, [0, 1).
+  double force_scale = 0.0;
+  // Length of the slip, simulated s, > 0 (it may outlast the carry motion).
+  double duration = 0.3;
+};
+
 // The skills a Move action becomes (SPEC.md section 3), executed on a Simulation by tracking
 // planned joint paths with the robots' position servos; grasps are contact and actuator force
 // only. The simulation (and its model) must outlive the runner. Each robot's rest
@@ -149,8 +164,11 @@ class SkillRunner {
   // above p_W (kOk) or, with nothing grasped, reopens and returns to rest (kNothingToGrasp).
   SkillResult Pick(int robot, const Eigen::Vector2d& p_W, std::uint64_t seed);
 
-  // Carries the held object above p_W, descends, opens, lifts and returns to rest.
-  SkillResult Place(int robot, const Eigen::Vector2d& p_W, std::uint64_t seed);
+  // Carries the held object above p_W, descends, opens, lifts and returns to rest. With
+  // `slip`, the grip force drops during the carry to the point above p_W (GripSlip); an object
+  // that is then no longer held ends the skill with kGraspLost.
+  SkillResult Place(int robot, const Eigen::Vector2d& p_W, std::uint64_t seed,
+                    const std::optional<GripSlip>& slip = std::nullopt);
 
   // Goes to the pre-grasp pose above p_W and stays there (no grasp).
   SkillResult GoTo(int robot, const Eigen::Vector2d& p_W, std::uint64_t seed);
@@ -171,13 +189,25 @@ class SkillRunner {
  private:
   struct Robot;
   SkillResult PlanAndTrack(Robot& robot, const Eigen::VectorXd& q_goal, bool carrying, double speed,
-                           std::uint64_t seed, SkillResult result);
+                           std::uint64_t seed, SkillResult result, const GripSlip* slip = nullptr);
   SkillOutcome Track(Robot& robot, const std::vector<Eigen::VectorXd>& path, double speed,
-                     std::string* detail);
+                     std::string* detail, const GripSlip* slip = nullptr);
   void RunGripper(Robot& robot, double ctrl);
   SkillOutcome SolvePose(Robot& robot, const Eigen::Vector3d& p_WT, const Eigen::VectorXd& seed_q,
                          std::uint64_t seed, std::optional<double> yaw, Eigen::VectorXd* q,
                          double* reached_yaw, std::string* detail);
+  // Solves the pose approach_height above (p_W, z) (W, m) from the current configuration into
+  // q_above, then the pose at z from it, with the yaw reached above, into q_at (seeds Mix(seed,
+  // 0) and Mix(seed, 1)); returns kOk or the first failure.
+  SkillOutcome SolveAboveAndAt(Robot& robot, const Eigen::Vector2d& p_W, double z,
+                               std::uint64_t seed, Eigen::VectorXd* q_above, Eigen::VectorXd* q_at,
+                               std::string* detail);
+  // Descends along the straight joint line from q_above to q_at at descend_speed (rad/s), runs
+  // the gripper to grip_ctrl, asks after_grip for the lift speed (it may run the gripper again)
+  // and lifts back to q_above; returns the first outcome that is not kOk.
+  SkillOutcome DescendGripLift(Robot& robot, const Eigen::VectorXd& q_above,
+                               const Eigen::VectorXd& q_at, double descend_speed, double grip_ctrl,
+                               const std::function<double()>& after_grip, std::string* detail);
   Eigen::VectorXd CurrentQ(const Robot& robot) const;
   bool HoldsObject(const Robot& robot) const;
   // The (body, object body) contacts the IK and planner checks must expect: the pads', and

@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -13,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -36,16 +38,11 @@ using run_folders::FreshDir;
 using run_folders::RunInto;
 using run_folders::WithoutWallClock;
 
-// A symbolic world whose Reset throws for one seed, as a physical world might fail.
-class ThrowingWorld final : public scenarios::World {
+// A symbolic world behind the World interface, for test worlds that change one call.
+class WrappedSymbolicWorld : public scenarios::World {
  public:
-  ThrowingWorld(const scenarios::Scenario& s, std::uint64_t bad_seed)
-      : world_(s), bad_seed_(bad_seed) {}
-  void Reset(const scenarios::Case& c, std::uint64_t seed) override {
-    if (seed == bad_seed_)
-      throw std::runtime_error("simulated fault, \"seed\" " + std::to_string(seed));
-    world_.Reset(c, seed);
-  }
+  explicit WrappedSymbolicWorld(const scenarios::Scenario& s) : world_(s) {}
+  void Reset(const scenarios::Case& c, std::uint64_t seed) override { world_.Reset(c, seed); }
   scenarios::WorldObservation Observe() const override { return world_.Observe(); }
   scenarios::ActionResult Apply(const scenarios::RobotAction& a) override {
     return world_.Apply(a);
@@ -56,7 +53,35 @@ class ThrowingWorld final : public scenarios::World {
 
  private:
   scenarios::SymbolicWorld world_;
+};
+
+// A symbolic world whose Reset throws for one seed, as a physical world might fail.
+class ThrowingWorld final : public WrappedSymbolicWorld {
+ public:
+  ThrowingWorld(const scenarios::Scenario& s, std::uint64_t bad_seed)
+      : WrappedSymbolicWorld(s), bad_seed_(bad_seed) {}
+  void Reset(const scenarios::Case& c, std::uint64_t seed) override {
+    if (seed == bad_seed_)
+      throw std::runtime_error("simulated fault, \"seed\" " + std::to_string(seed));
+    WrappedSymbolicWorld::Reset(c, seed);
+  }
+
+ private:
   std::uint64_t bad_seed_;
+};
+
+// A symbolic world whose actions take `delay` of wall time each, as a stuck simulation might.
+class SlowWorld final : public WrappedSymbolicWorld {
+ public:
+  SlowWorld(const scenarios::Scenario& s, std::chrono::milliseconds delay)
+      : WrappedSymbolicWorld(s), delay_(delay) {}
+  scenarios::ActionResult Apply(const scenarios::RobotAction& a) override {
+    std::this_thread::sleep_for(delay_);
+    return WrappedSymbolicWorld::Apply(a);
+  }
+
+ private:
+  std::chrono::milliseconds delay_;
 };
 
 // Records the order of the episodes it receives.
@@ -175,6 +200,28 @@ TEST(BatchTest, FramesRenderTheFirstSeedWithoutChangingTheResults) {
   EXPECT_EQ(sheets, 1);
 }
 
+TEST(BatchTest, AnEpisodePastItsWallClockLimitIsAFailedRowAndTheBatchGoesOn) {
+  RunRequest request;
+  request.batch.scenario_path = kPaper;
+  request.batch.cases = {"S1a", "S1b"};
+  request.batch.agents = {scenarios::AgentKind::kEcaif};
+  request.batch.episode_time_limit_s = 0.25;
+  // S1a takes two actions (0.2 s), S1b four (0.4 s)
+  request.batch.make_world = [](const scenarios::Scenario& s) {
+    return std::make_unique<SlowWorld>(s, std::chrono::milliseconds(100));
+  };
+  const std::filesystem::path dir = FreshDir("ecaif_batch_timeout");
+  EXPECT_EQ(RunInto(request, dir, 1), 1);
+  const CsvTable episodes = ParseCsv(ReadAll(dir / "episodes.csv"), "episodes.csv");
+  ASSERT_EQ(episodes.rows.size(), 2u);
+  const std::size_t failed = episodes.Column("failed");
+  const std::size_t message = episodes.Column("error_message");
+  EXPECT_EQ(episodes.rows[0][failed], "0");
+  EXPECT_EQ(episodes.rows[1][failed], "1");
+  EXPECT_NE(episodes.rows[1][message].find("wall-clock limit of 0.25 s"), std::string::npos)
+      << episodes.rows[1][message];
+}
+
 TEST(BatchTest, AThrowingEpisodeIsAFailedRowAndTheBatchGoesOn) {
   RunRequest request;
   request.batch.scenario_path = kPaper;
@@ -188,9 +235,10 @@ TEST(BatchTest, AThrowingEpisodeIsAFailedRowAndTheBatchGoesOn) {
   EXPECT_EQ(RunInto(request, dir, 2), 1);
   const std::string episodes = ReadAll(dir / "episodes.csv");
   EXPECT_TRUE(std::regex_search(
-      episodes, std::regex("\ndefault,S1a,ecaif,0,1,2,0,[^,]+,0,P7 -> P12,P12,0,\n"
-                           "default,S1a,ecaif,1,0,0,0,[^,]+,0,,,1,\"simulated fault, \"\"seed\"\" 1\"\n"
-                           "default,S1a,ecaif,2,1,2,0,[^,]+,0,P7 -> P12,P12,0,\n$")))
+      episodes,
+      std::regex("\ndefault,S1a,ecaif,0,1,2,0,[^,]+,0,P7 -> P12,P12,0,0,0,0,0,\n"
+                 "default,S1a,ecaif,1,0,0,0,[^,]+,0,,,0,0,0,0,1,\"simulated fault, \"\"seed\"\" 1\"\n"
+                 "default,S1a,ecaif,2,1,2,0,[^,]+,0,P7 -> P12,P12,0,0,0,0,0,\n$")))
       << episodes;
   // the summary counts the failed episode as a run without success
   EXPECT_NE(ReadAll(dir / "summary.csv").find("\ndefault,S1a,ecaif,3,2,0.666667,"), std::string::npos);

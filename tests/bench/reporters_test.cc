@@ -74,10 +74,11 @@ const std::string kCase = "S[12][abc]";
 TEST_F(RunFolderTest, EpisodesCsv) {
   EXPECT_EQ(std::string(kEpisodesCsvHeader),
             "condition,case,agent,seed,success,timesteps,sim_time_s,wall_time_s,failures,"
-            "object_route,final_target,failed,error_message");
+            "object_route,final_target,slips,disturbances,noisy_observations,"
+            "dropped_observations,failed,error_message");
   ExpectRows(ReadAll(dir_ / "episodes.csv"), kEpisodesCsvHeader,
              "default," + kCase + "," + kAgent + ",[0-9]+,[01],[0-9]+," + kNumber + "," + kNumber + ",[0-9]+," +
-                 kLabel + "( -> " + kLabel + ")*," + kLabel + ",0,",
+                 kLabel + "( -> " + kLabel + ")*," + kLabel + ",0,0,0,0,0,",
              "episodes.csv");
 }
 

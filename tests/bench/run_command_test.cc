@@ -54,7 +54,8 @@ TEST(RunCommandTest, WritesTracesAndCsvFiles) {
   EXPECT_TRUE(std::regex_search(
       episodes,
       std::regex("^" + std::string(kEpisodesCsvHeader) + "\n" + "default,S1b,ecaif,0,1,4,0," +
-                 number + ",0,P7 -> Int -> P5,P5,0,\n" + "default,S1b,aif,0,0,10,0," + number + ",0,P7,P5,0,\n$")))
+                 number + ",0,P7 -> Int -> P5,P5,0,0,0,0,0,\n" + "default,S1b,aif,0,0,10,0," + number +
+                 ",0,P7,P5,0,0,0,0,0,\n$")))
       << episodes;
   // the resolved scenario goes with the results
   EXPECT_NE(

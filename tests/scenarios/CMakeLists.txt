@@ -1,9 +1,16 @@
 ecaif_add_test(ecaif_scenarios_tests
   SOURCES
     episode_runner_test.cc
+    faults_test.cc
     model_builder_test.cc
     symbolic_world_test.cc
     scenario_test.cc
   LIBS ecaif_scenarios ecaif_bench)
 # the MuJoCo world (physics, about 20 s of simulated motion)
 ecaif_add_test(ecaif_mujoco_world_test SOURCES mujoco_world_test.cc LIBS ecaif_scenarios LABELS sim)
+# physics faults end the episode, not the batch (a broken scene, a few steps of physics)
+ecaif_add_test(ecaif_physics_fault_test SOURCES physics_fault_test.cc
+  LIBS ecaif_scenarios ecaif_bench LABELS sim)
+# injected faults in the MuJoCo world (slips, disturbances, planner limits; a few s of physics)
+ecaif_add_test(ecaif_mujoco_faults_test SOURCES mujoco_faults_test.cc LIBS ecaif_scenarios
+  LABELS sim)

@@ -1,5 +1,7 @@
 #include "sim/simulation.h"
 
+#include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -74,6 +76,52 @@ TEST_F(SimulationTest, ObserveReportsHandsObjectAndTime) {
   EXPECT_NEAR(snapshot.p_WO.z(), 0.01, 1e-9);
   EXPECT_FALSE(snapshot.hands[0].holding);
   EXPECT_EQ(snapshot.time, 0.0);
+}
+
+TEST_F(SimulationTest, AForceWindowScalesAnActuatorUntilItEnds) {
+  Simulation simulation = Simulation::Load(RepoPath("models/scene.xml"), "home");
+  const mjModel& m = simulation.model();
+  const int gripper = mj_name2id(&m, mjOBJ_ACTUATOR, "ur5e_gripper");
+  ASSERT_GE(gripper, 0);
+  const double gain = m.actuator_gainprm[mjNGAIN * gripper];
+  const double limit = m.actuator_forcerange[2 * gripper + 1];
+  const double t0 = simulation.data().time;
+  simulation.ScaleActuatorForce(gripper, 0.25, t0 + 0.02);
+  simulation.Step(1);
+  EXPECT_EQ(m.actuator_gainprm[mjNGAIN * gripper], 0.25 * gain);
+  EXPECT_EQ(m.actuator_forcerange[2 * gripper + 1], 0.25 * limit);
+  simulation.Step(10);  // 44 ms: past the end of the window
+  EXPECT_EQ(m.actuator_gainprm[mjNGAIN * gripper], gain);
+  EXPECT_EQ(m.actuator_forcerange[2 * gripper + 1], limit);
+  // a keyframe reset ends a window at once
+  simulation.ScaleActuatorForce(gripper, 0.0, t0 + 100.0);
+  simulation.Step(1);
+  EXPECT_EQ(m.actuator_gainprm[mjNGAIN * gripper], 0.0);
+  simulation.ResetToKeyframe("home");
+  EXPECT_EQ(m.actuator_gainprm[mjNGAIN * gripper], gain);
+  EXPECT_THROW(simulation.ScaleActuatorForce(m.nu, 0.5, 1.0), std::out_of_range);
+  EXPECT_THROW(simulation.ScaleActuatorForce(gripper, -1.0, 1.0), std::invalid_argument);
+}
+
+TEST_F(SimulationTest, ABodyWrenchPushesTheObjectUntilRemoved) {
+  Simulation simulation = Simulation::Load(RepoPath("models/scene.xml"), "home");
+  const int object = mj_name2id(&simulation.model(), mjOBJ_BODY, "object");
+  const Eigen::Vector3d p0 = simulation.Observe().p_WO;
+  // 0.5 N along x for 40 ms on a 30 g cube whose friction holds about 0.3 N: it slides along +x
+  simulation.SetBodyWrench(object, Eigen::Vector3d(0.5, 0.0, 0.0), Eigen::Vector3d::Zero());
+  EXPECT_EQ(simulation.Step(10), SimStatus::kOk);
+  simulation.SetBodyWrench(object, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  simulation.Step(250);
+  const Eigen::Vector3d p1 = simulation.Observe().p_WO;
+  EXPECT_GT(p1.x() - p0.x(), 0.005);
+  EXPECT_LT(p1.x() - p0.x(), 0.1);
+  EXPECT_LT(std::abs(p1.y() - p0.y()), 0.5 * (p1.x() - p0.x()));
+  // removed: it stays where it came to rest
+  simulation.Step(100);
+  EXPECT_NEAR((simulation.Observe().p_WO - p1).norm(), 0.0, 1e-4);
+  EXPECT_TRUE(std::isnan(simulation.first_fault_time()));
+  EXPECT_THROW(simulation.SetBodyWrench(0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()),
+               std::out_of_range);
 }
 
 }  // namespace
