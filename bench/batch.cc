@@ -101,8 +101,8 @@ Shard ParseShard(const std::string& text) {
   auto digits = [](const std::string& t) {
     return !t.empty() && t.size() <= 6 && t.find_first_not_of("0123456789") == std::string::npos;
   };
-  const bool ok = slash != std::string::npos && digits(text.substr(0, slash)) &&
-                  digits(text.substr(slash + 1));
+  const bool ok =
+      slash != std::string::npos && digits(text.substr(0, slash)) && digits(text.substr(slash + 1));
   if (ok) {
     shard.index = std::stoi(text.substr(0, slash));
     shard.count = std::stoi(text.substr(slash + 1));
@@ -201,9 +201,9 @@ BatchInfo ResolveBatch(const BatchRequest& request) {
                           " episodes are done, but the batch has only " +
                           std::to_string(info.episodes.size()));
   }
-  info.threads = static_cast<int>(std::max<std::size_t>(
-      1, std::min<std::size_t>(static_cast<std::size_t>(request.threads),
-                               info.episodes.size() - request.resume_done)));
+  info.threads = static_cast<int>(
+      std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(request.threads),
+                                                     info.episodes.size() - request.resume_done)));
   return info;
 }
 
@@ -249,8 +249,7 @@ BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& 
   try {
     const std::size_t first_world =
         request.resume_done < info.episodes.size()
-            ? world_of[static_cast<std::size_t>(
-                  info.episodes[request.resume_done].condition_index)]
+            ? world_of[static_cast<std::size_t>(info.episodes[request.resume_done].condition_index)]
             : 0;
     for (Worlds& w : worlds) {
       w.resize(info.conditions.size());

@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 
 // what must be equal in every shard of one batch
 constexpr const char* kSameBatchFields[] = {
-    "ecaif_version", "git_commit", "mujoco_version", "ompl_version", "backend", "cases",
+    "ecaif_version", "git_commit", "mujoco_version", "ompl_version", "backend",       "cases",
     "agents",        "conditions", "first_seed",     "seeds",        "total_episodes"};
 
 std::string ReadText(const fs::path& path) {
@@ -67,10 +67,9 @@ class Positions {
     char* end = nullptr;
     const unsigned long long seed = std::strtoull(seed_text.c_str(), &end, 10);
     if (seed_text.empty() || *end != '\0' || seed < first_seed_ || seed - first_seed_ >= seeds_) {
-      throw std::runtime_error(where + ": expected a seed of the batch (" +
-                               std::to_string(first_seed_) + " .. " +
-                               std::to_string(first_seed_ + seeds_ - 1) + "), found '" +
-                               seed_text + "'");
+      throw std::runtime_error(
+          where + ": expected a seed of the batch (" + std::to_string(first_seed_) + " .. " +
+          std::to_string(first_seed_ + seeds_ - 1) + "), found '" + seed_text + "'");
     }
     return ((condition * cases_.size() + c) * agents_.size() + agent) * seeds_ +
            (seed - first_seed_);
@@ -127,7 +126,8 @@ std::string SortedCsv(const std::vector<const CsvTable*>& tables,
   };
   std::vector<Row> rows;
   for (std::size_t t = 0; t < tables.size(); ++t) {
-    for (std::size_t r = 0; r < tables[t]->rows.size(); ++r) rows.push_back({positions[t][r], t, r});
+    for (std::size_t r = 0; r < tables[t]->rows.size(); ++r)
+      rows.push_back({positions[t][r], t, r});
   }
   std::stable_sort(rows.begin(), rows.end(),
                    [](const Row& a, const Row& b) { return a.position < b.position; });
@@ -247,9 +247,8 @@ int MergeRuns(const std::string& out_dir, const std::vector<std::string>& dirs, 
     const std::string decisions_csv = SortedCsv(decision_tables, decision_positions);
     const CsvTable episodes = ParseCsv(episodes_csv, (target / "episodes.csv").string());
     const CsvTable decisions = ParseCsv(decisions_csv, (target / "decisions.csv").string());
-    const scenarios::Scenario scenario =
-        scenarios::ParseScenario(scenario_yaml, (first.dir / "scenario.yaml").string(),
-                                 first.dir.string());
+    const scenarios::Scenario scenario = scenarios::ParseScenario(
+        scenario_yaml, (first.dir / "scenario.yaml").string(), first.dir.string());
 
     // the merged folder, manifest last
     PrepareOutputDir(target);
@@ -306,8 +305,7 @@ void AddMergeCommand(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "merge", "Join the run folders of the shards of one batch (--shard K/N) into one");
   command->add_option("OUT", *out_dir, "The merged run folder (new or empty)")->required();
-  command->add_option("DIR", *dirs, "The shard folders, every shard 1/N .. N/N once")
-      ->required();
+  command->add_option("DIR", *dirs, "The shard folders, every shard 1/N .. N/N once")->required();
   command->callback([out_dir, dirs]() {
     const int code = MergeRuns(*out_dir, *dirs, std::cout, std::cerr);
     if (code != 0) std::exit(code);

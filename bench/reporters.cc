@@ -180,8 +180,8 @@ std::string DecisionRows(const Scenario& s, const std::string& condition, const 
   const scenarios::EpisodeRecord& e = r.episode;
   for (const DecisionRecord& d : r.decisions) {
     rows += CsvField(condition) + "," + CsvField(e.case_name) + "," +
-            scenarios::AgentKindName(e.agent) + "," +
-            std::to_string(e.seed) + "," + std::to_string(d.timestep) + "," +
+            scenarios::AgentKindName(e.agent) + "," + std::to_string(e.seed) + "," +
+            std::to_string(d.timestep) + "," +
             s.robots[static_cast<std::size_t>(d.controller)].name + "," +
             CsvField(scenarios::ActionName(s, d.action)) + "," + (d.sent ? "1" : "0") + "," +
             CsvNumber(d.probability, 10) + "," + CsvNumber(d.G, 10) + "," +
@@ -195,15 +195,14 @@ std::string EpisodeRow(const Scenario& s, const std::string& condition, const Ep
   const scenarios::EpisodeRecord& e = r.episode;
   const bool failed = !error.empty();
   return CsvField(condition) + "," + CsvField(e.case_name) + "," +
-         scenarios::AgentKindName(e.agent) + "," +
-         std::to_string(e.seed) + "," + (e.success ? "1" : "0") + "," +
-         std::to_string(e.timesteps) + "," + CsvNumber(e.sim_time_s, 6) + "," +
-         CsvNumber(e.wall_time_s, 6) + "," + std::to_string(e.failures) + "," +
-         CsvField(scenarios::RouteText(s, e.object_route)) + "," +
-         (failed ? "" : scenarios::PointLabel(s.grid, e.final_target)) + "," +
+         scenarios::AgentKindName(e.agent) + "," + std::to_string(e.seed) + "," +
+         (e.success ? "1" : "0") + "," + std::to_string(e.timesteps) + "," +
+         CsvNumber(e.sim_time_s, 6) + "," + CsvNumber(e.wall_time_s, 6) + "," +
+         std::to_string(e.failures) + "," + CsvField(scenarios::RouteText(s, e.object_route)) +
+         "," + (failed ? "" : scenarios::PointLabel(s.grid, e.final_target)) + "," +
          std::to_string(e.slips) + "," + std::to_string(e.disturbances) + "," +
-         std::to_string(e.noisy_observations) + "," + std::to_string(e.dropped_observations) +
-         "," + (failed ? "1" : "0") + "," + CsvField(OneLine(error)) + "\n";
+         std::to_string(e.noisy_observations) + "," + std::to_string(e.dropped_observations) + "," +
+         (failed ? "1" : "0") + "," + CsvField(OneLine(error)) + "\n";
 }
 
 ConsoleReporter::ConsoleReporter(std::ostream& out, ConsoleDetail detail)
@@ -231,8 +230,7 @@ void ConsoleReporter::Episode(const EpisodeReport& report) {
   const scenarios::EpisodeRecord& e = report.result.episode;
   const std::string agent = scenarios::AgentKindName(e.agent);
   const std::string& condition =
-      info_.conditions[static_cast<std::size_t>(info_.episodes[report.index].condition_index)]
-          .name;
+      info_.conditions[static_cast<std::size_t>(info_.episodes[report.index].condition_index)].name;
   if (tallies_.empty() || tallies_.back().condition != condition ||
       tallies_.back().case_name != e.case_name || tallies_.back().agent != agent) {
     tallies_.push_back({condition, e.case_name, agent});
@@ -360,7 +358,8 @@ void FilesReporter::Begin(const BatchInfo& info) {
     WriteFileAtomically(dir_ / "scenario.yaml", scenario_yaml_);
     ManifestCounts counts;
     counts.status = "running";
-    WriteFileAtomically(dir_ / "manifest.json", ManifestJson(info_, nullptr, counts, scenario_yaml_));
+    WriteFileAtomically(dir_ / "manifest.json",
+                        ManifestJson(info_, nullptr, counts, scenario_yaml_));
   }
   // the partial files hold exactly the rows kept so far, then grow by appending
   const std::string episodes_name = PartialName("episodes.csv");
@@ -382,8 +381,7 @@ void FilesReporter::Append(std::ofstream& out, const std::string& name, const st
 
 void FilesReporter::Episode(const EpisodeReport& report) {
   const std::string& condition =
-      info_.conditions[static_cast<std::size_t>(info_.episodes[report.index].condition_index)]
-          .name;
+      info_.conditions[static_cast<std::size_t>(info_.episodes[report.index].condition_index)].name;
   const std::string decisions =
       report.error.empty() ? DecisionRows(info_.scenario, condition, report.result) : "";
   const std::string episode = EpisodeRow(info_.scenario, condition, report.result, report.error);
@@ -438,8 +436,8 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
   const auto condition_of = [](const CsvTable& table) {
     const auto& h = table.header;
     const bool has = std::find(h.begin(), h.end(), "condition") != h.end();
-    return [has, column = has ? table.Column("condition") : 0](
-               const std::vector<std::string>& row) -> std::string {
+    return [has, column = has ? table.Column("condition")
+                              : 0](const std::vector<std::string>& row) -> std::string {
       return has ? row[column] : "default";
     };
   };
@@ -571,9 +569,8 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
     const double mean_timesteps =
         g.completed > 0 ? static_cast<double>(g.timesteps) / g.completed : 0.0;
     summary += CsvField(g.condition) + "," + CsvField(g.case_name) + "," + g.agent + "," +
-               std::to_string(g.runs) + "," +
-               std::to_string(g.successes) + "," + CsvNumber(p.rate, 6) + "," +
-               CsvNumber(p.low, 6) + "," + CsvNumber(p.high, 6) + "," +
+               std::to_string(g.runs) + "," + std::to_string(g.successes) + "," +
+               CsvNumber(p.rate, 6) + "," + CsvNumber(p.low, 6) + "," + CsvNumber(p.high, 6) + "," +
                CsvNumber(mean_timesteps, 6) + "," + CsvNumber(Median(g.latencies_us), 6) + "\n";
     bars.push_back({g.case_name, AgentTitle(g.agent), p.rate, p.low, p.high});
   }
@@ -588,7 +585,8 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
       conditions.push_back(g.condition);
     }
   }
-  const bool named = conditions.size() > 1 || (conditions.size() == 1 && conditions[0] != "default");
+  const bool named =
+      conditions.size() > 1 || (conditions.size() == 1 && conditions[0] != "default");
   auto prefix = [&](const std::string& condition) {
     const auto n = std::find(conditions.begin(), conditions.end(), condition) - conditions.begin();
     return named ? "c" + std::to_string(n + 1) + "_" : std::string();
@@ -686,22 +684,22 @@ std::string ManifestJson(const BatchInfo& info, const BatchTotals* totals,
   // what --resume needs to run the same batch again (paths absolute)
   std::vector<std::string> request_agents;
   for (scenarios::AgentKind a : request.agents) request_agents.push_back(AgentKindName(a));
-  m["request"] = {
-      {"scenario_path", info.scenario.source.empty() ? request.scenario_path
-                                                     : info.scenario.source},
-      {"overrides", request.overrides},
-      {"cases", request.cases},
-      {"agents", request_agents},
-      {"backend", request.backend},
-      {"first_seed", info.first_seed},
-      {"seeds", request.seeds},
-      {"threads", request.threads},
-      {"shard", ShardText(request.shard)},
-      {"sweep_path", request.sweep_path.empty()
-                         ? std::string()
-                         : std::filesystem::absolute(request.sweep_path).lexically_normal().string()},
-      {"episode_time_limit_s", request.episode_time_limit_s},
-      {"frames", request.frames}};
+  m["request"] = {{"scenario_path",
+                   info.scenario.source.empty() ? request.scenario_path : info.scenario.source},
+                  {"overrides", request.overrides},
+                  {"cases", request.cases},
+                  {"agents", request_agents},
+                  {"backend", request.backend},
+                  {"first_seed", info.first_seed},
+                  {"seeds", request.seeds},
+                  {"threads", request.threads},
+                  {"shard", ShardText(request.shard)},
+                  {"sweep_path",
+                   request.sweep_path.empty()
+                       ? std::string()
+                       : std::filesystem::absolute(request.sweep_path).lexically_normal().string()},
+                  {"episode_time_limit_s", request.episode_time_limit_s},
+                  {"frames", request.frames}};
   m["episodes"] = counts.episodes;
   m["failed_episodes"] = counts.failed;
   m["resumed_episodes"] = counts.resumed;

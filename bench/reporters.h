@@ -57,10 +57,10 @@ extern const char kDecisionsCsvHeader[];
 // the number of occurrences of the point in the object routes of that case x agent's episodes
 // (consecutive repeats are already dropped from a route): the paper's heatmap data.
 extern const char kPlacementsCsvHeader[];
-// The header of summary.csv: one row per condition x case x agent. runs counts every episode (failed ones
-// too), successes the successful ones, success_rate = successes / runs with its 95% Wilson
-// interval ci_low..ci_high; mean_timesteps is over the episodes that did not fail (0 when all
-// failed), median_decision_us the median decision latency (0 when there was no decision).
+// The header of summary.csv: one row per condition x case x agent. runs counts every episode
+// (failed ones too), successes the successful ones, success_rate = successes / runs with its 95%
+// Wilson interval ci_low..ci_high; mean_timesteps is over the episodes that did not fail (0 when
+// all failed), median_decision_us the median decision latency (0 when there was no decision).
 extern const char kSummaryCsvHeader[];
 
 // Returns one decisions.csv row per decision of `result` in condition `condition`, each

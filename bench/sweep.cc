@@ -73,8 +73,8 @@ std::vector<SweepCombination> ParseSweep(const std::string& text, const std::str
     Fail(label, e.mark, "not valid YAML (" + e.msg + ")");
   }
   if (!root.IsMap()) {
-    Fail(label, root.Mark(), "expected a mapping with keys format and parameters, found " +
-                                 Found(root));
+    Fail(label, root.Mark(),
+         "expected a mapping with keys format and parameters, found " + Found(root));
   }
   YAML::Node parameters_node;
   bool has_format = false;
@@ -89,8 +89,7 @@ std::vector<SweepCombination> ParseSweep(const std::string& text, const std::str
     } else if (key == "parameters") {
       parameters_node = entry.second;
     } else {
-      Fail(label, entry.first.Mark(),
-           "unknown key '" + key + "', expected format or parameters");
+      Fail(label, entry.first.Mark(), "unknown key '" + key + "', expected format or parameters");
     }
   }
   if (!has_format) {

@@ -31,12 +31,12 @@
 namespace ecaif::bench {
 namespace {
 
-using testing_files::kPaper;
-using testing_files::ReadAll;
 using run_folders::ExpectSameResults;
 using run_folders::FreshDir;
 using run_folders::RunInto;
 using run_folders::WithoutWallClock;
+using testing_files::kPaper;
+using testing_files::ReadAll;
 
 // A symbolic world behind the World interface, for test worlds that change one call.
 class WrappedSymbolicWorld : public scenarios::World {
@@ -236,12 +236,14 @@ TEST(BatchTest, AThrowingEpisodeIsAFailedRowAndTheBatchGoesOn) {
   const std::string episodes = ReadAll(dir / "episodes.csv");
   EXPECT_TRUE(std::regex_search(
       episodes,
-      std::regex("\ndefault,S1a,ecaif,0,1,2,0,[^,]+,0,P7 -> P12,P12,0,0,0,0,0,\n"
-                 "default,S1a,ecaif,1,0,0,0,[^,]+,0,,,0,0,0,0,1,\"simulated fault, \"\"seed\"\" 1\"\n"
-                 "default,S1a,ecaif,2,1,2,0,[^,]+,0,P7 -> P12,P12,0,0,0,0,0,\n$")))
+      std::regex(
+          "\ndefault,S1a,ecaif,0,1,2,0,[^,]+,0,P7 -> P12,P12,0,0,0,0,0,\n"
+          "default,S1a,ecaif,1,0,0,0,[^,]+,0,,,0,0,0,0,1,\"simulated fault, \"\"seed\"\" 1\"\n"
+          "default,S1a,ecaif,2,1,2,0,[^,]+,0,P7 -> P12,P12,0,0,0,0,0,\n$")))
       << episodes;
   // the summary counts the failed episode as a run without success
-  EXPECT_NE(ReadAll(dir / "summary.csv").find("\ndefault,S1a,ecaif,3,2,0.666667,"), std::string::npos);
+  EXPECT_NE(ReadAll(dir / "summary.csv").find("\ndefault,S1a,ecaif,3,2,0.666667,"),
+            std::string::npos);
 }
 
 TEST(BatchTest, ReportRebuildsTheDerivedFilesExactly) {

@@ -77,8 +77,8 @@ TEST_F(RunFolderTest, EpisodesCsv) {
             "object_route,final_target,slips,disturbances,noisy_observations,"
             "dropped_observations,failed,error_message");
   ExpectRows(ReadAll(dir_ / "episodes.csv"), kEpisodesCsvHeader,
-             "default," + kCase + "," + kAgent + ",[0-9]+,[01],[0-9]+," + kNumber + "," + kNumber + ",[0-9]+," +
-                 kLabel + "( -> " + kLabel + ")*," + kLabel + ",0,0,0,0,0,",
+             "default," + kCase + "," + kAgent + ",[0-9]+,[01],[0-9]+," + kNumber + "," + kNumber +
+                 ",[0-9]+," + kLabel + "( -> " + kLabel + ")*," + kLabel + ",0,0,0,0,0,",
              "episodes.csv");
 }
 
@@ -87,17 +87,18 @@ TEST_F(RunFolderTest, DecisionsCsv) {
             "condition,case,agent,seed,timestep,controller,action,sent,probability,G,latency_us,"
             "outcome");
   ExpectRows(ReadAll(dir_ / "decisions.csv"), kDecisionsCsvHeader,
-             "default," + kCase + "," + kAgent + ",[0-9]+,[0-9]+,(UR5e|COBOTTA),\"(Move\\((UR5e|COBOTTA)," +
-                 kLabel + "\\)|Stop\\((UR5e|COBOTTA)\\))\",[01]," + kNumber + "," + kNumber + "," +
-                 kNumber + ",(moved|grasped|placed|infeasible|blocked|nothing|not_sent)",
+             "default," + kCase + "," + kAgent +
+                 ",[0-9]+,[0-9]+,(UR5e|COBOTTA),\"(Move\\((UR5e|COBOTTA)," + kLabel +
+                 "\\)|Stop\\((UR5e|COBOTTA)\\))\",[01]," + kNumber + "," + kNumber + "," + kNumber +
+                 ",(moved|grasped|placed|infeasible|blocked|nothing|not_sent)",
              "decisions.csv");
 }
 
 TEST_F(RunFolderTest, PlacementsCsv) {
   EXPECT_EQ(std::string(kPlacementsCsvHeader), "condition,case,agent,where,count");
   const std::string text = ReadAll(dir_ / "placements.csv");
-  ExpectRows(text, kPlacementsCsvHeader, "default," + kCase + "," + kAgent + "," + kLabel + ",[0-9]+",
-             "placements.csv");
+  ExpectRows(text, kPlacementsCsvHeader,
+             "default," + kCase + "," + kAgent + "," + kLabel + ",[0-9]+", "placements.csv");
   // 2 cases x 2 agents x 15 points; the paper's hot cells: S1b EC-AIF at P7, Int, P5 and the
   // baseline at P7 only
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 60);
@@ -114,8 +115,8 @@ TEST_F(RunFolderTest, SummaryCsv) {
             "median_decision_us");
   const std::string text = ReadAll(dir_ / "summary.csv");
   ExpectRows(text, kSummaryCsvHeader,
-             "default," + kCase + "," + kAgent + ",2,[0-2]," + kNumber + "," + kNumber + "," + kNumber + "," +
-                 kNumber + "," + kNumber,
+             "default," + kCase + "," + kAgent + ",2,[0-2]," + kNumber + "," + kNumber + "," +
+                 kNumber + "," + kNumber + "," + kNumber,
              "summary.csv");
   EXPECT_TRUE(std::regex_search(text, std::regex("\ndefault,S1b,ecaif,2,2,1,0.34238,1,4,")));
   EXPECT_TRUE(std::regex_search(text, std::regex("\ndefault,S1b,aif,2,0,0,0,0.65762,10,")));

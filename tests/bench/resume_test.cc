@@ -67,10 +67,23 @@ TEST(ResumeTest, ARunKilledWithSigkillIsCompletedWithTheSameFiles) {
   const fs::path root = FreshDir("ecaif_resume_kill");
   const fs::path killed = root / "killed";
   fs::create_directories(root);
-  const std::vector<std::string> args = {
-      std::string(ECAIF_BINARY_DIR) + "/bin/ecaif", "run", kPaper, "--backend", "mujoco",
-      "--case", "S1b", "--case", "S2a", "--agent", "ecaif", "--seeds", "4", "--threads", "2",
-      "--out", killed.string()};
+  const std::vector<std::string> args = {std::string(ECAIF_BINARY_DIR) + "/bin/ecaif",
+                                         "run",
+                                         kPaper,
+                                         "--backend",
+                                         "mujoco",
+                                         "--case",
+                                         "S1b",
+                                         "--case",
+                                         "S2a",
+                                         "--agent",
+                                         "ecaif",
+                                         "--seeds",
+                                         "4",
+                                         "--threads",
+                                         "2",
+                                         "--out",
+                                         killed.string()};
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
@@ -146,7 +159,8 @@ class CutShortTest : public ::testing::Test {
   void Cut(std::size_t episodes, std::size_t decisions) {
     const std::string e = ReadAll(whole_ / "episodes.csv");
     const std::string d = ReadAll(whole_ / "decisions.csv");
-    const std::string next_episode = FirstLines(e, episodes + 2).substr(FirstLines(e, episodes + 1).size());
+    const std::string next_episode =
+        FirstLines(e, episodes + 2).substr(FirstLines(e, episodes + 1).size());
     const std::string next_decision =
         FirstLines(d, decisions + 2).substr(FirstLines(d, decisions + 1).size());
     Write(cut_ / "episodes.csv.partial",

@@ -43,19 +43,20 @@ TEST(RunCommandTest, WritesTracesAndCsvFiles) {
       ReadAll(std::filesystem::path(request.batch.out_dir) / "episodes.csv");
   // regex golden: header, then rows with the fixed column set
   const std::string number = R"(-?[0-9.]+(e[-+][0-9]+)?)";
-  EXPECT_TRUE(
-      std::regex_search(decisions, std::regex("^" + std::string(kDecisionsCsvHeader) + "\n" +
-                                              "default,S1b,ecaif,0,0,UR5e,\"Move\\(UR5e,P7\\)\",1," +
-                                              number + "," + number + "," + number + ",grasped\n")))
+  EXPECT_TRUE(std::regex_search(
+      decisions, std::regex("^" + std::string(kDecisionsCsvHeader) + "\n" +
+                            "default,S1b,ecaif,0,0,UR5e,\"Move\\(UR5e,P7\\)\",1," + number + "," +
+                            number + "," + number + ",grasped\n")))
       << decisions;
   EXPECT_TRUE(std::regex_search(
-      decisions, std::regex("\ndefault,S1b,ecaif,0,2,UR5e,\"Move\\(COBOTTA,Int\\)\",0,[^\n]*,not_sent\n"
-                            "default,S1b,ecaif,0,2,COBOTTA,\"Move\\(COBOTTA,Int\\)\",1,[^\n]*,grasped\n")));
+      decisions,
+      std::regex("\ndefault,S1b,ecaif,0,2,UR5e,\"Move\\(COBOTTA,Int\\)\",0,[^\n]*,not_sent\n"
+                 "default,S1b,ecaif,0,2,COBOTTA,\"Move\\(COBOTTA,Int\\)\",1,[^\n]*,grasped\n")));
   EXPECT_TRUE(std::regex_search(
       episodes,
       std::regex("^" + std::string(kEpisodesCsvHeader) + "\n" + "default,S1b,ecaif,0,1,4,0," +
-                 number + ",0,P7 -> Int -> P5,P5,0,0,0,0,0,\n" + "default,S1b,aif,0,0,10,0," + number +
-                 ",0,P7,P5,0,0,0,0,0,\n$")))
+                 number + ",0,P7 -> Int -> P5,P5,0,0,0,0,0,\n" + "default,S1b,aif,0,0,10,0," +
+                 number + ",0,P7,P5,0,0,0,0,0,\n$")))
       << episodes;
   // the resolved scenario goes with the results
   EXPECT_NE(

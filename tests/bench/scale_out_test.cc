@@ -191,7 +191,8 @@ TEST(SweepTest, CombinationsComeInFileOrderTheLastKeyFastest) {
 
 TEST(SweepTest, BadSweepFilesNameTheLineAndWhatWasExpected) {
   const std::pair<const char*, const char*> cases[] = {
-      {"parameters: {agent.gamma: [1]}\n", "sweep.yaml:1:1: expected the key format: ecaif-sweep/1"},
+      {"parameters: {agent.gamma: [1]}\n",
+       "sweep.yaml:1:1: expected the key format: ecaif-sweep/1"},
       {"format: ecaif-sweep/2\nparameters: {agent.gamma: [1]}\n",
        "sweep.yaml:1:9: format: expected ecaif-sweep/1, found 'ecaif-sweep/2'"},
       {"format: ecaif-sweep/1\nparameters:\n  grid.tolerance: [0.1]\n",
@@ -205,8 +206,9 @@ TEST(SweepTest, BadSweepFilesNameTheLineAndWhatWasExpected) {
        "sweep.yaml:3:16: agent.gamma: expected a non-empty list of values, found '4'"},
       {"format: ecaif-sweep/1\nseeds: 3\n",
        "sweep.yaml:2:1: unknown key 'seeds', expected format or parameters"},
-      {"format: ecaif-sweep/1\n", "sweep.yaml:1:1: parameters: expected a mapping from override "
-                                  "key to a list of values"},
+      {"format: ecaif-sweep/1\n",
+       "sweep.yaml:1:1: parameters: expected a mapping from override "
+       "key to a list of values"},
   };
   for (const auto& [text, message] : cases) {
     try {
@@ -232,8 +234,8 @@ TEST(SweepTest, EveryCombinationIsAConditionOfTheOutputs) {
   const std::string summary = ReadAll(dir / "run" / "summary.csv");
   EXPECT_NE(summary.find("\nagent.policy_len=3,S1b,ecaif,2,0,"), std::string::npos) << summary;
   EXPECT_NE(summary.find("\nagent.policy_len=4,S1b,ecaif,2,2,"), std::string::npos) << summary;
-  for (const char* file : {"heatmap_c1_S1b_ecaif.png", "heatmap_c2_S1b_ecaif.png",
-                           "success_c1.png", "success_c2.png"}) {
+  for (const char* file : {"heatmap_c1_S1b_ecaif.png", "heatmap_c2_S1b_ecaif.png", "success_c1.png",
+                           "success_c2.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / "run" / "figures" / file)) << file;
   }
   // a sweep value that does not apply is bad input naming the sweep file's line
