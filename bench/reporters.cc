@@ -294,8 +294,13 @@ PartialRun ScanPartialRun(const std::filesystem::path& dir, const BatchInfo& inf
   };
   const std::filesystem::path episodes_path = pick("episodes.csv");
   const std::filesystem::path decisions_path = pick("decisions.csv");
-  const std::vector<std::string> episode_lines = CompleteLines(ReadText(episodes_path));
-  const std::vector<std::string> decision_lines = CompleteLines(ReadText(decisions_path));
+  // a run killed while it started may have no rows yet: nothing is done
+  auto lines = [](const std::filesystem::path& path, const char* header) {
+    if (!std::filesystem::exists(path)) return std::vector<std::string>{header};
+    return CompleteLines(ReadText(path));
+  };
+  const std::vector<std::string> episode_lines = lines(episodes_path, kEpisodesCsvHeader);
+  const std::vector<std::string> decision_lines = lines(decisions_path, kDecisionsCsvHeader);
   auto check_header = [](const std::vector<std::string>& lines, const std::filesystem::path& path,
                          const char* header) {
     if (lines.empty() || lines[0] != header) {

@@ -128,7 +128,8 @@ struct PartialRun {
 // decisions files of the run folder `dir` of batch `info` and returns the complete episodes:
 // an episode row is complete when its line ends in '\n', and only the decision rows of those
 // episodes are kept (a decision row of the next episode, or a line cut short, is dropped).
-// Throws std::runtime_error naming the file and line when a file is missing or unreadable, its
+// A missing file (a run killed while it started) holds no rows.
+// Throws std::runtime_error naming the file and line when a file is unreadable, its
 // header differs from the current one, or a row's condition, case, agent and seed are not the
 // next episode of `info` (the folder holds another batch).
 PartialRun ScanPartialRun(const std::filesystem::path& dir, const BatchInfo& info);

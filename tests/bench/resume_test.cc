@@ -191,6 +191,12 @@ TEST_F(CutShortTest, AKillBeforeTheFirstEpisodeResumesFromTheStart) {
   ExpectSameResults(whole_, cut_);
 }
 
+TEST_F(CutShortTest, AKillBeforeThePartialFilesExistedResumesFromTheStart) {
+  std::string out, err;
+  ASSERT_EQ(Resume(cut_, &out, &err), 0) << err;
+  ExpectSameResults(whole_, cut_);
+}
+
 TEST_F(CutShortTest, ANewRunDoesNotOverwriteAnInterruptedOne) {
   Cut(2, 12);
   RunRequest request;
