@@ -59,6 +59,17 @@ class Canvas {
     cairo_show_text(cr_, text.c_str());
   }
 
+  // Draws a bold title centred at (x, y), at `size` px or smaller (down to 9 px) so that it
+  // fits in `max_width` px (long titles: a sweep's condition names).
+  void Title(const std::string& text, double x, double y, double size, double max_width) const {
+    cairo_select_font_face(cr_, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+    cairo_set_font_size(cr_, size);
+    cairo_text_extents_t extents;
+    cairo_text_extents(cr_, text.c_str(), &extents);
+    if (extents.x_advance > max_width) size = std::max(9.0, size * max_width / extents.x_advance);
+    Text(text, x, y, size, 0.5, true);
+  }
+
   // Draws a thin light guide line at height y from x0 to x1.
   void GuideLine(double y, double x0, double x1) const {
     SetColour(kGridLine);
@@ -146,7 +157,7 @@ void WriteHeatmap(const HeatmapFigure& figure, const std::filesystem::path& path
   const int max_count = std::max(1, *std::max_element(figure.counts.begin(), figure.counts.end()));
 
   canvas.SetColour(kInk);
-  canvas.Text(figure.title, width / 2.0, 24, 16, 0.5, true);
+  canvas.Title(figure.title, width / 2.0, 24, 16, width - 16.0);
   for (std::size_t i = 0; i < figure.cells.size(); ++i) {
     const double x = left + cell_size * column[i];
     const double y = top + cell_size * (rows - 1 - row[i]);
@@ -185,7 +196,7 @@ void WriteActionTrace(const ActionTraceFigure& figure, const std::filesystem::pa
   Canvas canvas(width, height);
   cairo_t* cr = canvas.cr();
   canvas.SetColour(kInk);
-  canvas.Text(figure.title, width / 2.0, 24, 16, 0.5, true);
+  canvas.Title(figure.title, width / 2.0, 24, 16, width - 16.0);
 
   // rows: one per action, with light guide lines
   for (int a = 0; a < num_actions; ++a) {
@@ -234,7 +245,7 @@ void WriteSuccessChart(const std::string& title, const std::vector<RateBar>& bar
   Canvas canvas(width, height);
   cairo_t* cr = canvas.cr();
   canvas.SetColour(kInk);
-  canvas.Text(title, width / 2.0, 22, 16, 0.5, true);
+  canvas.Title(title, width / 2.0, 22, 16, width - 16.0);
 
   // axis with 0, 25, 50, 75, 100 %
   for (int tick = 0; tick <= 4; ++tick) {

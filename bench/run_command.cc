@@ -239,6 +239,7 @@ void AddBenchCommand(CLI::App& app) {
   auto request = std::make_shared<RunRequest>();
   auto seed = std::make_shared<std::uint64_t>(0);
   auto shard = std::make_shared<std::string>();
+  auto agent = std::make_shared<std::string>("both");
   BatchRequest& batch = request->batch;
   batch.scenario_path = PaperScenarioPath();
   batch.backend = "mujoco";
@@ -255,6 +256,8 @@ void AddBenchCommand(CLI::App& app) {
                           "Worker threads, >= 1 (default: the hardware threads, " +
                               std::to_string(batch.threads) + " here)");
   command->add_option("--backend", batch.backend, "World backend: mujoco (default) or symbolic");
+  command->add_option("--agent", *agent, "ecaif, aif or both (default; EC-AIF first)")
+      ->check(CLI::IsMember({"ecaif", "aif", "both"}));
   command->add_flag("--frames", batch.frames,
                     "Render the first seed of each case x agent as a motion sequence, "
                     "figures/frames_<case>_<agent>.png");
@@ -265,7 +268,8 @@ void AddBenchCommand(CLI::App& app) {
   command->add_option("--scenario", batch.scenario_path,
                       "Scenario file (default: scenarios/data/paper.yaml)");
   AddScaleOutOptions(command, *request, *shard);
-  command->callback([request, seed, seed_option, shard, threads_option]() {
+  command->callback([request, seed, seed_option, shard, threads_option, agent]() {
+    request->batch.agents = AgentsOf(*agent);
     if (seed_option->count() > 0) request->batch.first_seed = *seed;
     request->detail = ConsoleDetail::kTotals;
     request->command = "bench";
