@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -28,14 +26,6 @@ namespace fs = std::filesystem;
 constexpr const char* kSameBatchFields[] = {
     "ecaif_version", "git_commit", "mujoco_version", "ompl_version", "backend",       "cases",
     "agents",        "conditions", "first_seed",     "seeds",        "total_episodes"};
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // one shard folder, read and checked
 struct ShardRun {
@@ -99,7 +89,7 @@ ShardRun ReadShard(const std::string& dir) {
   if (!fs::is_directory(run.dir)) throw std::runtime_error(dir + ": expected a run folder");
   const fs::path manifest = run.dir / "manifest.json";
   try {
-    run.manifest = nlohmann::ordered_json::parse(ReadText(manifest));
+    run.manifest = nlohmann::ordered_json::parse(ReadFileText(manifest));
     if (run.manifest.at("status").get<std::string>() != "complete") {
       throw std::runtime_error(dir + ": the run is not complete (status " +
                                run.manifest.at("status").get<std::string>() +
@@ -164,7 +154,7 @@ int MergeRuns(const std::string& out_dir, const std::vector<std::string>& dirs, 
       throw std::runtime_error(out_dir + ": already holds a run; choose a new folder");
     }
     const ShardRun& first = shards.front();
-    const std::string scenario_yaml = ReadText(first.dir / "scenario.yaml");
+    const std::string scenario_yaml = ReadFileText(first.dir / "scenario.yaml");
     for (const ShardRun& s : shards) {
       for (const char* field : kSameBatchFields) {
         if (s.manifest.at(field) != first.manifest.at(field)) {
@@ -177,7 +167,7 @@ int MergeRuns(const std::string& out_dir, const std::vector<std::string>& dirs, 
       const auto same = [&](const char* object, const char* field) {
         return s.manifest.at(object).at(field) == first.manifest.at(object).at(field);
       };
-      if (!same("scenario", "sha256") || ReadText(s.dir / "scenario.yaml") != scenario_yaml) {
+      if (!same("scenario", "sha256") || ReadFileText(s.dir / "scenario.yaml") != scenario_yaml) {
         throw std::runtime_error(s.dir.string() + ": its resolved scenario differs from " +
                                  first.dir.string() + "'s: not shards of one batch");
       }
@@ -261,7 +251,7 @@ int MergeRuns(const std::string& out_dir, const std::vector<std::string>& dirs, 
       for (const fs::directory_entry& entry : fs::directory_iterator(s.dir / "figures")) {
         const std::string name = entry.path().filename().string();
         if (name.rfind("frames_", 0) == 0 && entry.path().extension() == ".png") {
-          WriteFileAtomically(target / "figures" / name, ReadText(entry.path()));
+          WriteFileAtomically(target / "figures" / name, ReadFileText(entry.path()));
         }
       }
     }

@@ -1,6 +1,7 @@
 #pragma once
 
-// Writing result files so that nothing a user ran is lost or left half written.
+// Writing result files so that nothing a user ran is lost or left half written, and reading
+// them back.
 
 #include <filesystem>
 #include <string>
@@ -12,6 +13,10 @@ namespace ecaif::bench {
 // std::runtime_error naming the path and the system's reason when any step fails (the
 // temporary file is removed).
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& content);
+
+// Returns the whole content of the file at `path`, bytes as they are. Throws std::runtime_error
+// "PATH: cannot be read" when it cannot be opened.
+std::string ReadFileText(const std::filesystem::path& path);
 
 // Returns a temporary path beside `path` for a file that will be renamed onto it.
 std::filesystem::path TemporaryPathFor(const std::filesystem::path& path);

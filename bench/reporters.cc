@@ -124,14 +124,6 @@ std::vector<std::string> CompleteLines(const std::string& text) {
   return lines;
 }
 
-std::string ReadText(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // the condition, case, agent and seed of a row of episodes.csv or decisions.csv (both start
 // with them), parsed alone under `header`
 std::string RowKey(const std::string& header, const std::string& line, const std::string& where) {
@@ -297,7 +289,7 @@ PartialRun ScanPartialRun(const std::filesystem::path& dir, const BatchInfo& inf
   // a run killed while it started may have no rows yet: nothing is done
   auto lines = [](const std::filesystem::path& path, const char* header) {
     if (!std::filesystem::exists(path)) return std::vector<std::string>{header};
-    return CompleteLines(ReadText(path));
+    return CompleteLines(ReadFileText(path));
   };
   const std::vector<std::string> episode_lines = lines(episodes_path, kEpisodesCsvHeader);
   const std::vector<std::string> decision_lines = lines(decisions_path, kDecisionsCsvHeader);
@@ -725,17 +717,19 @@ std::string ManifestJson(const BatchInfo& info, const BatchTotals* totals,
   return m.dump(2) + "\n";
 }
 
-BatchRequest ReadManifestRequest(const std::filesystem::path& dir) {
+RunManifest ReadRunManifest(const std::filesystem::path& dir) {
   const std::filesystem::path path = dir / "manifest.json";
   nlohmann::json m;
   try {
-    m = nlohmann::json::parse(ReadText(path));
+    m = nlohmann::json::parse(ReadFileText(path));
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path.string() + ": expected a manifest (JSON), " + e.what());
   }
-  BatchRequest request;
+  RunManifest manifest;
+  BatchRequest& request = manifest.request;
   const std::string where = path.string() + ": request.";
   try {
+    manifest.status = m.at("status").get<std::string>();
     const nlohmann::json& r = m.at("request");
     request.scenario_path = r.at("scenario_path").get<std::string>();
     request.overrides = r.at("overrides").get<std::vector<std::string>>();
@@ -761,7 +755,7 @@ BatchRequest ReadManifestRequest(const std::filesystem::path& dir) {
     throw std::runtime_error(where.substr(0, where.size() - 1) + ": " + e.what());
   }
   request.out_dir = dir.string();
-  return request;
+  return manifest;
 }
 
 std::vector<std::string> ProcessArguments() {

@@ -199,10 +199,18 @@ std::string ManifestJson(const BatchInfo& info, const BatchTotals* totals,
 // Returns the SHA-256 of `text` in lowercase hex.
 std::string Sha256Hex(const std::string& text);
 
-// Reads the "request" of the manifest.json in `dir` back into a request (out_dir = `dir`,
-// arguments and make_world left empty). Throws std::runtime_error naming the file and the
-// field when it cannot be read, is not JSON, or lacks or mistypes a field.
-BatchRequest ReadManifestRequest(const std::filesystem::path& dir);
+// What --resume reads back from a run folder's manifest.json.
+struct RunManifest {
+  // The manifest's "request" as a request (out_dir = the folder; arguments and make_world
+  // left empty).
+  BatchRequest request;
+  // The manifest's "status": "running" or "complete" (ManifestCounts::status).
+  std::string status;
+};
+
+// Reads the manifest.json in `dir`. Throws std::runtime_error naming the file and the field
+// when it cannot be read, is not JSON, or lacks or mistypes a field.
+RunManifest ReadRunManifest(const std::filesystem::path& dir);
 
 // Returns this process's command line (/proc/self/cmdline), empty when it cannot be read.
 std::vector<std::string> ProcessArguments();

@@ -6,14 +6,13 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <ostream>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 
+#include "bench/output_files.h"
 #include "bench/reporters.h"
 
 namespace ecaif::bench {
@@ -41,10 +40,6 @@ std::ostream* ProgressStream(ConsoleDetail detail) {
   return &std::cerr;
 }
 
-}  // namespace
-
-namespace {
-
 // the batch of an interrupted run folder and what it left (throws std::runtime_error)
 struct ResumePlan {
   BatchRequest batch;
@@ -58,25 +53,20 @@ ResumePlan PlanResume(const RunRequest& request) {
     throw std::runtime_error(request.resume_dir +
                              ": expected a run folder with manifest.json, found none");
   }
+  const RunManifest manifest = ReadRunManifest(dir);
   ResumePlan plan;
-  plan.batch = ReadManifestRequest(dir);
+  plan.batch = manifest.request;
   if (request.resume_threads) plan.batch.threads = *request.resume_threads;
   plan.batch.arguments = request.batch.arguments;
   const BatchInfo info = ResolveBatch(plan.batch);
   // the same inputs as when the run started
-  std::ifstream saved(dir / "scenario.yaml", std::ios::binary);
-  std::ostringstream saved_text;
-  saved_text << saved.rdbuf();
-  if (!saved || saved_text.str() != scenarios::SaveScenario(info.scenario)) {
+  if (ReadFileText(dir / "scenario.yaml") != scenarios::SaveScenario(info.scenario)) {
     throw std::runtime_error(request.resume_dir + "/scenario.yaml: differs from " +
                              plan.batch.scenario_path +
                              " resolved now (the scenario changed since the run started); "
                              "start a new run instead");
   }
-  std::ifstream manifest(dir / "manifest.json", std::ios::binary);
-  std::ostringstream manifest_text;
-  manifest_text << manifest.rdbuf();
-  plan.complete = manifest_text.str().find("\"status\": \"complete\"") != std::string::npos;
+  plan.complete = manifest.status == "complete";
   if (!plan.complete) plan.partial = ScanPartialRun(dir, info);
   plan.batch.resume_done = plan.partial.episodes;
   return plan;
