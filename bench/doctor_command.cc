@@ -11,6 +11,8 @@
 #include <memory>
 #include <thread>
 
+#include "scenarios/mujoco_world.h"
+#include "scenarios/scenario.h"
 #include "sim/render.h"
 #include "sim/simulation.h"
 
@@ -32,7 +34,7 @@ DoctorCheck Check(const std::string& name, Body body) {
 
 }  // namespace
 
-std::vector<DoctorCheck> RunDoctor(const std::string& scene) {
+std::vector<DoctorCheck> RunDoctor(const std::string& scenario) {
   std::vector<DoctorCheck> checks;
   checks.push_back(Check("version", [] { return std::string("ecaif ") + ECAIF_VERSION; }));
   checks.push_back(Check("mujoco", [] {
@@ -41,19 +43,20 @@ std::vector<DoctorCheck> RunDoctor(const std::string& scene) {
     return "MuJoCo " + std::to_string(mj_version() / 100) + "." +
            std::to_string(mj_version() / 10 % 10) + "." + std::to_string(mj_version() % 10);
   }));
-  std::shared_ptr<sim::Simulation> simulation;
+  std::shared_ptr<scenarios::MujocoWorld> world;
   checks.push_back(Check("scene", [&] {
-    simulation = std::make_shared<sim::Simulation>(sim::Simulation::Load(scene, "home"));
-    const mjModel& m = simulation->model();
-    return scene + ": " + std::to_string(m.nbody) + " bodies, " + std::to_string(m.njnt) +
-           " joints, " + std::to_string(m.nu) + " actuators, timestep " +
+    world = std::make_shared<scenarios::MujocoWorld>(scenarios::LoadScenario(scenario));
+    const mjModel& m = world->simulation().model();
+    return "the cell of " + scenario + ": " + std::to_string(m.nbody) + " bodies, " +
+           std::to_string(m.njnt) + " joints, " + std::to_string(m.nu) + " actuators, timestep " +
            std::to_string(m.opt.timestep) + " s";
   }));
   checks.push_back(Check("osmesa", [&] {
-    if (!simulation) throw std::runtime_error("needs the scene");
-    sim::Renderer renderer(simulation->model(), 320, 240);
+    if (!world) throw std::runtime_error("needs the scene");
+    const sim::Simulation& simulation = world->simulation();
+    sim::Renderer renderer(simulation.model(), 320, 240);
     const auto start = std::chrono::steady_clock::now();
-    const sim::Image image = renderer.Render(simulation->data(), "overhead");
+    const sim::Image image = renderer.Render(simulation.data(), "overhead");
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     const auto [low, high] = std::minmax_element(image.rgb.begin(), image.rgb.end());
@@ -75,10 +78,12 @@ std::vector<DoctorCheck> RunDoctor(const std::string& scene) {
 }
 
 void AddDoctorCommand(CLI::App& app) {
-  auto scene = std::make_shared<std::string>(std::string(ECAIF_SOURCE_DIR) + "/models/scene.xml");
+  auto scene =
+      std::make_shared<std::string>(std::string(ECAIF_SOURCE_DIR) + "/scenarios/data/paper.yaml");
   CLI::App* command = app.add_subcommand(
       "doctor", "Check what works here: MuJoCo, the scene, OSMesa, OMPL, threads");
-  command->add_option("--scene", *scene, "MJCF scene to load and render")->capture_default_str();
+  command->add_option("--scenario", *scene, "Scenario whose MuJoCo cell to assemble and render")
+      ->capture_default_str();
   command->callback([scene]() {
     bool all = true;
     for (const DoctorCheck& check : RunDoctor(*scene)) {

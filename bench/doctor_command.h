@@ -17,9 +17,10 @@ struct DoctorCheck {
   std::string detail;  // versions, sizes or the error
 };
 
-// Runs every check against the scene file `scene` (an MJCF path) and returns them in order:
+// Runs every check against the MuJoCo cell of the scenario file `scenario` (assembled as
+// scenarios::MujocoWorld does) and returns them in order:
 // version, mujoco, scene, osmesa, ompl, threads. Never throws: a failure is a check with ok false.
-std::vector<DoctorCheck> RunDoctor(const std::string& scene);
+std::vector<DoctorCheck> RunDoctor(const std::string& scenario);
 
 // Registers `doctor`: prints the checks and exits 0 when all pass, 1 otherwise.
 void AddDoctorCommand(CLI::App& app);

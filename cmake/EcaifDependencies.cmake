@@ -7,6 +7,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
+# tinyxml2 (Debian libtinyxml2-dev): the cell's MJCF document is composed with it (sim/cell.h).
+find_package(tinyxml2 REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # OpenSSL's libcrypto (Debian libssl-dev): SHA-256 of the resolved scenario in manifest.json.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)

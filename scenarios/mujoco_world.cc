@@ -1,6 +1,7 @@
 #include "scenarios/mujoco_world.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -17,41 +18,20 @@
 
 namespace ecaif::scenarios {
 
-// One scenario robot bound to the model's names.
+// One scenario robot bound to the assembled model.
 struct MujocoWorld::RobotBinding {
-  // Model prefix, e.g. "ur5e".
-  std::string prefix;
-  // Index in SkillRunner (same as the scenario's robot index).
+  // Its ids and settings in the model (sim/robot_model.h).
+  sim::RobotModel model;
+  // Index in SkillRunner, in the cell layout's hands and in WorldSnapshot::hands (the scenario's
+  // robot index).
   int skill_index = -1;
-  // Index of the hand in WorldSnapshot::hands.
-  int hand = -1;
-  sim::ArmSpec arm;
-  // Actuator ids of the arm servos, joint order.
-  std::vector<int> servos;
-  // q of every posture (empty when the posture has none).
+  // q of every posture.
   std::vector<Eigen::VectorXd> posture_q;
+  // Shorthands for model.arm.
+  const sim::ArmSpec& arm() const { return model.arm; }
 };
 
 namespace {
-
-// Arm joint names by prefix (docs/models.md, "Fixed names").
-std::vector<std::string> ArmJointNames(const std::string& prefix) {
-  if (prefix == "ur5e") {
-    return {"ur5e_shoulder_pan", "ur5e_shoulder_lift", "ur5e_elbow",
-            "ur5e_wrist_1",      "ur5e_wrist_2",       "ur5e_wrist_3"};
-  }
-  std::vector<std::string> names;
-  for (int i = 1; i <= 6; ++i) names.push_back(prefix + "_j" + std::to_string(i));
-  return names;
-}
-
-std::string RobotPrefix(const Robot& robot) {
-  std::string prefix =
-      robot.model.empty() ? robot.name : std::filesystem::path(robot.model).stem().string();
-  std::transform(prefix.begin(), prefix.end(), prefix.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return prefix;
-}
 
 // MuJoCo's messages on one line, or what the status says when MuJoCo wrote none
 std::string FaultCause(const std::vector<std::string>& messages, sim::SimStatus status) {
@@ -73,49 +53,169 @@ bool InsideZone(const SafetyZone& zone, double x, double y) {
 
 }  // namespace
 
-std::map<std::string, sim::RobotConfig> MujocoWorldOptions::DefaultRobotConfigs() {
-  return {{"cobotta", sim::DefaultRobotConfig("cobotta")},
-          {"ur5e", sim::DefaultRobotConfig("ur5e")}};
+std::string RobotPrefix(const Robot& robot) {
+  std::string prefix = robot.name;
+  std::transform(prefix.begin(), prefix.end(), prefix.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return prefix + "_";
+}
+
+sim::CellSpec CellSpecOf(const Scenario& scenario) {
+  sim::CellSpec spec;
+  spec.name = scenario.name;
+  spec.scene = scenario.scene;
+  spec.table_z = scenario.grid.table_z;
+  for (const GridPoint& p : scenario.grid.points) spec.grid.push_back({p.name, p.xy[0], p.xy[1]});
+  for (const Robot& robot : scenario.robots) {
+    if (robot.model.empty() || !robot.has_base) {
+      throw std::invalid_argument("MujocoWorld: robot " + robot.name + " of scenario " +
+                                  scenario.source + " needs a `model` and a `base`, found " +
+                                  (robot.model.empty() ? "no model" : "no base"));
+    }
+    for (const sim::RobotPlacement& other : spec.robots) {
+      if (other.prefix == RobotPrefix(robot)) {
+        throw std::invalid_argument("MujocoWorld: robots of scenario " + scenario.source +
+                                    " share the name prefix '" + other.prefix +
+                                    "' (names that differ only in case)");
+      }
+    }
+    spec.robots.push_back({robot.model, RobotPrefix(robot), robot.base_xyz, robot.base_rpy});
+  }
+  for (const Object& object : scenario.objects) {
+    const GridPoint& start = scenario.grid.points[static_cast<std::size_t>(object.start)];
+    spec.objects.push_back(
+        {object.name,
+         {start.xy[0], start.xy[1], scenario.grid.table_z + 0.5 * object.size[2]},
+         object.size,
+         object.mass,
+         object.rgba});
+  }
+  if (scenario.grid.table.explicit_size) {
+    const Table& t = scenario.grid.table;
+    spec.table = sim::TablePlacement{t.center, t.size, t.thickness};
+  }
+  return spec;
+}
+
+BoundCell BuildCell(const Scenario& scenario) {
+  sim::MjModelPtr compiled = sim::LoadCellModel(CellSpecOf(scenario));
+  const mjModel& m = *compiled;
+  BoundCell cell;
+  // bind every robot to the model, and lay out what the simulation observes
+  sim::CellLayout layout;
+  for (const Robot& robot : scenario.robots) {
+    sim::RobotModel bound;
+    try {
+      bound = sim::BindRobot(m, RobotPrefix(robot));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("MujocoWorld: robot " + robot.name + " (" + robot.model +
+                                  "): " + e.what());
+    }
+    std::vector<Eigen::VectorXd> postures;
+    for (const Posture& posture : robot.postures) {
+      if (static_cast<int>(posture.q.size()) != bound.arm.size()) {
+        throw std::invalid_argument("MujocoWorld: posture " + posture.name + " of " + robot.name +
+                                    " has " + std::to_string(posture.q.size()) +
+                                    " joint values, expected " + std::to_string(bound.arm.size()) +
+                                    " (the physical world needs every posture's q)");
+      }
+      postures.push_back(
+          Eigen::Map<const Eigen::VectorXd>(posture.q.data(), static_cast<int>(posture.q.size())));
+    }
+    layout.hands.push_back(sim::HandOf(bound));
+    for (int dof : bound.arm.dof_adr) layout.compensated_dofs.push_back(dof);
+    cell.robots.push_back(std::move(bound));
+    cell.posture_q.push_back(std::move(postures));
+  }
+  for (const Object& object : scenario.objects) {
+    sim::ObjectLayout entry;
+    entry.name = object.name;
+    entry.body = mj_name2id(&m, mjOBJ_BODY, object.name.c_str());
+    entry.geom = mj_name2id(&m, mjOBJ_GEOM, (object.name + "_geom").c_str());
+    const int joint = mj_name2id(&m, mjOBJ_JOINT, (object.name + "_free").c_str());
+    if (entry.body < 0 || entry.geom < 0 || joint < 0) {
+      throw std::invalid_argument("MujocoWorld: the cell has no body, geom or joint of object " +
+                                  object.name);
+    }
+    cell.object_qpos.push_back(m.jnt_qposadr[joint]);
+    layout.objects.push_back(entry);
+  }
+  layout.table_geom = mj_name2id(&m, mjOBJ_GEOM, "table");
+  cell.simulation =
+      std::make_unique<sim::Simulation>(sim::Simulation::Make(std::move(compiled), layout));
+  return cell;
+}
+
+namespace {
+
+// The case's initial state of `cell` with each object yawed by yaw[o] (rad) and moved by
+// (dx[o], dy[o]) (m) from its start point.
+sim::SimState InitialState(const Scenario& scenario, const Case& c, const BoundCell& cell,
+                           const std::vector<std::array<double, 3>>& jitter) {
+  const mjModel& model = cell.simulation->model();
+  sim::SimState state = cell.simulation->SaveState();
+  for (std::size_t r = 0; r < cell.robots.size(); ++r) {
+    sim::SetRestConfiguration(model, cell.robots[r], cell.posture_q[r][c.postures[r]], &state);
+  }
+  for (std::size_t o = 0; o < scenario.objects.size(); ++o) {
+    const Object& object = scenario.objects[o];
+    const GridPoint& start = scenario.grid.points[static_cast<std::size_t>(c.starts[o])];
+    const auto [dx, dy, yaw] = jitter[o];
+    mjtNum* qpos = state.qpos.data() + cell.object_qpos[o];
+    qpos[0] = start.xy[0] + dx;
+    qpos[1] = start.xy[1] + dy;
+    qpos[2] = scenario.grid.table_z + 0.5 * object.size[2];
+    // the yaw applied to the upright pose (written as a product so that a zero component keeps
+    // the sign it always had)
+    const Eigen::Quaterniond q =
+        (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::Quaterniond::Identity())
+            .normalized();
+    qpos[3] = q.w();
+    qpos[4] = q.x();
+    qpos[5] = q.y();
+    qpos[6] = q.z();
+  }
+  std::fill(state.qacc_warmstart.begin(), state.qacc_warmstart.end(), 0.0);
+  return state;
+}
+
+}  // namespace
+
+void ResetToCase(const Scenario& scenario, const Case& c, BoundCell* cell) {
+  cell->simulation->ResetData();
+  const std::vector<std::array<double, 3>> none(scenario.objects.size(), {0.0, 0.0, 0.0});
+  cell->simulation->RestoreState(InitialState(scenario, c, *cell, none));
 }
 
 MujocoWorld::MujocoWorld(Scenario scenario, const MujocoWorldOptions& options)
     : scenario_(std::move(scenario)), options_(options) {
-  if (scenario_.scene.empty()) {
-    throw std::invalid_argument("MujocoWorld: the scenario '" + scenario_.name + "' has no scene");
-  }
   if (scenario_.cases.empty()) {
     throw std::invalid_argument("MujocoWorld: the scenario has no case");
   }
-  simulation_ =
-      std::make_unique<sim::Simulation>(sim::Simulation::Load(scenario_.scene, options_.keyframe));
-  const mjModel& model = simulation_->model();
-  const sim::WorldSnapshot snapshot = simulation_->Observe();
-
-  const int object_joint = mj_name2id(&model, mjOBJ_JOINT, "object_free");
-  if (object_joint < 0 || model.jnt_type[object_joint] != mjJNT_FREE) {
-    throw std::invalid_argument("MujocoWorld: the scene has no free joint 'object_free'");
-  }
-  object_qpos_ = model.jnt_qposadr[object_joint];
   if (!(options_.friction_jitter >= 0.0 && options_.friction_jitter < 1.0)) {
     throw std::invalid_argument("MujocoWorld: expected friction_jitter in [0, 1), got " +
                                 std::to_string(options_.friction_jitter));
   }
-  // the friction groups: the object, then each robot's pads (nominal values of the model)
-  auto friction_group = [&](const std::vector<std::string>& geoms) {
-    std::vector<std::pair<int, Eigen::Vector3d>> group;
-    for (const std::string& name : geoms) {
-      const int id = mj_name2id(&model, mjOBJ_GEOM, name.c_str());
-      if (id < 0) {
-        throw std::invalid_argument("MujocoWorld: the model has no geom '" + name + "'");
-      }
-      group.emplace_back(id, simulation_->GeomFriction(id));
-    }
-    friction_groups_.push_back(std::move(group));
-  };
-  friction_group({"object_geom"});
-  for (const Robot& robot : scenario_.robots) {
-    const std::string prefix = RobotPrefix(robot);
-    friction_group({prefix + "_pad_left", prefix + "_pad_right"});
+  cell_ = BuildCell(scenario_);
+  for (std::size_t r = 0; r < cell_.robots.size(); ++r) {
+    RobotBinding binding;
+    binding.model = cell_.robots[r];
+    binding.skill_index = static_cast<int>(r);
+    binding.posture_q = cell_.posture_q[r];
+    robots_.push_back(std::move(binding));
+  }
+  simulation_ = cell_.simulation.get();
+  object_qpos_ = cell_.object_qpos;
+  const mjModel& model = simulation_->model();
+
+  // the friction groups: each object, then each robot's pads (nominal values of the model)
+  for (const sim::ObjectLayout& object : simulation_->layout().objects) {
+    friction_groups_.push_back({{object.geom, simulation_->GeomFriction(object.geom)}});
+  }
+  for (const RobotBinding& binding : robots_) {
+    friction_groups_.push_back(
+        {{binding.model.left_pad, simulation_->GeomFriction(binding.model.left_pad)},
+         {binding.model.right_pad, simulation_->GeomFriction(binding.model.right_pad)}});
   }
 
   for (const GridPoint& p : scenario_.grid.points) grid_.push_back({p.name, p.xy[0], p.xy[1]});
@@ -126,75 +226,20 @@ MujocoWorld::MujocoWorld(Scenario scenario, const MujocoWorldOptions& options)
   if (scenario_.faults.planner_time_limit > 0) {
     options_.skills.plan_time_limit = scenario_.faults.planner_time_limit;
   }
-  object_body_ = mj_name2id(&model, mjOBJ_BODY, "object");
-  if (object_body_ <= 0) throw std::invalid_argument("MujocoWorld: the scene has no body 'object'");
 
-  hand_info_.resize(snapshot.hands.size());
+  // rest positions of the tool for every posture (the observer's home test)
   sim::MjDataPtr scratch(mj_makeData(&model));
   std::copy_n(simulation_->data().qpos, model.nq, scratch->qpos);
-  for (std::size_t r = 0; r < scenario_.robots.size(); ++r) {
-    const Robot& robot = scenario_.robots[r];
-    RobotBinding binding;
-    binding.prefix = RobotPrefix(robot);
-    binding.skill_index = static_cast<int>(r);
-    for (std::size_t h = 0; h < snapshot.hands.size(); ++h) {
-      if (snapshot.hands[h].robot == binding.prefix) binding.hand = static_cast<int>(h);
-    }
-    if (binding.hand < 0) {
-      throw std::invalid_argument("MujocoWorld: robot " + robot.name + " has no tool site '" +
-                                  binding.prefix + "_tcp' in " + scenario_.scene);
-    }
-    binding.arm = sim::MakeArmSpec(model, ArmJointNames(binding.prefix), binding.prefix + "_tcp");
-    for (const std::string& joint : binding.arm.joint_names) {
-      const int id = mj_name2id(&model, mjOBJ_ACTUATOR, (joint + "_servo").c_str());
-      if (id < 0) {
-        throw std::invalid_argument("MujocoWorld: the model has no actuator '" + joint + "_servo'");
-      }
-      binding.servos.push_back(id);
-    }
-    if (robot.has_base) {
-      const int base = mj_name2id(&model, mjOBJ_BODY, (binding.prefix + "_base").c_str());
-      if (base < 0) {
-        throw std::invalid_argument("MujocoWorld: the model has no body '" + binding.prefix +
-                                    "_base'");
-      }
-      const Eigen::Vector3d model_xyz(simulation_->data().xpos[3 * base],
-                                      simulation_->data().xpos[3 * base + 1],
-                                      simulation_->data().xpos[3 * base + 2]);
-      const Eigen::Vector3d file_xyz(robot.base_xyz[0], robot.base_xyz[1], robot.base_xyz[2]);
-      if ((model_xyz - file_xyz).norm() > 1e-3) {
-        throw std::invalid_argument("MujocoWorld: robot " + robot.name +
-                                    ": the scenario's base differs from body " + binding.prefix +
-                                    "_base of the model by more than 1 mm");
-      }
-    }
-    // rest positions of the tool for every posture with a q (the observer's home test)
-    sim::HandGridInfo& info = hand_info_[binding.hand];
-    info.home = robot.home;
-    for (const Posture& posture : robot.postures) {
-      Eigen::VectorXd q;
-      if (!posture.q.empty()) {
-        if (static_cast<int>(posture.q.size()) != binding.arm.size()) {
-          throw std::invalid_argument("MujocoWorld: posture " + posture.name + " of " + robot.name +
-                                      " has " + std::to_string(posture.q.size()) +
-                                      " joint values, expected " +
-                                      std::to_string(binding.arm.size()));
-        }
-        q = Eigen::Map<const Eigen::VectorXd>(posture.q.data(), posture.q.size());
-        sim::SetArmConfiguration(binding.arm, q, *scratch);
-        mj_kinematics(&model, scratch.get());
-        const mjtNum* p = scratch->site_xpos + 3 * binding.arm.site_id;
-        info.rest_positions.emplace_back(p[0], p[1], p[2]);
-        std::copy_n(simulation_->data().qpos, model.nq, scratch->qpos);
-      }
-      binding.posture_q.push_back(q);
-    }
-    // the keyframe's own rest configuration counts too (a robot whose postures have no q)
-    {
-      const mjtNum* p = simulation_->data().site_xpos + 3 * binding.arm.site_id;
+  for (std::size_t r = 0; r < robots_.size(); ++r) {
+    sim::HandGridInfo info;
+    info.home = scenario_.robots[r].home;
+    for (const Eigen::VectorXd& q : robots_[r].posture_q) {
+      sim::SetArmConfiguration(robots_[r].arm(), q, *scratch);
+      mj_kinematics(&model, scratch.get());
+      const mjtNum* p = scratch->site_xpos + 3 * robots_[r].arm().site_id;
       info.rest_positions.emplace_back(p[0], p[1], p[2]);
     }
-    robots_.push_back(std::move(binding));
+    hand_info_.push_back(std::move(info));
   }
   Reset(scenario_.cases.front(), 0);
 }
@@ -226,6 +271,11 @@ void MujocoWorld::Reset(const Case& c, std::uint64_t seed) {
                                   " of robot " + scenario_.robots[r].name + " out of range");
     }
   }
+  if (c.starts.size() != scenario_.objects.size()) {
+    throw std::invalid_argument("MujocoWorld::Reset: expected one start per object (" +
+                                std::to_string(scenario_.objects.size()) + "), found " +
+                                std::to_string(c.starts.size()));
+  }
   case_ = c;
   postures_ = c.postures;
   seed_ = seed;
@@ -237,44 +287,26 @@ void MujocoWorld::Reset(const Case& c, std::uint64_t seed) {
   disturbance_rng_.seed(MixSeed(seed, kFaultStreamDisturbance));
   injected_ = InjectedFaults{};
 
-  // the keyframe, then the initial state of the case (arms at rest in their postures, servos
-  // holding them, the object's seeded start pose); the skill runner is rebuilt afterwards so
-  // that each robot's rest configuration is its initial posture
+  // the initial state of the case with the objects' seeded start poses; the skill runner is
+  // rebuilt afterwards so that each robot's rest configuration is its initial posture
   skills_.reset();
-  simulation_->ResetToKeyframe(options_.keyframe);
-  sim::SimState state = simulation_->SaveState();
-  for (int r = 0; r < num_robots; ++r) {
-    const RobotBinding& binding = robots_[r];
-    const Eigen::VectorXd& q = binding.posture_q[postures_[r]];
-    if (q.size() == 0) continue;
-    for (int j = 0; j < binding.arm.size(); ++j) {
-      state.qpos[binding.arm.qpos_adr[j]] = q[j];
-      state.qvel[binding.arm.dof_adr[j]] = 0.0;
-      state.ctrl[binding.servos[j]] = q[j];
-    }
-  }
+  simulation_->ResetData();
   std::mt19937_64 rng(MixSeed(seed, 0));
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const double dx = options_.jitter_xy * unit(rng);
-  const double dy = options_.jitter_xy * unit(rng);
-  const double yaw = options_.jitter_yaw * unit(rng);
-  state.qpos[object_qpos_] += dx;
-  state.qpos[object_qpos_ + 1] += dy;
-  const Eigen::Quaterniond q0(state.qpos[object_qpos_ + 3], state.qpos[object_qpos_ + 4],
-                              state.qpos[object_qpos_ + 5], state.qpos[object_qpos_ + 6]);
-  const Eigen::Quaterniond q1 =
-      (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * q0).normalized();
-  state.qpos[object_qpos_ + 3] = q1.w();
-  state.qpos[object_qpos_ + 4] = q1.x();
-  state.qpos[object_qpos_ + 5] = q1.y();
-  state.qpos[object_qpos_ + 6] = q1.z();
+  std::vector<std::array<double, 3>> jitter;
+  for (std::size_t o = 0; o < scenario_.objects.size(); ++o) {
+    const double dx = options_.jitter_xy * unit(rng);
+    const double dy = options_.jitter_xy * unit(rng);
+    const double yaw = options_.jitter_yaw * unit(rng);
+    jitter.push_back({dx, dy, yaw});
+  }
+  sim::SimState state = InitialState(scenario_, c, cell_, jitter);
   // one friction factor per group, from its own stream of the seed
   std::mt19937_64 friction_rng(MixSeed(seed, 2));
   for (const auto& group : friction_groups_) {
     const double factor = 1.0 + options_.friction_jitter * unit(friction_rng);
     for (const auto& [geom, nominal] : group) simulation_->SetGeomFriction(geom, factor * nominal);
   }
-  std::fill(state.qacc_warmstart.begin(), state.qacc_warmstart.end(), 0.0);
   simulation_->RestoreState(state);
   const int settle_steps =
       static_cast<int>(std::round(options_.settle_time / simulation_->model().opt.timestep));
@@ -282,19 +314,18 @@ void MujocoWorld::Reset(const Case& c, std::uint64_t seed) {
   simulation_->Step(settle_steps);
   CheckPhysics("Reset (settling)");
   time_origin_ = simulation_->data().time;
-  object_rest_z_ = simulation_->data().qpos[object_qpos_ + 2];
+  object_rest_z_.clear();
+  for (int adr : object_qpos_) object_rest_z_.push_back(simulation_->data().qpos[adr + 2]);
 
-  std::vector<sim::RobotConfig> configs;
+  std::vector<sim::RobotModel> models;
   for (int r = 0; r < num_robots; ++r) {
-    const auto it = options_.robot_configs.find(robots_[r].prefix);
-    sim::RobotConfig config = it != options_.robot_configs.end() ? it->second : sim::RobotConfig{};
-    config.prefix = robots_[r].prefix;
+    sim::RobotModel bound = robots_[r].model;
     const SafetyZone& zone = scenario_.robots[r].safety_zone;
-    config.safety_x_max.reset();
-    if (zone.enabled && std::isfinite(zone.x_max)) config.safety_x_max = zone.x_max;
-    configs.push_back(config);
+    bound.config.safety_x_max.reset();
+    if (zone.enabled && std::isfinite(zone.x_max)) bound.config.safety_x_max = zone.x_max;
+    models.push_back(std::move(bound));
   }
-  skills_ = std::make_unique<sim::SkillRunner>(*simulation_, configs, options_.skills);
+  skills_ = std::make_unique<sim::SkillRunner>(*simulation_, models, options_.skills);
   nominal_rest_.clear();
   for (int r = 0; r < num_robots; ++r) nominal_rest_.push_back(skills_->rest_configuration(r));
   applied_ = 0;
@@ -322,8 +353,8 @@ WorldObservation MujocoWorld::Observe() const {
   const sim::GridObservation grid = sim::Discretize(
       snapshot, grid_, hand_info_, observer_, observer_.noise_std > 0 ? noise_rng_.get() : nullptr);
   WorldObservation obs;
-  for (const RobotBinding& binding : robots_) obs.hands.push_back(grid.hands[binding.hand]);
-  obs.objects.push_back(grid.object);
+  for (const RobotBinding& binding : robots_) obs.hands.push_back(grid.hands[binding.skill_index]);
+  obs.objects = grid.objects;
   obs.postures = postures_;
   return obs;
 }
@@ -428,18 +459,24 @@ bool MujocoWorld::IsSuccess(int target) const {
   if (target < 0 || target >= static_cast<int>(scenario_.grid.points.size())) return false;
   const sim::WorldSnapshot snapshot = simulation_->Observe();
   const GridPoint& point = scenario_.grid.points[target];
-  const double distance =
-      std::hypot(snapshot.p_WO.x() - point.xy[0], snapshot.p_WO.y() - point.xy[1]);
+  const Eigen::Vector3d& p_WO = snapshot.objects[0].p_WO;
+  const double distance = std::hypot(p_WO.x() - point.xy[0], p_WO.y() - point.xy[1]);
   if (distance > case_.success_tolerance) return false;
-  if (std::abs(snapshot.p_WO.z() - object_rest_z_) > 0.003) return false;
+  if (std::abs(p_WO.z() - object_rest_z_[0]) > 0.003) return false;
   for (const sim::HandSnapshot& hand : snapshot.hands) {
-    if (hand.holding) return false;
+    if (hand.held_object == 0) return false;
   }
+  // no pad may touch it
+  const int object_geom = simulation_->layout().objects[0].geom;
   for (const sim::ContactInfo& contact : snapshot.contacts) {
-    const bool pad1 = contact.geom1.find("_pad_") != std::string::npos;
-    const bool pad2 = contact.geom2.find("_pad_") != std::string::npos;
-    const bool object = contact.body1 == "object" || contact.body2 == "object";
-    if ((pad1 || pad2) && object) return false;
+    for (const RobotBinding& binding : robots_) {
+      for (int pad : {binding.model.left_pad, binding.model.right_pad}) {
+        if ((contact.geom1_id == pad && contact.geom2_id == object_geom) ||
+            (contact.geom2_id == pad && contact.geom1_id == object_geom)) {
+          return false;
+        }
+      }
+    }
   }
   return true;
 }
@@ -481,7 +518,7 @@ void MujocoWorld::BeginTimestep(int tau) {
   const double angle = core::UniformUnit(disturbance_rng_);
   Eigen::VectorXd offset;
   if (fault.robot >= 0) {
-    offset.resize(robots_[fault.robot].arm.size());
+    offset.resize(robots_[fault.robot].arm().size());
     for (int j = 0; j < offset.size(); ++j) {
       offset[j] = fault.joint_offset * (2.0 * core::UniformUnit(disturbance_rng_) - 1.0);
     }
@@ -498,9 +535,9 @@ void MujocoWorld::BeginTimestep(int tau) {
     const mjModel& model = simulation_->model();
     Eigen::VectorXd q = nominal_rest_[fault.robot] + offset;
     // stay inside the joint limits
-    for (int j = 0; j < binding.arm.size(); ++j) {
-      const int joint = mj_name2id(&model, mjOBJ_JOINT, binding.arm.joint_names[j].c_str());
-      if (joint >= 0 && model.jnt_limited[joint]) {
+    for (int j = 0; j < binding.arm().size(); ++j) {
+      const int joint = binding.arm().joint_ids[j];
+      if (model.jnt_limited[joint]) {
         q[j] = std::clamp(q[j], model.jnt_range[2 * joint], model.jnt_range[2 * joint + 1]);
       }
     }
@@ -516,31 +553,33 @@ void MujocoWorld::PushObject(double distance, double angle) {
   const mjModel& model = simulation_->model();
   const mjData& data = simulation_->data();
   const double dt = model.opt.timestep;
-  const double mass = model.body_mass[object_body_];
+  const sim::ObjectLayout& object = simulation_->layout().objects[0];
+  const int object_body = object.body;
+  const int object_qpos = object_qpos_[0];
+  const double mass = model.body_mass[object_body];
   // sliding friction of the object on the table (MuJoCo takes the larger coefficient)
-  const int geom = mj_name2id(&model, mjOBJ_GEOM, "object_geom");
-  const int table = mj_name2id(&model, mjOBJ_GEOM, "table");
-  double mu = geom >= 0 ? model.geom_friction[3 * geom] : 0.0;
+  const int table = simulation_->layout().table_geom;
+  double mu = model.geom_friction[3 * object.geom];
   if (table >= 0) mu = std::max(mu, model.geom_friction[3 * table]);
   const double weight = mass * -model.opt.gravity[2];
-  const Eigen::Vector2d p0(data.qpos[object_qpos_], data.qpos[object_qpos_ + 1]);
+  const Eigen::Vector2d p0(data.qpos[object_qpos], data.qpos[object_qpos + 1]);
   const Eigen::Vector2d goal = p0 + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle));
   const int push_steps = static_cast<int>(std::round(options_.push_time / dt));
   for (int k = 0; k < push_steps; ++k) {
-    const Eigen::Vector2d p(data.qpos[object_qpos_], data.qpos[object_qpos_ + 1]);
-    const Eigen::Vector2d v(data.qvel[model.jnt_dofadr[model.body_jntadr[object_body_]]],
-                            data.qvel[model.jnt_dofadr[model.body_jntadr[object_body_]] + 1]);
+    const Eigen::Vector2d p(data.qpos[object_qpos], data.qpos[object_qpos + 1]);
+    const Eigen::Vector2d v(data.qvel[model.jnt_dofadr[model.body_jntadr[object_body]]],
+                            data.qvel[model.jnt_dofadr[model.body_jntadr[object_body]] + 1]);
     const Eigen::Vector2d error = goal - p;
     Eigen::Vector2d f = mass * (options_.push_kp * error - options_.push_kd * v);
     if (error.norm() > 1e-3) f += mu * weight * error.normalized();
     // the force acts at the centre of mass; the torque moves its line of action down to the
     // table plane, where friction acts, so that the push does not tip the object
     const Eigen::Vector3d f_W(f.x(), f.y(), 0.0);
-    const Eigen::Vector3d r_W(0.0, 0.0, scenario_.grid.table_z - data.xipos[3 * object_body_ + 2]);
-    simulation_->SetBodyWrench(object_body_, f_W, r_W.cross(f_W));
+    const Eigen::Vector3d r_W(0.0, 0.0, scenario_.grid.table_z - data.xipos[3 * object_body + 2]);
+    simulation_->SetBodyWrench(object_body, f_W, r_W.cross(f_W));
     if (simulation_->Step(1) == sim::SimStatus::kUnstable) break;
   }
-  simulation_->SetBodyWrench(object_body_, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  simulation_->SetBodyWrench(object_body, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   simulation_->Step(static_cast<int>(std::round(options_.push_settle_time / dt)));
 }
 

@@ -1,10 +1,12 @@
 #pragma once
 
-// The MuJoCo world: SPEC.md section 3, a thin bridge from the World interface (Algorithm 1) to
-// the simulator. A Move becomes the skills of sim/skills.h (pick, or carry and place, with
-// contact physics only), an observation is the simulation read through sim/observer.h, and a
-// posture event moves the robot to its new rest configuration. The physics, not the rules of
-// scenarios/rules.h, decides every outcome.
+// The MuJoCo world: a thin bridge from the World interface (Algorithm 1) to the simulator. The
+// cell is assembled from the scenario (CellSpecOf, sim/cell.h): every robot's MJCF at its base
+// with its names prefixed, every object a free box at its start, the grid and the table. A Move
+// becomes the skills of sim/skills.h (pick, or carry and place, with contact physics only), an
+// observation is the simulation read through sim/observer.h, and a posture event moves the
+// robot to its new rest configuration. The physics, not the rules of scenarios/rules.h, decides
+// every outcome (docs/method.md, "From action to physics").
 
 #include <cstdint>
 #include <map>
@@ -18,6 +20,7 @@
 
 #include "scenarios/scenario.h"
 #include "scenarios/world.h"
+#include "sim/cell.h"
 #include "sim/observer.h"
 #include "sim/render.h"
 #include "sim/simulation.h"
@@ -25,10 +28,39 @@
 
 namespace ecaif::scenarios {
 
+// The prefix of a robot's names in the assembled cell: its lowercased name and "_" ("UR5e" ->
+// "ur5e_").
+std::string RobotPrefix(const Robot& robot);
+
+// The physical cell of a scenario: its scene, grid, table, each robot's model at its base with
+// RobotPrefix, each object at its start with its size, mass and colour (at rest on the table:
+// its centre half its height above grid.table_z). Throws std::invalid_argument naming the robot
+// when a robot has no `model` or no `base`, or two robots' prefixes coincide.
+sim::CellSpec CellSpecOf(const Scenario& scenario);
+
+// A scenario's cell compiled and bound: the simulation (at the model's defaults until a caller
+// sets a state), and per robot its binding and the q (rad) of each of its postures.
+struct BoundCell {
+  std::unique_ptr<sim::Simulation> simulation;
+  std::vector<sim::RobotModel> robots;
+  std::vector<std::vector<Eigen::VectorXd>> posture_q;
+  // qpos address of each object's free joint.
+  std::vector<int> object_qpos;
+};
+
+// Assembles, compiles and binds the scenario's cell (CellSpecOf, sim::BindRobot with
+// RobotPrefix). Throws std::invalid_argument when a robot has no model or base, a robot file
+// lacks a fact, or a posture has no q or a q of the wrong size; sim::SimError naming the file and
+// line when a file does not parse or the cell does not compile.
+BoundCell BuildCell(const Scenario& scenario);
+
+// The initial state of case `c` in a bound cell, without jitter: every robot at rest in the
+// case's initial posture (servos holding it, gripper at rest), every object upright at the
+// case's start point. The cell's simulation is reset to it (ResetData, RestoreState).
+void ResetToCase(const Scenario& scenario, const Case& c, BoundCell* cell);
+
 // Parameters of the MuJoCo world that are not scenario data.
 struct MujocoWorldOptions {
-  // Keyframe of the scene that Reset starts from (both arms at rest, object at its start).
-  std::string keyframe = "home";
   // Seeded jitter of the object's start pose at Reset: x and y uniform in +-jitter_xy (m), yaw
   // about the world z axis uniform in +-jitter_yaw (rad). 0 disables either.
   double jitter_xy = 0.002;
@@ -41,15 +73,13 @@ struct MujocoWorldOptions {
   // Simulated time (s, >= 0) Reset lets the physics settle after placing the robots and the
   // object, before the first observation.
   double settle_time = 0.2;
-  // Skill settings; table_z is always taken from the scenario's grid.
+  // Skill settings; table_z is always taken from the scenario's grid. Each robot's own settings
+  // (speeds, gripper, grasp height) come from its robot file (sim::BindRobot), its safety zone
+  // from the scenario.
   sim::SkillOptions skills;
-  // Per-robot skill settings by model prefix ("ur5e", "cobotta"); a robot without an entry gets
-  // sim::RobotConfig's defaults. The prefix and the safety zone's x_max are always set from the
-  // scenario. The defaults are the settings that tests/sim/skills_test.cc validates.
-  std::map<std::string, sim::RobotConfig> robot_configs = DefaultRobotConfigs();
-  // Motion frames (MujocoWorld::set_record_frames): the fixed camera of the scene that renders
-  // them ("front" or "overhead" in models/scene.xml) and their size in pixels (positive, at most
-  // the scene's <visual><global offwidth/offheight>, 1280 x 960).
+  // Motion frames (MujocoWorld::set_record_frames): the camera that renders them ("front" or
+  // "overhead", which the cell assembler adds) and their size in pixels (positive, at most the
+  // scene's <visual><global offwidth/offheight>, 1280 x 960 in models/scene.xml).
   std::string frame_camera = "front";
   int frame_width = 480;
   int frame_height = 360;
@@ -66,9 +96,6 @@ struct MujocoWorldOptions {
   double push_kd = 20.0;
   double push_time = 0.5;
   double push_settle_time = 0.3;
-
-  // The validated per-robot settings, sim::DefaultRobotConfig of "cobotta" and "ur5e".
-  static std::map<std::string, sim::RobotConfig> DefaultRobotConfigs();
 };
 
 // One rendered frame of a motion sequence (the paper's Fig. 9).
@@ -82,15 +109,12 @@ struct Frame {
 
 class MujocoWorld final : public World {
  public:
-  // Loads the scenario's `scene` (an absolute path, as LoadScenario resolves it) and binds each
-  // robot to the model's names by its prefix: the stem of its `model` file ("ur5e.xml" ->
-  // "ur5e"), or its lowercased name when it has no model. The world starts in the initial
-  // state of the scenario's first case with seed 0. Throws std::invalid_argument when the
-  // scenario has no scene or no case, a robot's names are missing from the model, a posture's
-  // q has the wrong size, or a robot's `base` position differs from the model's base body
-  // `<prefix>_base` by more than 1 mm (the orientation is not checked), or friction_jitter is
-  // outside [0, 1); throws sim::SimError when the scene does not load or the keyframe is
-  // missing.
+  // Assembles and compiles the scenario's cell (CellSpecOf) and binds each robot to it
+  // (sim::BindRobot with RobotPrefix). The world starts in the initial state of the scenario's
+  // first case with seed 0. Throws std::invalid_argument when the scenario has no case, a robot
+  // has no model or base, a robot file lacks a fact the skills need, a posture has no q or a q
+  // of the wrong size, or friction_jitter is outside [0, 1); throws sim::SimError naming the
+  // file and line when the scene or a robot file does not parse or the cell does not compile.
   MujocoWorld(Scenario scenario, const MujocoWorldOptions& options);
   // As above with default MujocoWorldOptions.
   explicit MujocoWorld(Scenario scenario);
@@ -98,17 +122,18 @@ class MujocoWorld final : public World {
   MujocoWorld(const MujocoWorld&) = delete;
   MujocoWorld& operator=(const MujocoWorld&) = delete;
 
-  // Restores the keyframe, puts every robot whose initial posture (the case's) has a q in that
-  // configuration, seeds the fault streams of the scenario's `faults` from `seed`, jitters the
-  // object's start pose and the object and pad friction from `seed` alone (MujocoWorldOptions; the
-  // friction is set from the nominal values of the loaded model each time, so nothing carries over
-  // from an earlier episode) and lets the physics settle for settle_time. sim_time() restarts at 0:
-  // a reused world then behaves exactly like a new one reset with the same case and seed. Throws
-  // std::invalid_argument when the case's posture list does not have one valid entry per robot,
-  // WorldFault when the settling is unstable.
+  // Resets the simulation to the case's initial state: every robot at rest in its initial posture
+  // (the case's; servos holding it, gripper at its rest opening), every object at the case's
+  // start point, upright; seeds the fault streams of the scenario's `faults` from `seed`, jitters
+  // the object's start pose and the object and pad friction from `seed` alone (MujocoWorldOptions;
+  // the friction is set from the nominal values of the loaded model each time, so nothing carries
+  // over from an earlier episode) and lets the physics settle for settle_time. sim_time() restarts
+  // at 0: a reused world then behaves exactly like a new one reset with the same case and seed.
+  // Throws std::invalid_argument when the case's posture list does not have one valid entry per
+  // robot, WorldFault when the settling is unstable.
   void Reset(const Case& c, std::uint64_t seed) override;
 
-  // Reads the simulation through sim::Discretize with the scenario's grid and tolerance: the
+  // Reads the simulation through sim::Discretize with the scenario's grid and tolerance: every
   // object and each hand at the nearest point within tolerance (std::nullopt when off the grid
   // or fallen off the table), a held object at the point under the hand, a hand at one of its
   // robot's rest positions at its home.
@@ -200,7 +225,9 @@ class MujocoWorld final : public World {
 
   Scenario scenario_;
   MujocoWorldOptions options_;
-  std::unique_ptr<sim::Simulation> simulation_;
+  // the compiled cell; simulation_ is its simulation
+  BoundCell cell_;
+  sim::Simulation* simulation_ = nullptr;
   std::unique_ptr<sim::SkillRunner> skills_;
   std::vector<RobotBinding> robots_;
   std::vector<sim::GridPoint> grid_;
@@ -211,8 +238,9 @@ class MujocoWorld final : public World {
   std::uint64_t seed_ = 0;
   std::uint64_t skill_count_ = 0;
   double time_origin_ = 0.0;
-  int object_qpos_ = -1;
-  double object_rest_z_ = 0.0;
+  // qpos address of each object's free joint, and each object's resting height after Reset
+  std::vector<int> object_qpos_;
+  std::vector<double> object_rest_z_;
   // geoms whose friction Reset jitters, one group per factor (the object; each robot's pads),
   // with the nominal coefficients of the loaded model
   std::vector<std::vector<std::pair<int, Eigen::Vector3d>>> friction_groups_;
@@ -223,7 +251,6 @@ class MujocoWorld final : public World {
   std::mt19937_64 disturbance_rng_;
   InjectedFaults injected_;
   std::vector<Eigen::VectorXd> nominal_rest_;
-  int object_body_ = -1;
   sim::SkillResult last_posture_result_;
   std::vector<sim::SkillResult> last_skills_;
   bool record_frames_ = false;

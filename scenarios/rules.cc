@@ -35,7 +35,8 @@ const char* OutcomeName(Outcome outcome) {
 DiscreteState InitialState(const Scenario& scenario, const Case& c) {
   DiscreteState state;
   for (const Robot& r : scenario.robots) state.hands.push_back(r.home);
-  for (const Object& o : scenario.objects) state.objects.push_back(o.start);
+  state.objects = c.starts;
+  ECAIF_DEMAND(state.objects.size() == scenario.objects.size());
   state.postures = c.postures;
   ECAIF_DEMAND(state.postures.size() == scenario.robots.size());
   return state;

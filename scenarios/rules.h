@@ -42,7 +42,7 @@ struct Transition {
   std::string text;
 };
 
-// Returns the initial state of case `c`: hands at home, objects at their start, the case's
+// Returns the initial state of case `c`: hands at home, objects at the case's starts, the case's
 // postures.
 DiscreteState InitialState(const Scenario& scenario, const Case& c);
 

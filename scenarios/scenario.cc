@@ -34,6 +34,8 @@ struct ParseState {
   Scenario* scenario = nullptr;
   // explicit_posture[case][robot]: the case names the robot's initial posture
   std::vector<std::vector<bool>> explicit_posture;
+  // explicit_start[case][object]: the case names the object's start
+  std::vector<std::vector<bool>> explicit_start;
 };
 
 std::string Location(const Context& ctx, const YAML::Mark& mark) {
@@ -68,6 +70,9 @@ std::string Join(const std::vector<std::string>& items) {
   for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
   return out;
 }
+
+// shortest text that reads back as the same double (defined below, with the emitters)
+std::string FormatDouble(double value);
 
 // checks that `node` is a map with distinct keys, each one of `allowed`
 void CheckMap(const Context& ctx, const YAML::Node& node, const std::string& path,
@@ -240,9 +245,24 @@ std::string ResolvePath(const Context& ctx, const std::string& path) {
 // --- grid -------------------------------------------------------------------
 
 void ParseGrid(const Context& ctx, const YAML::Node& node, Grid* grid) {
-  CheckMap(ctx, node, "grid", {"table_z", "tolerance", "points"});
+  CheckMap(ctx, node, "grid", {"table_z", "tolerance", "table", "points"});
   if (YAML::Node v = Get(ctx, node, "table_z", "grid", false); v.IsDefined()) {
     grid->table_z = ReadDouble(ctx, v, "grid.table_z");
+  }
+  if (YAML::Node v = node["table"]; v.IsDefined()) {
+    CheckMap(ctx, v, "grid.table", {"center", "size", "thickness"});
+    Table& table = grid->table;
+    table.explicit_size = true;
+    if (YAML::Node c = Get(ctx, v, "center", "grid.table", true); c.IsDefined())
+      table.center = ReadFixed<2>(ctx, c, "grid.table.center");
+    if (YAML::Node z = Get(ctx, v, "size", "grid.table", true); z.IsDefined()) {
+      table.size = ReadFixed<2>(ctx, z, "grid.table.size");
+      if (!(table.size[0] > 0 && table.size[1] > 0)) {
+        Fail(ctx, z, "expected two positive lengths for grid.table.size, found " + Found(z));
+      }
+    }
+    if (YAML::Node t = v["thickness"]; t.IsDefined())
+      table.thickness = ReadDoubleIn(ctx, t, "grid.table.thickness", 0.0, true, 10.0, false);
   }
   if (YAML::Node v = Get(ctx, node, "tolerance", "grid", true); v.IsDefined()) {
     grid->tolerance = ReadDoubleIn(ctx, v, "grid.tolerance", 0.0, true, 1e3, false);
@@ -304,10 +324,13 @@ std::vector<Posture> ParsePostures(const Context& ctx, const YAML::Node& node, c
     if (YAML::Node face = p["face"]; face.IsDefined()) {
       posture.face = ReadPoint(ctx, face, s.grid, ppath + ".face");
     }
-    if (YAML::Node keep = p["keep_out"]; keep.IsDefined()) {
+    if (YAML::Node keep = p["keep_out"];
+        keep.IsDefined() && keep.IsScalar() && keep.Scalar() == "auto") {
+      posture.keep_out_auto = true;
+    } else if (keep.IsDefined()) {
       if (!keep.IsMap()) {
         Fail(ctx, keep,
-             "expected a map from robot name to points for " + ppath + ".keep_out, found " +
+             "expected a map from robot name to points or auto for " + ppath + ".keep_out, found " +
                  Found(keep));
       }
       for (const auto& item : keep) {
@@ -378,7 +401,13 @@ void ParseRobot(const Context& ctx, const YAML::Node& node, const Scenario& s, i
   YAML::Node home = Get(ctx, node, "home", path, true);
   if (home.IsDefined()) robot->home = ReadPoint(ctx, home, s.grid, path + ".home");
   YAML::Node reach = Get(ctx, node, "reach", path, true);
-  if (reach.IsDefined()) robot->reach = ReadPointSet(ctx, reach, s.grid, path + ".reach", false);
+  if (reach.IsDefined() && reach.IsScalar() && reach.Scalar() == "auto") {
+    robot->reach_auto = true;
+    robot->reach.clear();
+  } else if (reach.IsDefined()) {
+    robot->reach_auto = false;
+    robot->reach = ReadPointSet(ctx, reach, s.grid, path + ".reach", false);
+  }
   if (YAML::Node v = Get(ctx, node, "postures", path, true); v.IsDefined()) {
     if (ctx.partial) {
       Fail(ctx, v, "expected " + path + ".postures to come from the file only, found an override");
@@ -397,8 +426,8 @@ void ParseRobot(const Context& ctx, const YAML::Node& node, const Scenario& s, i
                ".posture, found '" + name + "'");
     }
   }
-  // the home point must be reachable: a robot rests there
-  if (!Contains(robot->reach, robot->home)) {
+  // the home point must be reachable: a robot rests there (checked against physics when auto)
+  if (!robot->reach_auto && !Contains(robot->reach, robot->home)) {
     Fail(ctx, home.IsDefined() ? home : (reach.IsDefined() ? reach : node),
          "expected the home point of " + robot->name + " in its reach set, found " +
              s.grid.points[robot->home].name + " outside it");
@@ -447,7 +476,7 @@ void ParseRobots(const Context& ctx, const YAML::Node& node, Scenario* s) {
 
 void ParseObject(const Context& ctx, const YAML::Node& node, const Scenario& s,
                  const std::string& path, Object* object) {
-  CheckMap(ctx, node, path, {"name", "start"});
+  CheckMap(ctx, node, path, {"name", "start", "size", "mass", "rgba"});
   if (YAML::Node v = Get(ctx, node, "name", path, true); v.IsDefined()) {
     if (ctx.partial)
       Fail(ctx, v, "expected " + path + ".name to come from the file only, found an override");
@@ -455,6 +484,28 @@ void ParseObject(const Context& ctx, const YAML::Node& node, const Scenario& s,
   }
   if (YAML::Node v = Get(ctx, node, "start", path, true); v.IsDefined()) {
     object->start = ReadPoint(ctx, v, s.grid, path + ".start");
+  }
+  if (YAML::Node v = node["size"]; v.IsDefined()) {
+    object->size = ReadFixed<3>(ctx, v, path + ".size");
+    for (double edge : object->size) {
+      if (!(edge > 0 && edge <= 1.0)) {
+        Fail(ctx, v,
+             "expected three edge lengths in (0, 1] m for " + path + ".size, found " +
+                 FormatDouble(edge));
+      }
+    }
+  }
+  if (YAML::Node v = node["mass"]; v.IsDefined())
+    object->mass = ReadDoubleIn(ctx, v, path + ".mass", 0.0, true, 100.0, false);
+  if (YAML::Node v = node["rgba"]; v.IsDefined()) {
+    object->rgba = ReadFixed<4>(ctx, v, path + ".rgba");
+    for (double channel : object->rgba) {
+      if (!(channel >= 0 && channel <= 1)) {
+        Fail(
+            ctx, v,
+            "expected four values in [0, 1] for " + path + ".rgba, found " + FormatDouble(channel));
+      }
+    }
   }
 }
 
@@ -575,9 +626,11 @@ Event ParseEvent(const Context& ctx, const YAML::Node& node, const Scenario& s,
 }
 
 void ParseCase(const Context& ctx, const YAML::Node& node, const Scenario& s,
-               const std::string& path, Case* c, std::vector<bool>* explicit_posture) {
-  CheckMap(ctx, node, path,
-           {"name", "description", "target", "postures", "events", "T", "success_tolerance"});
+               const std::string& path, Case* c, std::vector<bool>* explicit_posture,
+               std::vector<bool>* explicit_start) {
+  CheckMap(
+      ctx, node, path,
+      {"name", "description", "target", "starts", "postures", "events", "T", "success_tolerance"});
   if (YAML::Node v = Get(ctx, node, "name", path, true); v.IsDefined()) {
     if (ctx.partial)
       Fail(ctx, v, "expected " + path + ".name to come from the file only, found an override");
@@ -619,6 +672,30 @@ void ParseCase(const Context& ctx, const YAML::Node& node, const Scenario& s,
       (*explicit_posture)[r] = true;
     }
   }
+  if (YAML::Node v = node["starts"]; v.IsDefined()) {
+    if (!v.IsMap()) {
+      Fail(ctx, v,
+           "expected a map from object name to grid point for " + path + ".starts, found " +
+               Found(v));
+    }
+    std::set<int> seen;
+    for (const auto& item : v) {
+      const std::string object = ReadString(ctx, item.first, path + ".starts");
+      const auto it = std::find_if(s.objects.begin(), s.objects.end(),
+                                   [&](const Object& o) { return o.name == object; });
+      if (it == s.objects.end()) {
+        Fail(ctx, item.first,
+             "expected an object name in " + path + ".starts, found '" + object + "'");
+      }
+      const int o = static_cast<int>(it - s.objects.begin());
+      if (!seen.insert(o).second) {
+        Fail(ctx, item.first,
+             "expected each object once in " + path + ".starts, found '" + object + "' twice");
+      }
+      c->starts[o] = ReadPoint(ctx, item.second, s.grid, path + ".starts." + object);
+      (*explicit_start)[o] = true;
+    }
+  }
   const YAML::Node events = node["events"];
   if (events.IsDefined()) {
     if (!events.IsSequence())
@@ -653,8 +730,10 @@ void ParseCases(const Context& ctx, const YAML::Node& node, ParseState* state) {
       if (it == s->cases.end()) Fail(ctx, item.first, "expected a case name, found '" + name + "'");
       const auto index = static_cast<std::size_t>(it - s->cases.begin());
       std::vector<bool> explicit_posture = state->explicit_posture[index];
-      ParseCase(ctx, item.second, *s, "cases." + name, &*it, &explicit_posture);
+      std::vector<bool> explicit_start = state->explicit_start[index];
+      ParseCase(ctx, item.second, *s, "cases." + name, &*it, &explicit_posture, &explicit_start);
       state->explicit_posture[index] = explicit_posture;
+      state->explicit_start[index] = explicit_start;
     }
     return;
   }
@@ -663,13 +742,17 @@ void ParseCases(const Context& ctx, const YAML::Node& node, ParseState* state) {
   }
   s->cases.assign(node.size(), Case{});
   state->explicit_posture.assign(node.size(), std::vector<bool>(s->robots.size(), false));
+  state->explicit_start.assign(node.size(), std::vector<bool>(s->objects.size(), false));
   for (std::size_t i = 0; i < node.size(); ++i) {
     const std::string path = "cases[" + std::to_string(i) + "]";
     Case& c = s->cases[i];
     c.postures.assign(s->robots.size(), 0);
+    c.starts.assign(s->objects.size(), 0);
     std::vector<bool> explicit_posture(s->robots.size(), false);
-    ParseCase(ctx, node[i], *s, path, &c, &explicit_posture);
+    std::vector<bool> explicit_start(s->objects.size(), false);
+    ParseCase(ctx, node[i], *s, path, &c, &explicit_posture, &explicit_start);
     state->explicit_posture[i] = explicit_posture;
+    state->explicit_start[i] = explicit_start;
     for (std::size_t j = 0; j < i; ++j) {
       if (s->cases[j].name == c.name) {
         Fail(ctx, node[i]["name"], "expected a unique case name, found '" + c.name + "' twice");
@@ -843,6 +926,9 @@ void FinishCases(ParseState* state) {
     for (std::size_t r = 0; r < s->robots.size(); ++r) {
       if (!state->explicit_posture[i][r]) s->cases[i].postures[r] = s->robots[r].posture;
     }
+    for (std::size_t o = 0; o < s->objects.size(); ++o) {
+      if (!state->explicit_start[i][o]) s->cases[i].starts[o] = s->objects[o].start;
+    }
   }
 }
 
@@ -914,6 +1000,15 @@ std::string SaveScenario(const Scenario& s) {
   out << YAML::Key << "grid" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "table_z" << YAML::Value << FormatDouble(s.grid.table_z);
   out << YAML::Key << "tolerance" << YAML::Value << FormatDouble(s.grid.tolerance);
+  if (s.grid.table.explicit_size) {
+    const Table& t = s.grid.table;
+    out << YAML::Key << "table" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+        << "center" << YAML::Value;
+    EmitNumbers(out, t.center.data(), 2);
+    out << YAML::Key << "size" << YAML::Value;
+    EmitNumbers(out, t.size.data(), 2);
+    out << YAML::Key << "thickness" << YAML::Value << FormatDouble(t.thickness) << YAML::EndMap;
+  }
   out << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
   for (const GridPoint& p : s.grid.points) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << p.name;
@@ -950,12 +1045,18 @@ std::string SaveScenario(const Scenario& s) {
     }
     out << YAML::Key << "home" << YAML::Value << PointLabel(s.grid, r.home);
     out << YAML::Key << "reach" << YAML::Value;
-    EmitPoints(out, s.grid, r.reach);
+    if (r.reach_auto) {
+      out << "auto";
+    } else {
+      EmitPoints(out, s.grid, r.reach);
+    }
     out << YAML::Key << "postures" << YAML::Value << YAML::BeginSeq;
     for (const Posture& p : r.postures) {
       out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << p.name;
       if (p.face >= 0) out << YAML::Key << "face" << YAML::Value << PointLabel(s.grid, p.face);
-      if (!p.keep_out.empty()) {
+      if (p.keep_out_auto) {
+        out << YAML::Key << "keep_out" << YAML::Value << "auto";
+      } else if (!p.keep_out.empty()) {
         out << YAML::Key << "keep_out" << YAML::Value << YAML::BeginMap;
         for (const auto& [robot, points] : p.keep_out) {
           out << YAML::Key << s.robots[robot].name << YAML::Value;
@@ -979,7 +1080,13 @@ std::string SaveScenario(const Scenario& s) {
   out << YAML::Key << "objects" << YAML::Value << YAML::BeginSeq;
   for (const Object& o : s.objects) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << o.name << YAML::Key
-        << "start" << YAML::Value << PointLabel(s.grid, o.start) << YAML::EndMap;
+        << "start" << YAML::Value << PointLabel(s.grid, o.start) << YAML::Key << "size"
+        << YAML::Value;
+    EmitNumbers(out, o.size.data(), 3);
+    out << YAML::Key << "mass" << YAML::Value << FormatDouble(o.mass) << YAML::Key << "rgba"
+        << YAML::Value;
+    EmitNumbers(out, o.rgba.data(), 4);
+    out << YAML::EndMap;
   }
   out << YAML::EndSeq;
 
@@ -1027,6 +1134,11 @@ std::string SaveScenario(const Scenario& s) {
     out << YAML::Key << "name" << YAML::Value << c.name;
     if (!c.description.empty()) out << YAML::Key << "description" << YAML::Value << c.description;
     out << YAML::Key << "target" << YAML::Value << PointLabel(s.grid, c.target);
+    out << YAML::Key << "starts" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (std::size_t o = 0; o < s.objects.size(); ++o) {
+      out << YAML::Key << s.objects[o].name << YAML::Value << PointLabel(s.grid, c.starts[o]);
+    }
+    out << YAML::EndMap;
     out << YAML::Key << "postures" << YAML::Value << YAML::Flow << YAML::BeginMap;
     for (std::size_t r = 0; r < s.robots.size(); ++r) {
       out << YAML::Key << s.robots[r].name << YAML::Value

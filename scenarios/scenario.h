@@ -45,10 +45,24 @@ struct GridPoint {
   std::array<double, 2> xy{0.0, 0.0};
 };
 
+// The table of the physical cell (the MuJoCo world assembles it; sim/cell.h).
+struct Table {
+  // False when the file gives no `grid.table`: the table then covers every grid point and robot
+  // base with 0.15 m to spare (sim::TableAround).
+  bool explicit_size = false;
+  // Centre of the table top (x, y) and its extent in x and y, world frame, metres (> 0).
+  std::array<double, 2> center{0.0, 0.0};
+  std::array<double, 2> size{1.0, 1.0};
+  // Thickness, metres (> 0); the top is at Grid::table_z.
+  double thickness = 0.04;
+};
+
 // The observable space cut into points.
 struct Grid {
   // Height of the table top in the world frame, metres.
   double table_z = 0.0;
+  // The table under the grid (physical world only).
+  Table table;
   // A position within this x-y distance of a point (metres, > 0) is at that point.
   double tolerance = 0.03;
   // The points in grid order; at least one.
@@ -74,9 +88,12 @@ struct Posture {
   // Grid index of the point the posture faces, or -1 when none.
   int face = -1;
   // keep_out[r]: the grid indices (sorted, grid order) that this posture makes unreachable for
-  // robot r (SPEC.md rule 2). Robots without an entry are not affected. Never contains the
-  // robot's own index.
+  // robot r (docs/semantics.md, rule 2). Robots without an entry are not affected. Never
+  // contains the robot's own index.
   std::map<int, std::vector<int>> keep_out;
+  // True when the file says `keep_out: auto`: keep_out is empty until it is filled from physics
+  // (scenarios/reach.h, FillReachFromPhysics).
+  bool keep_out_auto = false;
   // Optional joint configuration of the posture for the physical world, radians, one entry per
   // arm joint (base to tool); empty when the file gives none.
   std::vector<double> q;
@@ -86,12 +103,13 @@ struct Posture {
 struct Robot {
   // Unique among robots; no spaces, commas or parentheses.
   std::string name;
-  // Optional MJCF file of the robot, as an absolute path (resolved against the scenario
-  // file's folder); empty when none.
+  // MJCF file of the robot, as an absolute path (resolved against the scenario file's folder);
+  // empty when none. Required by the physical world, which places it at `base` with its names
+  // prefixed by the lowercased robot name and "_" (docs/models.md).
   std::string model;
-  // Optional base pose of the robot in the world frame for the physical world: position
-  // (metres) and roll-pitch-yaw (radians, the MJCF euler="xyz" convention). has_base is false
-  // when the file gives none.
+  // Base pose of the robot in the world frame for the physical world: position (metres) and
+  // roll-pitch-yaw (radians, the MJCF euler="xyz" convention). has_base is false when the file
+  // gives none (the physical world then refuses the scenario).
   bool has_base = false;
   std::array<double, 3> base_xyz{0.0, 0.0, 0.0};
   std::array<double, 3> base_rpy{0.0, 0.0, 0.0};
@@ -101,6 +119,9 @@ struct Robot {
   int home = 0;
   // Grid indices the hand can reach, sorted in grid order, non-empty, no duplicates.
   std::vector<int> reach;
+  // True when the file says `reach: auto`: reach is empty until it is filled from physics
+  // (scenarios/reach.h, FillReachFromPhysics), and the home is checked then.
+  bool reach_auto = false;
   // At least one posture.
   std::vector<Posture> postures;
   // Index of the default posture in postures (cases may override it).
@@ -111,8 +132,14 @@ struct Robot {
 struct Object {
   // Unique among objects and robots; a name as above.
   std::string name;
-  // Grid index where the object starts every episode.
+  // Grid index where the object starts every episode (a case may name another: Case::starts).
   int start = 0;
+  // Physical world only: edge lengths of the object's box (metres, each in (0, 1]), its mass
+  // (kg, > 0) and colour (RGBA, each in [0, 1]). The defaults are the paper's 20 mm, 30 g red
+  // cube.
+  std::array<double, 3> size{0.02, 0.02, 0.02};
+  double mass = 0.03;
+  std::array<double, 4> rgba{0.85, 0.12, 0.10, 1.0};
 };
 
 // What a scenario event does.
@@ -142,6 +169,9 @@ struct Case {
   std::string description;
   // Grid index of the initial target: the preference C over the object's `where`.
   int target = 0;
+  // Start point per object (one entry per object, in object order): the object's `start`
+  // unless the case names another (`starts: {object: P6}`).
+  std::vector<int> starts;
   // Initial posture index per robot (one entry per robot, in robot order): the robot's default
   // unless the case names another.
   std::vector<int> postures;

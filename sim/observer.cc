@@ -66,30 +66,38 @@ GridObservation Discretize(const WorldSnapshot& snapshot, const std::vector<Grid
   CheckArguments(snapshot, hand_info, options, rng);
   GridObservation observation;
   // draw every noise sample first, in a fixed order, so that results do not depend on branches
-  const Eigen::Vector2d object_xy = Sense(snapshot.p_WO, options, rng);
+  std::vector<Eigen::Vector2d> object_xy;
+  for (const ObjectSnapshot& object : snapshot.objects) {
+    object_xy.push_back(Sense(object.p_WO, options, rng));
+  }
   std::vector<Eigen::Vector2d> hand_xy;
   for (const HandSnapshot& hand : snapshot.hands) {
     hand_xy.push_back(Sense(hand.p_WT, options, rng));
   }
-  // the object: under its holder, on the grid, or none (between points, off the table)
-  int holder = -1;
-  for (size_t h = 0; h < snapshot.hands.size(); ++h) {
-    if (snapshot.hands[h].holding) {
-      holder = static_cast<int>(h);
-      break;
+  // each object: under its holder, on the grid, or none (between points, off the table)
+  for (size_t o = 0; o < snapshot.objects.size(); ++o) {
+    int holder = -1;
+    for (size_t h = 0; h < snapshot.hands.size(); ++h) {
+      if (snapshot.hands[h].held_object == static_cast<int>(o)) {
+        holder = static_cast<int>(h);
+        break;
+      }
     }
-  }
-  const bool fallen = snapshot.p_WO.z() < options.table_z - options.fall_margin;
-  if (holder >= 0) {
-    observation.object =
-        NearestGridPoint(grid, hand_xy[holder].x(), hand_xy[holder].y(), options.tolerance);
-  } else if (!fallen) {
-    observation.object = NearestGridPoint(grid, object_xy.x(), object_xy.y(), options.tolerance);
+    const bool fallen = snapshot.objects[o].p_WO.z() < options.table_z - options.fall_margin;
+    if (holder >= 0) {
+      observation.objects.push_back(
+          NearestGridPoint(grid, hand_xy[holder].x(), hand_xy[holder].y(), options.tolerance));
+    } else if (!fallen) {
+      observation.objects.push_back(
+          NearestGridPoint(grid, object_xy[o].x(), object_xy[o].y(), options.tolerance));
+    } else {
+      observation.objects.emplace_back(std::nullopt);
+    }
   }
   // the hands
   for (size_t h = 0; h < snapshot.hands.size(); ++h) {
     const HandSnapshot& hand = snapshot.hands[h];
-    if (!hand.holding && !hand_info.empty() &&
+    if (hand.held_object < 0 && !hand_info.empty() &&
         AtRest(hand.p_WT, hand_info[h], options.rest_tolerance)) {
       observation.hands.emplace_back(hand_info[h].home);
       continue;

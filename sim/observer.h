@@ -23,7 +23,7 @@ struct GridPoint {
 struct HandGridInfo {
   // Grid index of the robot's home point (its hand's `where` while it rests).
   int home = -1;
-  // Tool-site positions (W, m) of the robot's rest postures; a hand that is not holding the
+  // Tool-site positions (W, m) of the robot's rest postures; a hand that is not holding an
   // object and lies within ObserverOptions::rest_tolerance of one of them is at `home`, even if
   // the posture holds it above another point (COBOTTA resting toward P14).
   std::vector<Eigen::Vector3d> rest_positions;
@@ -47,8 +47,9 @@ struct ObserverOptions {
 
 // Grid indices observed in one snapshot; nullopt is a missing observation (off the grid).
 struct GridObservation {
-  // Where the object is; a held object is at the point under the holding hand.
-  std::optional<int> object;
+  // Where each object is, in snapshot order; a held object is at the point under the holding
+  // hand.
+  std::vector<std::optional<int>> objects;
   // Where each hand is, in snapshot order.
   std::vector<std::optional<int>> hands;
 };
@@ -58,12 +59,12 @@ struct GridObservation {
 std::optional<int> NearestGridPoint(const std::vector<GridPoint>& grid, double x, double y,
                                     double tolerance);
 
-// Maps a snapshot to grid indices (STYLE.md section 3, `Discretize`): the object to the nearest
-// point within tolerance (or the point under the hand that holds it; none when it fell off the
-// table), each hand to the point under it when it holds the object, to its home when it is at a
-// rest position, else to the nearest point within tolerance. `hand_info` is empty or has one
-// entry per snapshot hand. With options.noise_std > 0 the x-y positions are perturbed with
-// draws from `rng` (which must then be non-null) in a fixed order: object, then hands.
+// Maps a snapshot to grid indices: each object to the nearest point within tolerance (or the
+// point under the hand that holds it; none when it fell off the table), each hand to the point
+// under it when it holds an object, to its home when it is at a rest position, else to the
+// nearest point within tolerance. `hand_info` is empty or has one entry per snapshot hand. With
+// options.noise_std > 0 the x-y positions are perturbed with draws from `rng` (which must then
+// be non-null) in a fixed order: the objects, then the hands.
 // Throws std::invalid_argument on a hand_info size mismatch, a non-positive tolerance, or noise
 // without an RNG.
 GridObservation Discretize(const WorldSnapshot& snapshot, const std::vector<GridPoint>& grid,

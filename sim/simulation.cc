@@ -61,18 +61,9 @@ void CallOrThrow(StepFunction function, const mjModel* model, mjData* data, cons
   }
 }
 
-bool EndsWith(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() &&
-         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 std::string NameOf(const mjModel& model, mjtObj type, int id) {
   const char* name = mj_id2name(&model, type, id);
   return name != nullptr ? std::string(name) : "#" + std::to_string(id);
-}
-
-int IdOf(const mjModel& model, mjtObj type, const std::string& name) {
-  return mj_name2id(&model, type, name.c_str());
 }
 
 template <typename T>
@@ -125,13 +116,13 @@ std::string OneLine(std::string message) {
 
 }  // namespace
 
-MjModelPtr LoadModel(const std::filesystem::path& mjcf) {
+MjModelPtr LoadModel(const std::filesystem::path& mjcf, const mjVFS* vfs) {
   InstallMujocoHandlers();
   char error[1024] = {0};
   mjModel* raw = nullptr;
   const std::string path = mjcf.string();
   const char* file = path.c_str();
-  if (!Guarded([&] { raw = mj_loadXML(file, nullptr, error, sizeof(error)); })) {
+  if (!Guarded([&] { raw = mj_loadXML(file, vfs, error, sizeof(error)); })) {
     throw SimError("cannot load '" + path + "': " + OneLine(last_error));
   }
   if (raw == nullptr) {
@@ -143,70 +134,45 @@ MjModelPtr LoadModel(const std::filesystem::path& mjcf) {
   return MjModelPtr(raw);
 }
 
-const char* SimStatusName(SimStatus status) {
-  switch (status) {
-    case SimStatus::kOk:
-      return "ok";
-    case SimStatus::kWarning:
-      return "warning";
-    case SimStatus::kUnstable:
-      return "unstable";
+Simulation Simulation::Make(MjModelPtr model, CellLayout layout) {
+  const mjModel& m = *model;
+  auto check = [&](int id, int count, const std::string& what) {
+    if (id < 0 || id >= count) {
+      throw std::invalid_argument("Simulation: " + what + " id " + std::to_string(id) +
+                                  " not in the model");
+    }
+  };
+  for (const HandLayout& hand : layout.hands) {
+    check(hand.tool_site, m.nsite, "tool site of " + hand.robot);
+    check(hand.finger_joint, m.njnt, "finger joint of " + hand.robot);
+    check(hand.left_pad, m.ngeom, "left pad of " + hand.robot);
+    check(hand.right_pad, m.ngeom, "right pad of " + hand.robot);
   }
-  return "unknown";
-}
-
-Simulation Simulation::Load(const std::filesystem::path& mjcf, const std::string& keyframe) {
-  MjModelPtr model = LoadModel(mjcf);
+  for (const ObjectLayout& object : layout.objects) {
+    check(object.body, m.nbody, "body of object " + object.name);
+    check(object.geom, m.ngeom, "geom of object " + object.name);
+  }
+  for (int dof : layout.compensated_dofs) check(dof, m.nv, "compensated dof");
+  if (layout.table_geom >= 0) check(layout.table_geom, m.ngeom, "table geom");
   mjData* raw = nullptr;
-  const mjModel* m = model.get();
-  if (!Guarded([&] { raw = mj_makeData(m); }) || raw == nullptr) {
-    throw SimError("cannot make data for '" + mjcf.string() + "': " + last_error);
+  const mjModel* pm = model.get();
+  if (!Guarded([&] { raw = mj_makeData(pm); }) || raw == nullptr) {
+    throw SimError(std::string("cannot make data: ") + last_error);
   }
-  Simulation simulation(std::move(model), MjDataPtr(raw));
-  if (!keyframe.empty()) {
-    simulation.ResetToKeyframe(keyframe);
-  }
-  return simulation;
+  return Simulation(std::move(model), MjDataPtr(raw), std::move(layout));
 }
 
-Simulation::Simulation(MjModelPtr model, MjDataPtr data)
-    : model_(std::move(model)), data_(std::move(data)) {
-  const mjModel& m = *model_;
-  // gravity compensation on the joints of every "<joint>_servo" actuator
-  for (int i = 0; i < m.nu; ++i) {
-    if (m.actuator_trntype[i] == mjTRN_JOINT && EndsWith(NameOf(m, mjOBJ_ACTUATOR, i), "_servo")) {
-      compensated_dofs_.push_back(m.jnt_dofadr[m.actuator_trnid[2 * i]]);
-    }
-  }
-  // hands: every "<robot>_tcp" site
-  for (int i = 0; i < m.nsite; ++i) {
-    const std::string name = NameOf(m, mjOBJ_SITE, i);
-    if (!EndsWith(name, "_tcp")) {
-      continue;
-    }
-    const std::string robot = name.substr(0, name.size() - 4);
-    robots_.push_back(robot);
-    tcp_sites_.push_back(i);
-    finger_joints_.push_back(IdOf(m, mjOBJ_JOINT, robot + "_finger_left"));
-    left_pads_.push_back(IdOf(m, mjOBJ_GEOM, robot + "_pad_left"));
-    right_pads_.push_back(IdOf(m, mjOBJ_GEOM, robot + "_pad_right"));
-  }
-  object_body_ = IdOf(m, mjOBJ_BODY, "object");
-  object_geom_ = IdOf(m, mjOBJ_GEOM, "object_geom");
+Simulation::Simulation(MjModelPtr model, MjDataPtr data, CellLayout layout)
+    : model_(std::move(model)), data_(std::move(data)), layout_(std::move(layout)) {
   Forward();
 }
 
 void Simulation::Forward() { CallOrThrow(mj_forward, model_.get(), data_.get(), "mj_forward"); }
 
-void Simulation::ResetToKeyframe(const std::string& name) {
-  const int key = IdOf(*model_, mjOBJ_KEY, name);
-  if (key < 0) {
-    throw SimError("no keyframe '" + name + "' in the model");
-  }
+void Simulation::ResetData() {
   EndForceWindows();
   first_fault_time_ = std::numeric_limits<double>::quiet_NaN();
-  mj_resetDataKeyframe(model_.get(), data_.get(), key);
-  Forward();
+  mj_resetData(model_.get(), data_.get());
 }
 
 void Simulation::SetControl(int actuator_id, double value) {
@@ -307,7 +273,7 @@ void Simulation::SetBodyWrench(int body_id, const Eigen::Vector3d& f_W,
 }
 
 void Simulation::ApplyGravityCompensation() {
-  for (int dof : compensated_dofs_) {
+  for (int dof : layout_.compensated_dofs) {
     data_->qfrc_applied[dof] = data_->qfrc_bias[dof];
   }
 }
@@ -382,68 +348,63 @@ void Simulation::RestoreState(const SimState& state) {
   std::copy(state.qacc_warmstart.begin(), state.qacc_warmstart.end(), d.qacc_warmstart);
 }
 
-std::vector<ContactInfo> Simulation::Contacts() const {
-  const mjModel& m = *model_;
-  const mjData& d = *data_;
-  std::vector<ContactInfo> contacts;
-  contacts.reserve(d.ncon);
-  for (int i = 0; i < d.ncon; ++i) {
-    const mjContact& c = d.contact[i];
-    contacts.push_back({NameOf(m, mjOBJ_GEOM, c.geom1), NameOf(m, mjOBJ_GEOM, c.geom2),
-                        NameOf(m, mjOBJ_BODY, m.geom_bodyid[c.geom1]),
-                        NameOf(m, mjOBJ_BODY, m.geom_bodyid[c.geom2]), c.dist});
-  }
-  return contacts;
-}
-
 WorldSnapshot Simulation::Observe() const {
   const mjModel& m = *model_;
   const mjData& d = *data_;
   WorldSnapshot snapshot;
   snapshot.time = d.time;
-  if (object_body_ >= 0) {
-    const mjtNum* p = d.xpos + 3 * object_body_;
-    const mjtNum* q = d.xquat + 4 * object_body_;
-    snapshot.p_WO = Eigen::Vector3d(p[0], p[1], p[2]);
-    snapshot.R_WO = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+  for (const ObjectLayout& object : layout_.objects) {
+    const mjtNum* p = d.xpos + 3 * object.body;
+    const mjtNum* q = d.xquat + 4 * object.body;
+    snapshot.objects.push_back({object.name, Eigen::Vector3d(p[0], p[1], p[2]),
+                                Eigen::Quaterniond(q[0], q[1], q[2], q[3])});
   }
-  // which pads touch the object
-  auto touches_object = [&](int pad) {
+  // whether a geom touches object o's geom
+  auto touches = [&](int geom, int o) {
+    const int object_geom = layout_.objects[o].geom;
     for (int i = 0; i < d.ncon; ++i) {
       const mjContact& c = d.contact[i];
-      if ((c.geom1 == pad && c.geom2 == object_geom_) ||
-          (c.geom2 == pad && c.geom1 == object_geom_)) {
+      if ((c.geom1 == geom && c.geom2 == object_geom) ||
+          (c.geom2 == geom && c.geom1 == object_geom)) {
         return true;
       }
     }
     return false;
   };
-  for (size_t h = 0; h < robots_.size(); ++h) {
+  for (const HandLayout& layout : layout_.hands) {
     HandSnapshot hand;
-    hand.robot = robots_[h];
-    const mjtNum* p = d.site_xpos + 3 * tcp_sites_[h];
+    hand.robot = layout.robot;
+    const mjtNum* p = d.site_xpos + 3 * layout.tool_site;
     hand.p_WT = Eigen::Vector3d(p[0], p[1], p[2]);
-    if (finger_joints_[h] >= 0) {
-      hand.gripper_opening = 2.0 * d.qpos[m.jnt_qposadr[finger_joints_[h]]];
+    hand.gripper_opening = 2.0 * d.qpos[m.jnt_qposadr[layout.finger_joint]];
+    for (int o = 0; o < static_cast<int>(layout_.objects.size()); ++o) {
+      if (touches(layout.left_pad, o) && touches(layout.right_pad, o)) {
+        hand.held_object = o;
+        break;
+      }
     }
-    hand.holding = object_geom_ >= 0 && left_pads_[h] >= 0 && right_pads_[h] >= 0 &&
-                   touches_object(left_pads_[h]) && touches_object(right_pads_[h]);
+    hand.holding = hand.held_object >= 0;
     snapshot.hands.push_back(hand);
   }
-  // contacts of interest: anything but the world's own geoms with the object at rest
-  const int table = IdOf(m, mjOBJ_GEOM, "table");
+  // contacts of interest: anything but the world's own geoms and objects at rest on the table
+  auto is_object = [&](int geom) {
+    return std::any_of(layout_.objects.begin(), layout_.objects.end(),
+                       [&](const ObjectLayout& o) { return o.geom == geom; });
+  };
+  const int table = layout_.table_geom;
   for (int i = 0; i < d.ncon; ++i) {
     const mjContact& c = d.contact[i];
     const bool world1 = m.geom_bodyid[c.geom1] == 0;
     const bool world2 = m.geom_bodyid[c.geom2] == 0;
-    const bool object_on_table = (c.geom1 == object_geom_ && c.geom2 == table) ||
-                                 (c.geom2 == object_geom_ && c.geom1 == table);
+    const bool object_on_table = table >= 0 && ((is_object(c.geom1) && c.geom2 == table) ||
+                                                (is_object(c.geom2) && c.geom1 == table));
     if ((world1 && world2) || object_on_table) {
       continue;
     }
     snapshot.contacts.push_back({NameOf(m, mjOBJ_GEOM, c.geom1), NameOf(m, mjOBJ_GEOM, c.geom2),
                                  NameOf(m, mjOBJ_BODY, m.geom_bodyid[c.geom1]),
-                                 NameOf(m, mjOBJ_BODY, m.geom_bodyid[c.geom2]), c.dist});
+                                 NameOf(m, mjOBJ_BODY, m.geom_bodyid[c.geom2]), c.dist, c.geom1,
+                                 c.geom2});
   }
   return snapshot;
 }

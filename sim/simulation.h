@@ -42,9 +42,10 @@ void InstallMujocoHandlers();
 // the last call (oldest first). Empty when MuJoCo reported nothing.
 std::vector<std::string> TakeMujocoMessages();
 
-// Loads an MJCF file into a model. Throws SimError with MuJoCo's message and the file name when
-// the file does not load; load warnings are recorded like other MuJoCo warnings.
-MjModelPtr LoadModel(const std::filesystem::path& mjcf);
+// Loads an MJCF file into a model, from `vfs` when it is given and holds the file (MuJoCo's
+// virtual file system), else from disk. Throws SimError with MuJoCo's message and the file name
+// when the file does not load; load warnings are recorded like other MuJoCo warnings.
+MjModelPtr LoadModel(const std::filesystem::path& mjcf, const mjVFS* vfs = nullptr);
 
 // Health of the simulation after a step, worst first when several apply.
 enum class SimStatus {
@@ -57,9 +58,6 @@ enum class SimStatus {
   // data, which the caller must treat as a failed episode).
   kUnstable,
 };
-
-// Name of a status: "ok", "warning", "unstable".
-const char* SimStatusName(SimStatus status);
 
 // Everything that determines the future of a simulation (MuJoCo 2.2.2 has no mj_getState):
 // time, qpos, qvel, act, ctrl, mocap poses, qacc_warmstart, qfrc_applied. Sizes follow the model.
@@ -74,52 +72,102 @@ struct ContactInfo {
   std::string geom1, geom2, body1, body2;
   // Signed distance, m: negative when the geoms overlap.
   double dist = 0.0;
+  // Geom ids.
+  int geom1_id = -1;
+  int geom2_id = -1;
 };
 
-// One robot hand as observed: a tool site named "<robot>_tcp" and pads "<robot>_pad_left/right".
+// The ids of one robot hand in the model (sim/robot_model.h, HandOf, fills it).
+struct HandLayout {
+  // Robot prefix of the model's names, e.g. "ur5e_".
+  std::string robot;
+  // Tool site; a finger joint (its qpos, doubled, is the pad gap, m); the two pad geoms.
+  int tool_site = -1;
+  int finger_joint = -1;
+  int left_pad = -1;
+  int right_pad = -1;
+};
+
+// The ids of one free object in the model.
+struct ObjectLayout {
+  // Body name.
+  std::string name;
+  // Body and geom ids.
+  int body = -1;
+  int geom = -1;
+};
+
+// What a Simulation observes and compensates, by id.
+struct CellLayout {
+  // Hands, in robot order.
+  std::vector<HandLayout> hands;
+  // Free objects, in object order.
+  std::vector<ObjectLayout> objects;
+  // The table geom (contacts of objects resting on it are not of interest), or -1.
+  int table_geom = -1;
+  // Dof addresses whose gravity load is compensated every step (the arms' servoed joints).
+  std::vector<int> compensated_dofs;
+};
+
+// One robot hand as observed.
 struct HandSnapshot {
-  // Robot prefix of the model's names, e.g. "ur5e" or "cobotta".
+  // Robot prefix of the model's names, e.g. "ur5e_".
   std::string robot;
   // Tool-site position in the world frame W, m.
   Eigen::Vector3d p_WT = Eigen::Vector3d::Zero();
   // Gap between the finger pads, m (twice the left finger slide, 0 when closed).
   double gripper_opening = 0.0;
-  // True when both pads touch the object (the object is held by contact).
+  // True when both pads touch one object (it is held by contact): held_object >= 0.
   bool holding = false;
+  // Index (CellLayout::objects) of the object both pads touch, or -1 (the first such object).
+  int held_object = -1;
+};
+
+// One free object as observed.
+struct ObjectSnapshot {
+  // Body name.
+  std::string name;
+  // Body pose in W: position (m) and orientation.
+  Eigen::Vector3d p_WO = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond R_WO = Eigen::Quaterniond::Identity();
 };
 
 // A copy of what can be observed of the world at one instant; no pointers into MuJoCo.
 struct WorldSnapshot {
   // Simulated time, s.
   double time = 0.0;
-  // Object body pose in W: position (m) and orientation.
-  Eigen::Vector3d p_WO = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond R_WO = Eigen::Quaterniond::Identity();
-  // The hands in the order of the model's "<robot>_tcp" sites.
+  // The objects, in layout order.
+  std::vector<ObjectSnapshot> objects;
+  // The hands, in layout order.
   std::vector<HandSnapshot> hands;
-  // Contacts of interest: every contact that involves a robot geom or the object, except the
-  // object resting on the table.
+  // Contacts of interest: every contact that involves a geom of a body other than the world,
+  // except an object resting on the table.
   std::vector<ContactInfo> contacts;
 };
 
 // The MuJoCo world of one episode: owns its mjModel and mjData, and is the only code that
-// writes them. Gravity is compensated on every joint driven by an actuator whose name ends in
-// "_servo" (qfrc_applied = qfrc_bias before each step). Movable, not copyable.
+// writes them. Gravity is compensated on the layout's dofs (qfrc_applied = qfrc_bias before
+// each step). Movable, not copyable.
 class Simulation {
  public:
-  // Loads the MJCF file and makes its data, reset to the keyframe `keyframe` when it is not
-  // empty. Throws SimError with MuJoCo's message and the file when loading fails, or when the
-  // keyframe does not exist.
-  static Simulation Load(const std::filesystem::path& mjcf, const std::string& keyframe = "");
+  // Makes the data of `model` (at its qpos0, forward kinematics run) and observes it through
+  // `layout`. Throws std::invalid_argument for a layout id outside the model, SimError when
+  // MuJoCo cannot make the data.
+  static Simulation Make(MjModelPtr model, CellLayout layout);
 
   // The model, read-only, valid as long as this object lives.
   const mjModel& model() const { return *model_; }
   // The live data, read-only (for IK seeds, planning worlds, observation).
   const mjData& data() const { return *data_; }
 
-  // Resets the data to the named keyframe (qpos, qvel, act, ctrl, mocap, time) and runs
-  // mj_forward. Throws SimError when the keyframe does not exist.
-  void ResetToKeyframe(const std::string& name);
+  // The layout the simulation observes.
+  const CellLayout& layout() const { return layout_; }
+
+  // Resets the data to the model's defaults (mj_resetData: qpos0, zero velocities, controls,
+  // applied forces and time, warning counts cleared), ends every ScaleActuatorForce window and
+  // forgets first_fault_time. Kinematics are not run: a caller sets its initial state with
+  // RestoreState next.
+  void ResetData();
 
   // Sets the control of actuator `actuator_id` (0 <= id < model.nu), clamped to its ctrlrange.
   // Throws std::out_of_range for a bad id.
@@ -140,14 +188,14 @@ class Simulation {
   // it is force-limited, its force range are the model's nominal values times `scale`, so the
   // force it applies is `scale` times the nominal one (0 makes it slack). From the first step
   // that starts at or after t_end on, the nominal values are back. A new window for the same
-  // actuator replaces the old one; ResetToKeyframe ends every window. A grasp slip is one such
+  // actuator replaces the old one; ResetData ends every window. A grasp slip is one such
   // window on a gripper (sim/skills.h, GripSlip). Throws std::out_of_range for a bad id,
   // std::invalid_argument for a negative or non-finite scale.
   void ScaleActuatorForce(int actuator_id, double scale, double t_end);
 
   // Applies the force f_W (N) and torque tau_W (N m), both in the world frame, at the centre of
   // mass of body `body_id` (0 < id < model.nbody) on every following step (MuJoCo's
-  // xfrc_applied) until it is set again; zeros remove it, and ResetToKeyframe clears it. A
+  // xfrc_applied) until it is set again; zeros remove it, and ResetData clears it. A
   // disturbance pushing the object uses it. Throws std::out_of_range for a bad id,
   // std::invalid_argument for a non-finite value.
   void SetBodyWrench(int body_id, const Eigen::Vector3d& f_W, const Eigen::Vector3d& tau_W);
@@ -160,10 +208,10 @@ class Simulation {
   // Health of the current state: kUnstable on NaN/huge values or a bad-qpos, bad-qvel or
   // bad-qacc warning count, kWarning on any other MuJoCo warning count (contact or constraint
   // buffer full, bad inertia, bad ctrl) except mjWARN_VGEOMFULL (a buffer of the renderer's
-  // scene, which says nothing about the physics), else kOk. Counts restart at ResetToKeyframe.
+  // scene, which says nothing about the physics), else kOk. Counts restart at ResetData.
   SimStatus Status() const;
 
-  // Simulated time (s) at the start of the first step since the last ResetToKeyframe after which
+  // Simulated time (s) at the start of the first step since the last ResetData after which
   // Status() was no longer kOk; NaN while every step so far ended kOk. (MuJoCo resets the data
   // on a bad qacc, time included, so the time of the fault is kept here.)
   double first_fault_time() const { return first_fault_time_; }
@@ -174,14 +222,11 @@ class Simulation {
   // std::invalid_argument when a size does not match the model.
   void RestoreState(const SimState& state);
 
-  // Observes the world: object pose, hands, contacts of interest, time.
+  // Observes the world: object poses, hands, contacts of interest, time.
   WorldSnapshot Observe() const;
 
-  // Every contact currently in the data, named.
-  std::vector<ContactInfo> Contacts() const;
-
  private:
-  Simulation(MjModelPtr model, MjDataPtr data);
+  Simulation(MjModelPtr model, MjDataPtr data, CellLayout layout);
   void ApplyGravityCompensation();
   void Forward();
 
@@ -200,15 +245,9 @@ class Simulation {
 
   MjModelPtr model_;
   MjDataPtr data_;
+  CellLayout layout_;
   std::vector<ForceWindow> force_windows_;
   double first_fault_time_ = std::numeric_limits<double>::quiet_NaN();
-  // dof addresses that receive gravity compensation
-  std::vector<int> compensated_dofs_;
-  // ids of the tool sites, left and right pads of every hand, and the object body and geom
-  std::vector<int> tcp_sites_, finger_joints_, left_pads_, right_pads_;
-  std::vector<std::string> robots_;
-  int object_body_ = -1;
-  int object_geom_ = -1;
 };
 
 }  // namespace ecaif::sim

@@ -14,6 +14,7 @@ namespace ecaif::sim {
 
 struct SkillRunner::Robot {
   RobotConfig config;
+  std::string prefix;
   ArmSpec arm;
   // actuator ids of the arm servos (joint order) and of the gripper
   std::vector<int> servos;
@@ -57,26 +58,6 @@ bool OutsideSafetyZone(const RobotConfig& config, const Eigen::Vector2d& p_W, Sk
   result->outcome = SkillOutcome::kOutsideSafetyZone;
   result->detail = "target x beyond the safety zone";
   return true;
-}
-
-int RequireId(const mjModel& model, mjtObj type, const std::string& name) {
-  const int id = mj_name2id(&model, type, name.c_str());
-  if (id < 0) {
-    throw std::invalid_argument("SkillRunner: the model has no '" + name + "'");
-  }
-  return id;
-}
-
-std::vector<std::string> JointNames(const std::string& prefix) {
-  if (prefix == "ur5e") {
-    return {"ur5e_shoulder_pan", "ur5e_shoulder_lift", "ur5e_elbow",
-            "ur5e_wrist_1",      "ur5e_wrist_2",       "ur5e_wrist_3"};
-  }
-  std::vector<std::string> names;
-  for (int i = 1; i <= 6; ++i) {
-    names.push_back(prefix + "_j" + std::to_string(i));
-  }
-  return names;
 }
 
 // splitmix64: independent seeds for the stages of one skill
@@ -124,19 +105,6 @@ double TrapezoidDuration(double S, double v, double a) {
 
 }  // namespace
 
-RobotConfig DefaultRobotConfig(const std::string& prefix) {
-  RobotConfig config;
-  config.prefix = prefix;
-  if (prefix == "cobotta") {
-    config.gripper_open = 0.015;
-    config.free_speed = 1.0;
-    config.carry_speed = 0.8;
-    config.approach_speed = 1.0;
-    config.lift_speed = 0.6;
-  }
-  return config;
-}
-
 const char* SkillOutcomeName(SkillOutcome outcome) {
   switch (outcome) {
     case SkillOutcome::kOk:
@@ -159,32 +127,27 @@ const char* SkillOutcomeName(SkillOutcome outcome) {
   return "unknown";
 }
 
-SkillRunner::SkillRunner(Simulation& simulation, const std::vector<RobotConfig>& robots,
+SkillRunner::SkillRunner(Simulation& simulation, const std::vector<RobotModel>& robots,
                          const SkillOptions& options)
     : simulation_(simulation), options_(options) {
   const mjModel& model = simulation_.model();
-  if (options_.grasp_height < 0) {
-    const int id = RequireId(model, mjOBJ_NUMERIC, "ecaif_grasp_height");
-    options_.grasp_height = model.numeric_data[model.numeric_adr[id]];
-  }
-  object_body_ = RequireId(model, mjOBJ_BODY, "object");
-  const WorldSnapshot snapshot = simulation_.Observe();
-  for (const RobotConfig& config : robots) {
+  const CellLayout& layout = simulation_.layout();
+  for (const RobotModel& bound : robots) {
     auto robot = std::make_unique<Robot>();
-    robot->config = config;
-    const std::vector<std::string> joints = JointNames(config.prefix);
-    robot->arm = MakeArmSpec(model, joints, config.prefix + "_tcp");
-    for (const std::string& joint : joints) {
-      robot->servos.push_back(RequireId(model, mjOBJ_ACTUATOR, joint + "_servo"));
-    }
-    robot->gripper = RequireId(model, mjOBJ_ACTUATOR, config.prefix + "_gripper");
-    robot->left_pad_body =
-        model.geom_bodyid[RequireId(model, mjOBJ_GEOM, config.prefix + "_pad_left")];
-    robot->right_pad_body =
-        model.geom_bodyid[RequireId(model, mjOBJ_GEOM, config.prefix + "_pad_right")];
+    robot->config = bound.config;
+    robot->prefix = bound.prefix;
+    robot->arm = bound.arm;
+    robot->servos = bound.servos;
+    robot->gripper = bound.gripper;
+    robot->left_pad_body = model.geom_bodyid[bound.left_pad];
+    robot->right_pad_body = model.geom_bodyid[bound.right_pad];
     robot->hand_bodies = HandBodies(model, robot->left_pad_body, robot->right_pad_body);
-    for (size_t h = 0; h < snapshot.hands.size(); ++h) {
-      if (snapshot.hands[h].robot == config.prefix) robot->hand = static_cast<int>(h);
+    for (size_t h = 0; h < layout.hands.size(); ++h) {
+      if (layout.hands[h].robot == bound.prefix) robot->hand = static_cast<int>(h);
+    }
+    if (robot->hand < 0) {
+      throw std::invalid_argument("SkillRunner: robot '" + bound.prefix +
+                                  "' has no hand in the simulation's layout");
     }
     robot->q_rest = GetArmConfiguration(robot->arm, simulation_.data());
     robot->planner =
@@ -198,7 +161,7 @@ SkillRunner::~SkillRunner() = default;
 
 int SkillRunner::RobotIndex(const std::string& prefix) const {
   for (size_t i = 0; i < robots_.size(); ++i) {
-    if (robots_[i]->config.prefix == prefix) return static_cast<int>(i);
+    if (robots_[i]->prefix == prefix) return static_cast<int>(i);
   }
   throw std::invalid_argument("SkillRunner: no robot '" + prefix + "'");
 }
@@ -211,18 +174,29 @@ Eigen::VectorXd SkillRunner::CurrentQ(const Robot& robot) const {
   return GetArmConfiguration(robot.arm, simulation_.data());
 }
 
-bool SkillRunner::Holding(int robot) const { return HoldsObject(*robots_.at(robot)); }
+bool SkillRunner::Holding(int robot) const { return HeldBy(*robots_.at(robot)) >= 0; }
 
-bool SkillRunner::HoldsObject(const Robot& robot) const {
-  return robot.hand >= 0 && simulation_.Observe().hands[robot.hand].holding;
+int SkillRunner::HeldObject(int robot) const { return HeldBy(*robots_.at(robot)); }
+
+int SkillRunner::HeldBy(const Robot& robot) const {
+  return simulation_.Observe().hands[robot.hand].held_object;
+}
+
+double SkillRunner::GraspHeight(const Robot& robot) const {
+  return options_.grasp_height >= 0 ? options_.grasp_height : robot.config.grasp_height;
 }
 
 std::vector<std::pair<int, int>> SkillRunner::ExpectedObjectContacts(const Robot& robot,
-                                                                     bool holding) const {
-  // the pads always (they close on the object); the rest of the hand only while it holds it
-  if (!holding) return {{robot.left_pad_body, object_body_}, {robot.right_pad_body, object_body_}};
+                                                                     int held) const {
+  // the pads always (they close on an object); the rest of the hand only with the held one
   std::vector<std::pair<int, int>> contacts;
-  for (int body : robot.hand_bodies) contacts.emplace_back(body, object_body_);
+  for (const ObjectLayout& object : simulation_.layout().objects) {
+    contacts.emplace_back(robot.left_pad_body, object.body);
+    contacts.emplace_back(robot.right_pad_body, object.body);
+  }
+  if (held < 0) return contacts;
+  const int held_body = simulation_.layout().objects[held].body;
+  for (int body : robot.hand_bodies) contacts.emplace_back(body, held_body);
   return contacts;
 }
 
@@ -238,7 +212,7 @@ SkillOutcome SkillRunner::SolvePose(Robot& robot, const Eigen::Vector3d& p_WT,
   pose.yaw = robot.config.grasp_yaw;
   IkOptions ik;
   ik.max_restarts = options_.ik_restarts;
-  ik.allowed_contacts = ExpectedObjectContacts(robot, HoldsObject(robot));
+  ik.allowed_contacts = ExpectedObjectContacts(robot, HeldBy(robot));
   std::mt19937_64 rng(seed);
   IkResult result;
   if (yaw && options_.keep_grasp_yaw) {
@@ -358,9 +332,11 @@ SkillResult SkillRunner::PlanAndTrack(Robot& robot, const Eigen::VectorXd& q_goa
   request.q_start = CurrentQ(robot);
   request.q_goal = q_goal;
   request.qpos_world = Eigen::Map<const Eigen::VectorXd>(simulation_.data().qpos, model.nq);
-  request.allowed_contacts = ExpectedObjectContacts(robot, carrying);
-  if (carrying) {
-    request.carried = AttachObject(model, simulation_.data(), robot.arm, "object");
+  const int held = carrying ? HeldBy(robot) : -1;
+  request.allowed_contacts = ExpectedObjectContacts(robot, held);
+  if (held >= 0) {
+    request.carried =
+        AttachObject(model, simulation_.data(), robot.arm, simulation_.layout().objects[held].name);
   }
   request.time_limit = options_.plan_time_limit;
   request.seed = seed;
@@ -372,25 +348,6 @@ SkillResult SkillRunner::PlanAndTrack(Robot& robot, const Eigen::VectorXd& q_goa
     return result;
   }
   result.outcome = Track(robot, plan.dense_path, speed, &result.detail, slip);
-  return result;
-}
-
-SkillResult SkillRunner::GoTo(int index, const Eigen::Vector2d& p_W, std::uint64_t seed) {
-  Robot& robot = *robots_.at(index);
-  const double t0 = simulation_.data().time;
-  SkillResult result;
-  if (OutsideSafetyZone(robot.config, p_W, &result)) return result;
-  const Eigen::Vector3d p_pre(p_W.x(), p_W.y(),
-                              options_.table_z + options_.grasp_height + options_.approach_height);
-  Eigen::VectorXd q_pre;
-  result.outcome = SolvePose(robot, p_pre, CurrentQ(robot), Mix(seed, 0), std::nullopt, &q_pre,
-                             nullptr, &result.detail);
-  if (result.outcome == SkillOutcome::kOk) {
-    result = PlanAndTrack(robot, q_pre, Holding(index),
-                          Holding(index) ? robot.config.carry_speed : robot.config.free_speed,
-                          Mix(seed, 1), result);
-  }
-  result.sim_time = simulation_.data().time - t0;
   return result;
 }
 
@@ -426,8 +383,8 @@ SkillResult SkillRunner::Pick(int index, const Eigen::Vector2d& p_W, std::uint64
   // both poses first: a blocked or unreachable target moves nothing
   if (OutsideSafetyZone(robot.config, p_W, &result)) return result;
   Eigen::VectorXd q_pre, q_grasp;
-  result.outcome = SolveAboveAndAt(robot, p_W, options_.table_z + options_.grasp_height, seed,
-                                   &q_pre, &q_grasp, &result.detail);
+  result.outcome = SolveAboveAndAt(robot, p_W, options_.table_z + GraspHeight(robot), seed, &q_pre,
+                                   &q_grasp, &result.detail);
   if (result.outcome != SkillOutcome::kOk) {
     result.sim_time = simulation_.data().time - t0;
     return result;
@@ -471,9 +428,9 @@ SkillResult SkillRunner::Place(int index, const Eigen::Vector2d& p_W, std::uint6
   SkillResult result;
   if (OutsideSafetyZone(robot.config, p_W, &result)) return result;
   Eigen::VectorXd q_pre, q_place;
-  result.outcome = SolveAboveAndAt(
-      robot, p_W, options_.table_z + options_.grasp_height + options_.place_clearance, seed, &q_pre,
-      &q_place, &result.detail);
+  result.outcome =
+      SolveAboveAndAt(robot, p_W, options_.table_z + GraspHeight(robot) + options_.place_clearance,
+                      seed, &q_pre, &q_place, &result.detail);
   if (result.outcome != SkillOutcome::kOk) {
     result.sim_time = simulation_.data().time - t0;
     return result;

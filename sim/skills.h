@@ -11,6 +11,7 @@
 
 #include "sim/arm.h"
 #include "sim/motion_planner.h"
+#include "sim/robot_model.h"
 #include "sim/simulation.h"
 
 namespace ecaif::sim {
@@ -51,46 +52,12 @@ struct SkillResult {
   double sim_time = 0.0;
 };
 
-// One robot as the skills drive it. Names follow docs/models.md: joints/servos/site/gripper are
-// found from the robot prefix ("ur5e", "cobotta"). Speeds are the largest joint speed of a
-// motion (max-norm over the joints, rad/s), reached after SkillOptions::acceleration; the
-// defaults are the UR5e's (DefaultRobotConfig gives each robot's validated settings).
-struct RobotConfig {
-  // Prefix of the robot's names in the model.
-  std::string prefix;
-  // Safety zone of the tool: targets with x > x_max (W, m) are refused; nullopt = no zone.
-  std::optional<double> safety_x_max;
-  // Gripper ctrl (left finger target, m) used to approach and release; 0 closes.
-  double gripper_open = 0.025;
-  // Joint speed, rad/s, of a free move (nothing held): the UR5e's limit is 180 deg/s = 3.14.
-  double free_speed = 3.0;
-  // Joint speed, rad/s, of a move carrying the object (gentle: the held object creeps along the
-  // pads with speed; at 1.2 rad/s every place of the paper's cases ended within 4 mm).
-  double carry_speed = 1.2;
-  // Joint speed, rad/s, of the vertical descents and lifts near the table with nothing held
-  // (descent to a grasp, lift after a release or an empty grasp).
-  double approach_speed = 1.5;
-  // Joint speed, rad/s, of the vertical lift after a grasp and the descent to a place, with the
-  // object held (gentle, like carry_speed).
-  double lift_speed = 0.8;
-  // Yaw of the top-down grasp, rad (TopDownPose::yaw; the gripper is symmetric under +pi).
-  double grasp_yaw = 1.5707963267948966;
-};
-
-// The validated settings of a robot of models/scene.xml by prefix (tests/sim/skills_test.cc):
-// "cobotta" opens its 30 mm gripper to 0.015 m per finger and moves at 1.0 rad/s free, 0.8
-// carrying, 1.0 / 0.6 in descents and lifts (at or below its fastest joint's 1.11 rad/s; the
-// max-norm profile lets the slower joints, rated 0.40 rad/s, move up to the same speed);
-// any other prefix gets RobotConfig's defaults (the UR5e's). The prefix is set, the safety zone
-// left empty.
-RobotConfig DefaultRobotConfig(const std::string& prefix);
-
 // Parameters shared by every skill.
 struct SkillOptions {
   // Height of the table top in W, m.
   double table_z = 0.0;
-  // Height of the tool site above the table in a grasp, m; < 0 reads the model's custom numeric
-  // `ecaif_grasp_height` (0.024 in models/scene.xml).
+  // Height of the tool site above the table in a grasp, m, for every robot; < 0 (the default)
+  // uses each robot's own (RobotConfig::grasp_height, from its robot file).
   double grasp_height = -1.0;
   // Extra height of the tool when placing, m (the object is set down, not pushed in).
   double place_clearance = 0.004;
@@ -136,17 +103,19 @@ struct GripSlip {
   double duration = 0.3;
 };
 
-// The skills a Move action becomes (SPEC.md section 3), executed on a Simulation by tracking
-// planned joint paths with the robots' position servos; grasps are contact and actuator force
-// only. The simulation (and its model) must outlive the runner. Each robot's rest
+// The skills a Move action becomes (docs/method.md, "From action to physics"), executed on a
+// Simulation by tracking planned joint paths with the robots' position servos; grasps are
+// contact and actuator force only. Any object of the simulation's layout may be grasped; the
+// held one is carried. The simulation (and its model) must outlive the runner. Each robot's rest
 // configuration is its configuration when the runner is made, until SetRestPosture changes it.
 // Randomness (IK restarts, planning) comes only from the seed passed to each skill, so the same
 // state and seed give the same motion, bit for bit.
 class SkillRunner {
  public:
-  // Builds the runner for the given robots. Throws std::invalid_argument when a robot's joints,
-  // servos, site or gripper are missing, or the planner name is unknown.
-  SkillRunner(Simulation& simulation, const std::vector<RobotConfig>& robots,
+  // Builds the runner for the given robots of the simulation's model (BindRobot; each robot's
+  // config.safety_x_max as the caller sets it). Throws std::invalid_argument when a robot has no
+  // hand in the simulation's layout, or the planner name is unknown.
+  SkillRunner(Simulation& simulation, const std::vector<RobotModel>& robots,
               const SkillOptions& options = {});
   ~SkillRunner();
   SkillRunner(const SkillRunner&) = delete;
@@ -170,9 +139,6 @@ class SkillRunner {
   SkillResult Place(int robot, const Eigen::Vector2d& p_W, std::uint64_t seed,
                     const std::optional<GripSlip>& slip = std::nullopt);
 
-  // Goes to the pre-grasp pose above p_W and stays there (no grasp).
-  SkillResult GoTo(int robot, const Eigen::Vector2d& p_W, std::uint64_t seed);
-
   // Plans and tracks a path back to the robot's rest configuration.
   SkillResult ReturnToRest(int robot, std::uint64_t seed);
 
@@ -180,8 +146,11 @@ class SkillRunner {
   // (COBOTTA's rest posture turning toward a point). Throws std::invalid_argument on a bad size.
   SkillResult SetRestPosture(int robot, const Eigen::VectorXd& q_rest, std::uint64_t seed);
 
-  // True when both pads of the robot's gripper touch the object.
+  // True when both pads of the robot's gripper touch one object.
   bool Holding(int robot) const;
+
+  // Index (CellLayout::objects) of the object the robot holds, or -1.
+  int HeldObject(int robot) const;
 
   // The rest configuration of a robot, rad.
   const Eigen::VectorXd& rest_configuration(int robot) const;
@@ -209,16 +178,18 @@ class SkillRunner {
                                const Eigen::VectorXd& q_at, double descend_speed, double grip_ctrl,
                                const std::function<double()>& after_grip, std::string* detail);
   Eigen::VectorXd CurrentQ(const Robot& robot) const;
-  bool HoldsObject(const Robot& robot) const;
-  // The (body, object body) contacts the IK and planner checks must expect: the pads', and
-  // while `holding`, every hand body's (a held object may settle against the palm).
-  std::vector<std::pair<int, int>> ExpectedObjectContacts(const Robot& robot, bool holding) const;
+  int HeldBy(const Robot& robot) const;
+  // Height of the robot's tool above the table in a grasp, m (SkillOptions::grasp_height).
+  double GraspHeight(const Robot& robot) const;
+  // The (body, object body) contacts the IK and planner checks must expect: the pads' with every
+  // object, and with `held` >= 0 every hand body's with that object (a held object may settle
+  // against the palm).
+  std::vector<std::pair<int, int>> ExpectedObjectContacts(const Robot& robot, int held) const;
 
   Simulation& simulation_;
   SkillOptions options_;
   std::vector<std::unique_ptr<Robot>> robots_;
   MjDataPtr scratch_;
-  int object_body_ = -1;
 };
 
 }  // namespace ecaif::sim

@@ -1,7 +1,9 @@
 # The EC-AIF paper's cell and scenarios (Esaki et al., "Environment-Centric Active Inference").
-# Every fact of the world lives here: grid points, reach sets, postures and their keep-outs,
-# targets and events. Paths are relative to this file. Lengths in metres, in the world frame
-# of the MuJoCo scene (z up, table top at grid.table_z).
+# Every fact of the cell lives here: grid points, the table, where each robot stands, reach sets,
+# postures and their keep-outs, the object and where it starts, targets and events. The MuJoCo
+# cell is assembled from this file (docs/models.md); `scene` adds only what is not the cell
+# (physics options, lights, floor). Paths are relative to this file. Lengths in metres, in the
+# world frame (z up, table top at grid.table_z).
 format: ecaif-scenario/1
 name: paper
 scene: ../../models/scene.xml
@@ -9,6 +11,8 @@ scene: ../../models/scene.xml
 grid:
   table_z: 0.0          # m, height of the table top
   tolerance: 0.03       # m, a position within this distance (in x-y) of a point is at that point
+  # m: the table top (its centre and extent in x-y) under the grid and the UR5e's base
+  table: {center: [-0.12, 0.10], size: [1.2, 0.9]}
   # 5 columns x 3 rows, in grid order; the order is the `where` index order of the models.
   points:
     - {name: P1,  xy: [-0.40,  0.10]}
@@ -30,8 +34,8 @@ grid:
 robots:                 # the controlled whats, in action order
   - name: UR5e
     home: UO
-    model: ../../models/ur5e.xml       # MJCF of the arm (included by the scene)
-    base: {xyz: [-0.40, 0.40, 0.0], rpy: [0, 0, 0]}   # m, rad: pose of body ur5e_base in W
+    model: ../../models/ur5e.xml       # MJCF of the arm; its names get the prefix ur5e_
+    base: {xyz: [-0.40, 0.40, 0.0], rpy: [0, 0, 0]}   # m, rad: pose of the arm's base in W
     # configured safety zone: the UR5e tool may not go to x > x_max (m, world frame); it is
     # what keeps CO, P5, P10 and P15 out of UR5e's reach set (the arm could touch them)
     safety_zone: {x_max: 0.01}
@@ -43,19 +47,19 @@ robots:                 # the controlled whats, in action order
   - name: COBOTTA
     home: CO
     model: ../../models/cobotta.xml
-    base: {xyz: [0.14, -0.06, 0.0], rpy: [0, 0, 1.5708]}  # m, rad: pose of body cobotta_base in W
+    base: {xyz: [0.14, -0.06, 0.0], rpy: [0, 0, 1.5708]}  # m, rad: pose of the arm's base in W
     reach: [Int, CO, P5, P9, P10, P14, P15]
     postures:
-      # rad, joints cobotta_j1..cobotta_j6: tcp 0.12 m above CO, top-down (keyframe home)
+      # rad, joints cobotta_j1..cobotta_j6: tcp 0.12 m above CO, top-down
       - {name: away, q: [0.7967, 0.1831, 1.9873, 0.0, 0.9712, 0.7971]}
       # resting toward P14, COBOTTA's arm occupies the space above P14: UR5e cannot go there
-      # tcp 0.13 m above P14, top-down (keyframe cobotta_toward_P14)
+      # tcp 0.13 m above P14, top-down
       - {name: toward_P14, face: P14, keep_out: {UR5e: [P14]},
          q: [2.0770, 0.2679, 1.8188, 0.0, 1.0548, -1.0642]}
     posture: away
 
-objects:                # the non-controlled whats
-  - {name: object, start: P7}
+objects:                # the non-controlled whats: a 20 mm, 30 g red cube
+  - {name: object, start: P7, size: [0.02, 0.02, 0.02], mass: 0.03, rgba: [0.85, 0.12, 0.10, 1]}
 
 # Agent settings shared by every controller. pymdp's agent defaults with policy_len 4 reproduce
 # the paper (S1b needs four moves: with policy_len 3 or less no policy reaches P5).

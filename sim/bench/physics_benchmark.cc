@@ -1,6 +1,7 @@
-// Physics benchmark of models/scene.xml: steps per second inside the harness (Simulation::Step,
-// gravity compensation included) against the `mujoco-testspeed` sample on the same file, in one
-// run, and the planning time per skill move. Run from the repository root:
+// Physics benchmark of the paper's cell (assembled from scenarios/data/paper.yaml): steps per
+// second inside the harness (Simulation::Step, gravity compensation included) against the
+// `mujoco-testspeed` sample on the same assembled file, in one run, and the planning time per
+// skill move. Run from the repository root:
 //   build/bin/ecaif_physics_benchmark
 // The counter `harness_vs_testspeed` is the ratio of the two step rates (target >= 0.9).
 #include <algorithm>
@@ -11,19 +12,35 @@
 
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+#include <fstream>
+
+#include "scenarios/mujoco_world.h"
+#include "sim/cell.h"
 #include "sim/simulation.h"
 #include "sim/skills.h"
 
 namespace ecaif::sim {
 namespace {
 
-const std::string kScene = std::string(ECAIF_SOURCE_DIR) + "/models/scene.xml";
+const std::string kPaper = std::string(ECAIF_SOURCE_DIR) + "/scenarios/data/paper.yaml";
 constexpr int kSteps = 20000;
+
+// The paper's cell, assembled once and written to a temporary file for mujoco-testspeed.
+const std::string& CellFile() {
+  static const std::string path = [] {
+    const std::string file =
+        (std::filesystem::temp_directory_path() / "ecaif_physics_benchmark_cell.xml").string();
+    std::ofstream(file) << AssembleCellXml(scenarios::CellSpecOf(scenarios::LoadScenario(kPaper)));
+    return file;
+  }();
+  return path;
+}
 
 // Steps per second that mujoco-testspeed reports for the scene (single thread), 0 on failure.
 double TestspeedStepsPerSecond() {
   const std::string command =
-      "mujoco-testspeed " + kScene + " " + std::to_string(kSteps) + " 1 0 2>&1";
+      "mujoco-testspeed " + CellFile() + " " + std::to_string(kSteps) + " 1 0 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return 0.0;
   char line[512];
@@ -39,7 +56,8 @@ double TestspeedStepsPerSecond() {
 void BM_HarnessStepsVsTestspeed(benchmark::State& state) {
   double harness_rate = 0.0;
   for (auto _ : state) {
-    Simulation simulation = Simulation::Load(kScene);
+    scenarios::BoundCell cell = scenarios::BuildCell(scenarios::LoadScenario(kPaper));
+    Simulation& simulation = *cell.simulation;
     const auto start = std::chrono::steady_clock::now();
     simulation.Step(kSteps);
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
@@ -57,15 +75,16 @@ void BM_PlanningTimePerMove(benchmark::State& state) {
   std::vector<double> times;
   std::uint64_t seed = 1;
   for (auto _ : state) {
-    Simulation simulation = Simulation::Load(kScene, "home");
-    RobotConfig ur5e;
-    ur5e.prefix = "ur5e";
-    SkillRunner skills(simulation, {ur5e});
-    const int arm = skills.RobotIndex("ur5e");
+    const scenarios::Scenario paper = scenarios::LoadScenario(kPaper);
+    scenarios::BoundCell cell = scenarios::BuildCell(paper);
+    scenarios::ResetToCase(paper, paper.cases.front(), &cell);
+    Simulation& simulation = *cell.simulation;
+    SkillRunner skills(simulation, {cell.robots.front()});
+    const int arm = 0;
     const mjModel& model = simulation.model();
-    // targets: the P7 and P12 sites of the scene
-    const int p7 = mj_name2id(&model, mjOBJ_SITE, "P7");
-    const int p12 = mj_name2id(&model, mjOBJ_SITE, "P12");
+    // targets: the P7 and P12 markers of the cell
+    const int p7 = mj_name2id(&model, mjOBJ_SITE, "grid_P7");
+    const int p12 = mj_name2id(&model, mjOBJ_SITE, "grid_P12");
     for (int site : {p7, p12}) {
       const SkillResult result =
           skills.Move(arm, {model.site_pos[3 * site], model.site_pos[3 * site + 1]}, seed++);

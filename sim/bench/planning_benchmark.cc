@@ -1,7 +1,7 @@
-// Planning and IK time per move in the EC-AIF cell (models/scene.xml), for both arms: each arm
-// moves from its rest configuration to a pre-grasp pose 5 cm above each grid point it reaches,
-// then from point to point. Reports the median planning time per move (counter median_ms) and
-// the IK time and success rate per pose. Grid points are read from the scene's sites P1..P15.
+// Planning and IK time per move in the paper's cell (assembled from scenarios/data/paper.yaml),
+// for both arms: each arm moves from its rest configuration to a pre-grasp pose 5 cm above each
+// grid point it reaches, then from point to point. Reports the median planning time per move
+// (counter median_ms) and the IK time and success rate per pose.
 // Set ECAIF_BENCH_VERBOSE=1 to print each move (status, search time, waypoints) on stderr.
 #include <algorithm>
 #include <cstdio>
@@ -14,6 +14,7 @@
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
+#include "scenarios/mujoco_world.h"
 #include "sim/arm.h"
 #include "sim/ik.h"
 #include "sim/motion_planner.h"
@@ -22,62 +23,51 @@ namespace ecaif::sim {
 namespace {
 
 struct Cell {
-  std::unique_ptr<mjModel, void (*)(mjModel*)> model{nullptr, mj_deleteModel};
-  std::unique_ptr<mjData, void (*)(mjData*)> data{nullptr, mj_deleteData};
-  double grasp_height = 0.024;
+  scenarios::Scenario scenario;
+  scenarios::BoundCell bound;
+  const mjModel* model = nullptr;
+  const mjData* data = nullptr;
+  // grid points, W, m (x, y, table z)
+  std::vector<Eigen::Vector3d> points;
 };
 
-// the scene at its "home" keyframe, loaded once
+// the paper's cell at the initial state of its first case, built once
 Cell& TheCell() {
   static Cell cell = [] {
     Cell c;
     mju_user_warning = [](const char* msg) { std::fprintf(stderr, "MuJoCo warning: %s\n", msg); };
-    const std::string path = std::string(ECAIF_SOURCE_DIR) + "/models/scene.xml";
-    char error[1000] = "";
-    c.model.reset(mj_loadXML(path.c_str(), nullptr, error, sizeof(error)));
-    if (!c.model) {
-      std::fprintf(stderr, "%s: %s\n", path.c_str(), error);
-      std::abort();
+    c.scenario =
+        scenarios::LoadScenario(std::string(ECAIF_SOURCE_DIR) + "/scenarios/data/paper.yaml");
+    c.bound = scenarios::BuildCell(c.scenario);
+    scenarios::ResetToCase(c.scenario, c.scenario.cases.front(), &c.bound);
+    c.model = &c.bound.simulation->model();
+    c.data = &c.bound.simulation->data();
+    for (const scenarios::GridPoint& p : c.scenario.grid.points) {
+      c.points.emplace_back(p.xy[0], p.xy[1], c.scenario.grid.table_z);
     }
-    c.data.reset(mj_makeData(c.model.get()));
-    const int home = mj_name2id(c.model.get(), mjOBJ_KEY, "home");
-    if (home >= 0) mj_resetDataKeyframe(c.model.get(), c.data.get(), home);
-    mj_forward(c.model.get(), c.data.get());
-    const int grasp = mj_name2id(c.model.get(), mjOBJ_NUMERIC, "ecaif_grasp_height");
-    if (grasp >= 0) c.grasp_height = c.model->numeric_data[c.model->numeric_adr[grasp]];
     return c;
   }();
   return cell;
 }
 
-ArmSpec Arm(const mjModel& model, const std::string& robot) {
-  if (robot == "ur5e") {
-    return MakeArmSpec(model,
-                       {"ur5e_shoulder_pan", "ur5e_shoulder_lift", "ur5e_elbow", "ur5e_wrist_1",
-                        "ur5e_wrist_2", "ur5e_wrist_3"},
-                       "ur5e_tcp");
-  }
-  std::vector<std::string> joints;
-  for (int i = 1; i <= 6; ++i) joints.push_back("cobotta_j" + std::to_string(i));
-  return MakeArmSpec(model, joints, "cobotta_tcp");
+// the arm of the robot named `robot` ("UR5e", "COBOTTA"), and its grasp height
+const sim::RobotModel& Robot(const Cell& cell, const std::string& robot) {
+  return cell.bound.robots[static_cast<std::size_t>(scenarios::FindRobot(cell.scenario, robot))];
 }
 
 // pre-grasp configurations (5 cm above the grasp height) at every grid point the arm reaches
-std::vector<Eigen::VectorXd> PreGrasps(const Cell& cell, const ArmSpec& arm, int* tried) {
-  std::unique_ptr<mjData, void (*)(mjData*)> scratch(
-      mj_copyData(nullptr, cell.model.get(), cell.data.get()), mj_deleteData);
+std::vector<Eigen::VectorXd> PreGrasps(const Cell& cell, const ArmSpec& arm, double grasp_height,
+                                       int* tried) {
+  std::unique_ptr<mjData, void (*)(mjData*)> scratch(mj_copyData(nullptr, cell.model, cell.data),
+                                                     mj_deleteData);
   const Eigen::VectorXd rest = GetArmConfiguration(arm, *cell.data);
   std::vector<Eigen::VectorXd> goals;
   std::mt19937_64 rng(3);
   *tried = 0;
-  for (int i = 1; i <= 15; ++i) {
-    const int site = mj_name2id(cell.model.get(), mjOBJ_SITE, ("P" + std::to_string(i)).c_str());
-    if (site < 0) continue;
+  for (const Eigen::Vector3d& p : cell.points) {
     ++*tried;
-    const double* p = cell.data->site_xpos + 3 * site;
-    const IkResult r =
-        SolveTopDownIk(*cell.model, *scratch, arm,
-                       {{p[0], p[1], p[2] + cell.grasp_height + 0.05}, 0.0}, rest, rng);
+    const IkResult r = SolveTopDownIk(
+        *cell.model, *scratch, arm, {{p.x(), p.y(), p.z() + grasp_height + 0.05}, 0.0}, rest, rng);
     if (r.status == IkStatus::kOk) goals.push_back(r.q);
   }
   return goals;
@@ -85,30 +75,30 @@ std::vector<Eigen::VectorXd> PreGrasps(const Cell& cell, const ArmSpec& arm, int
 
 void BM_TopDownIk(benchmark::State& state, const std::string& robot) {
   Cell& cell = TheCell();
-  const ArmSpec arm = Arm(*cell.model, robot);
-  std::unique_ptr<mjData, void (*)(mjData*)> scratch(
-      mj_copyData(nullptr, cell.model.get(), cell.data.get()), mj_deleteData);
+  const ArmSpec& arm = Robot(cell, robot).arm;
+  const double grasp_height = Robot(cell, robot).config.grasp_height;
+  std::unique_ptr<mjData, void (*)(mjData*)> scratch(mj_copyData(nullptr, cell.model, cell.data),
+                                                     mj_deleteData);
   const Eigen::VectorXd rest = GetArmConfiguration(arm, *cell.data);
   std::mt19937_64 rng(9);
   int point = 0, solved = 0, solves = 0;
   for (auto _ : state) {
-    const int site =
-        mj_name2id(cell.model.get(), mjOBJ_SITE, ("P" + std::to_string(point + 1)).c_str());
-    const double* p = cell.data->site_xpos + 3 * site;
+    const Eigen::Vector3d& p = cell.points[static_cast<std::size_t>(point)];
     const IkResult r = SolveTopDownIk(*cell.model, *scratch, arm,
-                                      {{p[0], p[1], p[2] + cell.grasp_height}, 0.0}, rest, rng);
+                                      {{p.x(), p.y(), p.z() + grasp_height}, 0.0}, rest, rng);
     solved += r.status == IkStatus::kOk;
     ++solves;
-    point = (point + 1) % 15;
+    point = (point + 1) % static_cast<int>(cell.points.size());
   }
   state.counters["success_rate"] = static_cast<double>(solved) / std::max(1, solves);
 }
 
 void BM_PlanMove(benchmark::State& state, const std::string& robot) {
   Cell& cell = TheCell();
-  const ArmSpec arm = Arm(*cell.model, robot);
+  const ArmSpec& arm = Robot(cell, robot).arm;
   int tried = 0;
-  const std::vector<Eigen::VectorXd> goals = PreGrasps(cell, arm, &tried);
+  const std::vector<Eigen::VectorXd> goals =
+      PreGrasps(cell, arm, Robot(cell, robot).config.grasp_height, &tried);
   auto planner = MakeMotionPlanner("rrt_connect", *cell.model, arm);
   // moves: rest -> each pre-grasp, then pre-grasp i -> pre-grasp i + 1
   std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> moves;
@@ -154,12 +144,12 @@ void BM_PlanMove(benchmark::State& state, const std::string& robot) {
   state.counters["goals"] = static_cast<double>(goals.size());
 }
 
-BENCHMARK_CAPTURE(BM_TopDownIk, ur5e, std::string("ur5e"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_TopDownIk, cobotta, std::string("cobotta"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PlanMove, ur5e, std::string("ur5e"))
+BENCHMARK_CAPTURE(BM_TopDownIk, ur5e, std::string("UR5e"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_TopDownIk, cobotta, std::string("COBOTTA"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PlanMove, ur5e, std::string("UR5e"))
     ->Unit(benchmark::kMillisecond)
     ->Iterations(50);
-BENCHMARK_CAPTURE(BM_PlanMove, cobotta, std::string("cobotta"))
+BENCHMARK_CAPTURE(BM_PlanMove, cobotta, std::string("COBOTTA"))
     ->Unit(benchmark::kMillisecond)
     ->Iterations(50);
 

@@ -6,7 +6,7 @@ namespace ecaif::bench {
 namespace {
 
 TEST(DoctorTest, EveryCheckPassesOnThisMachine) {
-  const std::vector<DoctorCheck> checks = RunDoctor("models/scene.xml");
+  const std::vector<DoctorCheck> checks = RunDoctor("scenarios/data/paper.yaml");
   ASSERT_EQ(checks.size(), 6u);
   for (const DoctorCheck& check : checks)
     EXPECT_TRUE(check.ok) << check.name << ": " << check.detail;
@@ -14,7 +14,7 @@ TEST(DoctorTest, EveryCheckPassesOnThisMachine) {
 }
 
 TEST(DoctorTest, AMissingSceneFailsItsChecksWithoutThrowing) {
-  const std::vector<DoctorCheck> checks = RunDoctor("/nonexistent/scene.xml");
+  const std::vector<DoctorCheck> checks = RunDoctor("/nonexistent/scenario.yaml");
   ASSERT_EQ(checks.size(), 6u);
   EXPECT_FALSE(checks[2].ok);
   EXPECT_FALSE(checks[3].ok);

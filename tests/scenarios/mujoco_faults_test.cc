@@ -27,7 +27,7 @@ class MujocoFaultsTest : public sim::MujocoTest {
   static int P(const Scenario& s, const char* name) { return FindPoint(s.grid, name); }
   static int R(const Scenario& s, const char* name) { return FindRobot(s, name); }
   static Eigen::Vector3d ObjectPosition(const MujocoWorld& world) {
-    return world.simulation().Observe().p_WO;
+    return world.simulation().Observe().objects[0].p_WO;
   }
   static Eigen::VectorXd CobottaQ(const MujocoWorld& world) {
     const mjModel& m = world.simulation().model();

@@ -58,11 +58,11 @@ TEST_F(MujocoWorldTest, ObservesTheInitialStateAfterReset) {
   // the start pose is jittered from the seed alone: the same seed gives the same pose, another
   // seed another pose, within 2 mm (+ settling) of P7
   world.Reset(FindCase(scenario_, "S1a"), 1);
-  const Eigen::Vector3d first = world.simulation().Observe().p_WO;
+  const Eigen::Vector3d first = world.simulation().Observe().objects[0].p_WO;
   world.Reset(FindCase(scenario_, "S1b"), 1);
-  EXPECT_EQ(world.simulation().Observe().p_WO, first);
+  EXPECT_EQ(world.simulation().Observe().objects[0].p_WO, first);
   world.Reset(FindCase(scenario_, "S1a"), 2);
-  EXPECT_NE(world.simulation().Observe().p_WO, first);
+  EXPECT_NE(world.simulation().Observe().objects[0].p_WO, first);
   const GridPoint& p7 = scenario_.grid.points[P("P7")];
   EXPECT_LT(std::hypot(first.x() - p7.xy[0], first.y() - p7.xy[1]), 0.0035);
   // the posture of S2b: COBOTTA's hand rests above P14 and observes as its home CO
@@ -138,7 +138,7 @@ TEST_F(MujocoWorldTest, Ur5eGraspsAtP7AndPlacesAtP12) {
   WorldObservation obs = world.Observe();
   EXPECT_EQ(obs.hands[R("UR5e")], std::optional<int>(P("P7")));
   EXPECT_EQ(obs.objects[0], std::optional<int>(P("P7")));
-  EXPECT_TRUE(Holding(world, "ur5e"));
+  EXPECT_TRUE(Holding(world, "ur5e_"));
   EXPECT_FALSE(world.IsSuccess(P("P7")));
 
   const ActionResult place = Move(world, "UR5e", "P12");
@@ -161,7 +161,7 @@ TEST_F(MujocoWorldTest, CobottaTowardP14BlocksTheHeldObject) {
   EXPECT_EQ(blocked.outcome, Outcome::kBlocked) << blocked.text;
   // nothing moved: no simulated time passed, the object is still held above P7
   EXPECT_EQ(world.sim_time(), before);
-  EXPECT_TRUE(Holding(world, "ur5e"));
+  EXPECT_TRUE(Holding(world, "ur5e_"));
   const WorldObservation obs = world.Observe();
   EXPECT_EQ(obs.hands[R("UR5e")], std::optional<int>(P("P7")));
   EXPECT_EQ(obs.objects[0], std::optional<int>(P("P7")));

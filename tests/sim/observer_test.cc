@@ -11,8 +11,8 @@ std::vector<GridPoint> Grid() { return {{"A", 0.0, 0.0}, {"B", 0.1, 0.0}, {"C", 
 
 WorldSnapshot Snapshot(const Eigen::Vector3d& p_WO, const Eigen::Vector3d& p_WT, bool holding) {
   WorldSnapshot snapshot;
-  snapshot.p_WO = p_WO;
-  snapshot.hands.push_back({"arm", p_WT, 0.02, holding});
+  snapshot.objects.push_back({"box", p_WO, Eigen::Quaterniond::Identity()});
+  snapshot.hands.push_back({"arm", p_WT, 0.02, holding, holding ? 0 : -1});
   return snapshot;
 }
 
@@ -26,17 +26,20 @@ TEST(ObserverTest, NearestPointWithinTolerance) {
 TEST(ObserverTest, ObjectOnGridBetweenPointsAndFallen) {
   const ObserverOptions options;
   const Eigen::Vector3d hand(0.0, 0.1, 0.3);
-  EXPECT_EQ(Discretize(Snapshot({0.1, 0.01, 0.01}, hand, false), Grid(), {}, options).object, 1);
-  EXPECT_FALSE(
-      Discretize(Snapshot({0.05, 0.0, 0.01}, hand, false), Grid(), {}, options).object.has_value());
-  EXPECT_FALSE(
-      Discretize(Snapshot({0.1, 0.0, -0.5}, hand, false), Grid(), {}, options).object.has_value());
+  EXPECT_EQ(Discretize(Snapshot({0.1, 0.01, 0.01}, hand, false), Grid(), {}, options).objects.at(0),
+            1);
+  EXPECT_FALSE(Discretize(Snapshot({0.05, 0.0, 0.01}, hand, false), Grid(), {}, options)
+                   .objects.at(0)
+                   .has_value());
+  EXPECT_FALSE(Discretize(Snapshot({0.1, 0.0, -0.5}, hand, false), Grid(), {}, options)
+                   .objects.at(0)
+                   .has_value());
 }
 
 TEST(ObserverTest, HeldObjectIsUnderTheHand) {
   const GridObservation observation =
       Discretize(Snapshot({0.1, 0.005, 0.11}, {0.1, 0.0, 0.124}, true), Grid(), {}, {});
-  EXPECT_EQ(observation.object, 1);
+  EXPECT_EQ(observation.objects.at(0), 1);
   EXPECT_EQ(observation.hands.at(0), 1);
 }
 
@@ -48,7 +51,7 @@ TEST(ObserverTest, HandAtARestPositionIsAtHome) {
   const GridObservation observation =
       Discretize(Snapshot({0.0, 0.0, 0.01}, {0.1, 0.0, 0.13}, false), Grid(), {info}, {});
   EXPECT_EQ(observation.hands.at(0), 2);
-  EXPECT_EQ(observation.object, 0);
+  EXPECT_EQ(observation.objects.at(0), 0);
 }
 
 TEST(ObserverTest, SeededNoiseIsReproducible) {
@@ -59,7 +62,7 @@ TEST(ObserverTest, SeededNoiseIsReproducible) {
   for (int i = 0; i < 20; ++i) {
     const GridObservation a = Discretize(snapshot, Grid(), {}, options, &rng1);
     const GridObservation b = Discretize(snapshot, Grid(), {}, options, &rng2);
-    EXPECT_EQ(a.object, b.object);
+    EXPECT_EQ(a.objects, b.objects);
     EXPECT_EQ(a.hands, b.hands);
   }
 }

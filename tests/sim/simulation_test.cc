@@ -1,5 +1,7 @@
 #include "sim/simulation.h"
 
+#include "sim/cell.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -7,41 +9,47 @@
 #include <gtest/gtest.h>
 
 #include "tests/sim/mujoco_fixture.h"
+#include "tests/sim/paper_cell.h"
 
 namespace ecaif::sim {
 namespace {
 
 using SimulationTest = MujocoTest;
 
-TEST_F(SimulationTest, EveryModelLoadsWithoutWarning) {
-  for (const char* file : {"models/ur5e.xml", "models/cobotta.xml", "models/scene.xml"}) {
-    Simulation simulation = Simulation::Load(RepoPath(file));
-    EXPECT_EQ(simulation.Step(50), SimStatus::kOk) << file;
-  }
-}
-
-TEST_F(SimulationTest, KeyframesSettleWithoutContactOrWarning) {
-  for (const char* key : {"home", "cobotta_toward_P14"}) {
-    Simulation simulation = Simulation::Load(RepoPath("models/scene.xml"), key);
-    ASSERT_EQ(simulation.Step(500), SimStatus::kOk) << key;
-    for (const ContactInfo& contact : simulation.Observe().contacts) {
-      ADD_FAILURE() << key << ": " << contact.geom1 << " x " << contact.geom2;
+TEST_F(SimulationTest, EveryCaseStartSettlesWithoutContactOrWarning) {
+  // S2a: COBOTTA away; S2b: COBOTTA resting toward P14
+  for (const char* c : {"S2a", "S2b"}) {
+    PaperCell paper = LoadPaperCell(c);
+    ASSERT_EQ(paper.simulation().Step(500), SimStatus::kOk) << c;
+    for (const ContactInfo& contact : paper.simulation().Observe().contacts) {
+      ADD_FAILURE() << c << ": " << contact.geom1 << " x " << contact.geom2;
     }
   }
 }
 
 TEST_F(SimulationTest, LoadErrorNamesTheFile) {
   try {
-    Simulation::Load(RepoPath("models/no_such_model.xml"));
+    LoadModel(RepoPath("models/no_such_model.xml"));
     FAIL() << "expected SimError";
   } catch (const SimError& error) {
     EXPECT_NE(std::string(error.what()).find("no_such_model.xml"), std::string::npos);
   }
-  EXPECT_THROW(Simulation::Load(RepoPath("models/scene.xml"), "no_such_key"), SimError);
+}
+
+TEST_F(SimulationTest, ALayoutIdOutsideTheModelIsRefused) {
+  PaperCell paper = LoadPaperCell();
+  CellLayout layout = paper.simulation().layout();
+  layout.hands[0].tool_site = paper.simulation().model().nsite;
+  EXPECT_THROW(
+      Simulation::Make(
+          LoadModelFromXml(AssembleCellXml(scenarios::CellSpecOf(paper.scenario)), "paper"),
+          layout),
+      std::invalid_argument);
 }
 
 TEST_F(SimulationTest, RestoredStateReplaysBitwise) {
-  Simulation simulation = Simulation::Load(RepoPath("models/scene.xml"), "home");
+  PaperCell paper = LoadPaperCell();
+  Simulation& simulation = paper.simulation();
   simulation.SetControl(0, 1.0);
   simulation.Step(20);
   const SimState start = simulation.SaveState();
@@ -57,7 +65,8 @@ TEST_F(SimulationTest, RestoredStateReplaysBitwise) {
 }
 
 TEST_F(SimulationTest, GravityCompensationHoldsTheRestPosture) {
-  Simulation simulation = Simulation::Load(RepoPath("models/scene.xml"), "home");
+  PaperCell paper = LoadPaperCell();
+  Simulation& simulation = paper.simulation();
   const WorldSnapshot before = simulation.Observe();
   simulation.Step(1000);
   const WorldSnapshot after = simulation.Observe();
@@ -67,19 +76,25 @@ TEST_F(SimulationTest, GravityCompensationHoldsTheRestPosture) {
 }
 
 TEST_F(SimulationTest, ObserveReportsHandsObjectAndTime) {
-  Simulation simulation = Simulation::Load(RepoPath("models/scene.xml"), "home");
-  const WorldSnapshot snapshot = simulation.Observe();
+  PaperCell paper = LoadPaperCell();
+  const WorldSnapshot snapshot = paper.simulation().Observe();
   ASSERT_EQ(snapshot.hands.size(), 2u);
-  EXPECT_EQ(snapshot.hands[0].robot, "ur5e");
-  EXPECT_EQ(snapshot.hands[1].robot, "cobotta");
+  EXPECT_EQ(snapshot.hands[0].robot, "ur5e_");
+  EXPECT_EQ(snapshot.hands[1].robot, "cobotta_");
+  // both fingers at the robot file's gripper_rest (0.025 m each)
   EXPECT_NEAR(snapshot.hands[0].gripper_opening, 0.05, 1e-9);
-  EXPECT_NEAR(snapshot.p_WO.z(), 0.01, 1e-9);
+  ASSERT_EQ(snapshot.objects.size(), 1u);
+  EXPECT_EQ(snapshot.objects[0].name, "object");
+  EXPECT_NEAR(snapshot.objects[0].p_WO.z(), 0.01, 1e-9);
+  EXPECT_NEAR(snapshot.objects[0].p_WO.x(), paper.Xy("P7").x(), 1e-12);
   EXPECT_FALSE(snapshot.hands[0].holding);
+  EXPECT_EQ(snapshot.hands[0].held_object, -1);
   EXPECT_EQ(snapshot.time, 0.0);
 }
 
 TEST_F(SimulationTest, AForceWindowScalesAnActuatorUntilItEnds) {
-  Simulation simulation = Simulation::Load(RepoPath("models/scene.xml"), "home");
+  PaperCell paper = LoadPaperCell();
+  Simulation& simulation = paper.simulation();
   const mjModel& m = simulation.model();
   const int gripper = mj_name2id(&m, mjOBJ_ACTUATOR, "ur5e_gripper");
   ASSERT_GE(gripper, 0);
@@ -93,32 +108,33 @@ TEST_F(SimulationTest, AForceWindowScalesAnActuatorUntilItEnds) {
   simulation.Step(10);  // 44 ms: past the end of the window
   EXPECT_EQ(m.actuator_gainprm[mjNGAIN * gripper], gain);
   EXPECT_EQ(m.actuator_forcerange[2 * gripper + 1], limit);
-  // a keyframe reset ends a window at once
+  // a reset ends a window at once
   simulation.ScaleActuatorForce(gripper, 0.0, t0 + 100.0);
   simulation.Step(1);
   EXPECT_EQ(m.actuator_gainprm[mjNGAIN * gripper], 0.0);
-  simulation.ResetToKeyframe("home");
+  simulation.ResetData();
   EXPECT_EQ(m.actuator_gainprm[mjNGAIN * gripper], gain);
   EXPECT_THROW(simulation.ScaleActuatorForce(m.nu, 0.5, 1.0), std::out_of_range);
   EXPECT_THROW(simulation.ScaleActuatorForce(gripper, -1.0, 1.0), std::invalid_argument);
 }
 
 TEST_F(SimulationTest, ABodyWrenchPushesTheObjectUntilRemoved) {
-  Simulation simulation = Simulation::Load(RepoPath("models/scene.xml"), "home");
+  PaperCell paper = LoadPaperCell();
+  Simulation& simulation = paper.simulation();
   const int object = mj_name2id(&simulation.model(), mjOBJ_BODY, "object");
-  const Eigen::Vector3d p0 = simulation.Observe().p_WO;
+  const Eigen::Vector3d p0 = simulation.Observe().objects[0].p_WO;
   // 0.5 N along x for 40 ms on a 30 g cube whose friction holds about 0.3 N: it slides along +x
   simulation.SetBodyWrench(object, Eigen::Vector3d(0.5, 0.0, 0.0), Eigen::Vector3d::Zero());
   EXPECT_EQ(simulation.Step(10), SimStatus::kOk);
   simulation.SetBodyWrench(object, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   simulation.Step(250);
-  const Eigen::Vector3d p1 = simulation.Observe().p_WO;
+  const Eigen::Vector3d p1 = simulation.Observe().objects[0].p_WO;
   EXPECT_GT(p1.x() - p0.x(), 0.005);
   EXPECT_LT(p1.x() - p0.x(), 0.1);
   EXPECT_LT(std::abs(p1.y() - p0.y()), 0.5 * (p1.x() - p0.x()));
   // removed: it stays where it came to rest
   simulation.Step(100);
-  EXPECT_NEAR((simulation.Observe().p_WO - p1).norm(), 0.0, 1e-4);
+  EXPECT_NEAR((simulation.Observe().objects[0].p_WO - p1).norm(), 0.0, 1e-4);
   EXPECT_TRUE(std::isnan(simulation.first_fault_time()));
   EXPECT_THROW(simulation.SetBodyWrench(0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()),
                std::out_of_range);

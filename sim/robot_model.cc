@@ -1,0 +1,116 @@
+#include "sim/robot_model.h"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace ecaif::sim {
+namespace {
+
+[[noreturn]] void Fail(const std::string& prefix, const std::string& fact,
+                       const std::string& what) {
+  throw std::invalid_argument("robot '" + prefix + "': custom fact '" + prefix + fact + "' " +
+                              what);
+}
+
+// The names listed by <custom><text name="<prefix><fact>">, each prefixed.
+std::vector<std::string> TextFact(const mjModel& model, const std::string& prefix,
+                                  const std::string& fact, std::size_t min_count) {
+  const int id = mj_name2id(&model, mjOBJ_TEXT, (prefix + fact).c_str());
+  if (id < 0) Fail(prefix, fact, "is missing (expected a <custom><text> of names)");
+  std::istringstream in(std::string(model.text_data + model.text_adr[id],
+                                    static_cast<std::size_t>(model.text_size[id] - 1)));
+  std::vector<std::string> names;
+  std::string name;
+  while (in >> name) names.push_back(prefix + name);
+  if (names.size() < min_count) {
+    Fail(prefix, fact,
+         "names " + std::to_string(names.size()) + " element(s), expected at least " +
+             std::to_string(min_count));
+  }
+  return names;
+}
+
+double NumericFact(const mjModel& model, const std::string& prefix, const std::string& fact) {
+  const int id = mj_name2id(&model, mjOBJ_NUMERIC, (prefix + fact).c_str());
+  if (id < 0) Fail(prefix, fact, "is missing (expected a <custom><numeric> of one number)");
+  if (model.numeric_size[id] != 1) {
+    Fail(prefix, fact, "has " + std::to_string(model.numeric_size[id]) + " numbers, expected one");
+  }
+  return model.numeric_data[model.numeric_adr[id]];
+}
+
+int IdOf(const mjModel& model, mjtObj type, const std::string& name, const std::string& prefix,
+         const std::string& fact, const char* kind) {
+  const int id = mj_name2id(&model, type, name.c_str());
+  if (id < 0) Fail(prefix, fact, std::string("names '") + name + "', which is no " + kind);
+  return id;
+}
+
+}  // namespace
+
+RobotModel BindRobot(const mjModel& model, const std::string& prefix) {
+  RobotModel robot;
+  robot.prefix = prefix;
+  const std::vector<std::string> joints = TextFact(model, prefix, "arm_joints", 1);
+  const std::vector<std::string> site = TextFact(model, prefix, "tool_site", 1);
+  robot.arm = MakeArmSpec(model, joints, site.front());
+  const std::vector<std::string> servos = TextFact(model, prefix, "arm_servos", joints.size());
+  if (servos.size() != joints.size()) {
+    Fail(prefix, "arm_servos",
+         "names " + std::to_string(servos.size()) + " actuators, expected one per arm joint (" +
+             std::to_string(joints.size()) + ")");
+  }
+  for (const std::string& servo : servos) {
+    robot.servos.push_back(IdOf(model, mjOBJ_ACTUATOR, servo, prefix, "arm_servos", "actuator"));
+  }
+  robot.gripper = IdOf(model, mjOBJ_ACTUATOR, TextFact(model, prefix, "gripper", 1).front(), prefix,
+                       "gripper", "actuator");
+  for (const std::string& finger : TextFact(model, prefix, "fingers", 1)) {
+    robot.fingers.push_back(IdOf(model, mjOBJ_JOINT, finger, prefix, "fingers", "joint"));
+  }
+  const std::vector<std::string> pads = TextFact(model, prefix, "pads", 2);
+  if (pads.size() != 2) Fail(prefix, "pads", "expected exactly two pad geoms");
+  robot.left_pad = IdOf(model, mjOBJ_GEOM, pads[0], prefix, "pads", "geom");
+  robot.right_pad = IdOf(model, mjOBJ_GEOM, pads[1], prefix, "pads", "geom");
+  robot.gripper_rest = NumericFact(model, prefix, "gripper_rest");
+  RobotConfig& config = robot.config;
+  config.gripper_open = NumericFact(model, prefix, "gripper_open");
+  config.free_speed = NumericFact(model, prefix, "free_speed");
+  config.carry_speed = NumericFact(model, prefix, "carry_speed");
+  config.approach_speed = NumericFact(model, prefix, "approach_speed");
+  config.lift_speed = NumericFact(model, prefix, "lift_speed");
+  config.grasp_yaw = NumericFact(model, prefix, "grasp_yaw");
+  config.grasp_height = NumericFact(model, prefix, "grasp_height");
+  return robot;
+}
+
+HandLayout HandOf(const RobotModel& robot) {
+  HandLayout hand;
+  hand.robot = robot.prefix;
+  hand.tool_site = robot.arm.site_id;
+  hand.finger_joint = robot.fingers.front();
+  hand.left_pad = robot.left_pad;
+  hand.right_pad = robot.right_pad;
+  return hand;
+}
+
+void SetRestConfiguration(const mjModel& model, const RobotModel& robot, const Eigen::VectorXd& q,
+                          SimState* state) {
+  if (q.size() != robot.arm.size()) {
+    throw std::invalid_argument("SetRestConfiguration: expected " +
+                                std::to_string(robot.arm.size()) + " joint values for robot '" +
+                                robot.prefix + "', got " + std::to_string(q.size()));
+  }
+  for (int j = 0; j < robot.arm.size(); ++j) {
+    state->qpos[robot.arm.qpos_adr[j]] = q[j];
+    state->qvel[robot.arm.dof_adr[j]] = 0.0;
+    state->ctrl[robot.servos[j]] = q[j];
+  }
+  for (int finger : robot.fingers) {
+    state->qpos[model.jnt_qposadr[finger]] = robot.gripper_rest;
+    state->qvel[model.jnt_dofadr[finger]] = 0.0;
+  }
+  state->ctrl[robot.gripper] = robot.gripper_rest;
+}
+
+}  // namespace ecaif::sim
