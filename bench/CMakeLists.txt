@@ -11,6 +11,7 @@ add_library(ecaif_bench
   merge_command.cc
   model_file.cc
   output_files.cc
+  reach_check.cc
   report_command.cc
   reporters.cc
   run_command.cc

@@ -1,5 +1,7 @@
 #include "bench/batch.h"
 
+#include "bench/reach_check.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -178,6 +180,12 @@ BatchInfo ResolveBatch(const BatchRequest& request) {
                           std::to_string(request.episode_time_limit_s));
   }
   info.conditions = ResolveConditions(request, s);
+  // reach: auto from physics, then the declared reach against physics (once per cell)
+  ResolveAutoReach(&info.scenario);
+  for (Condition& condition : info.conditions) ResolveAutoReach(&condition.scenario);
+  if (request.backend == "mujoco" && request.check_reach && !request.make_world) {
+    for (const Condition& condition : info.conditions) CheckReach(condition.scenario);
+  }
 
   // the episodes in canonical order, then this shard's share
   info.first_seed = request.first_seed.value_or(s.seed);

@@ -103,6 +103,11 @@ struct BatchRequest {
   // interrupted run already delivered (--resume): RunBatch starts after them and reporters get
   // only the rest. 0 (the default) runs everything.
   std::size_t resume_done = 0;
+  // True (the default): with backend "mujoco" (and no make_world), the scenario's declared reach
+  // and keep-outs are checked against the physics of its cell before any episode runs
+  // (bench/reach_check.h), and a disagreement is BatchInputError. `reach: auto` and
+  // `keep_out: auto` are filled from physics whatever this says.
+  bool check_reach = true;
   // When set, builds every world instead of `backend` (which is then only recorded).
   WorldFactory make_world;
 };

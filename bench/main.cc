@@ -6,6 +6,7 @@
 #include "bench/doctor_command.h"
 #include "bench/infer_command.h"
 #include "bench/merge_command.h"
+#include "bench/reach_check.h"
 #include "bench/report_command.h"
 #include "bench/run_command.h"
 
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   ecaif::bench::AddReportCommand(app);
   ecaif::bench::AddCheckCommand(app);
   ecaif::bench::AddDoctorCommand(app);
+  ecaif::bench::AddReachCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -142,6 +142,14 @@ int RunScenarios(const RunRequest& request, std::ostream& out, std::ostream& err
 namespace {
 
 // the options `run` and `bench` share for scale-out and recovery
+// the flag that turns the reach check of --backend mujoco off (BatchRequest::check_reach)
+void AddSkipReachCheckFlag(CLI::App* command, BatchRequest& batch) {
+  command->add_flag_callback(
+      "--skip-reach-check", [&batch] { batch.check_reach = false; },
+      "With --backend mujoco: run even when the scenario's declared reach or keep-outs disagree "
+      "with the physics of its cell (`ecaif reach SCENARIO` shows where)");
+}
+
 void AddScaleOutOptions(CLI::App* command, RunRequest& request, std::string& shard) {
   BatchRequest& batch = request.batch;
   command->add_option("--shard", shard,
@@ -208,6 +216,7 @@ void AddRunCommand(CLI::App& app) {
       "--frames", batch.frames,
       "With --backend mujoco: render the first seed of each case x agent as a motion sequence, "
       "figures/frames_<case>_<agent>.png");
+  AddSkipReachCheckFlag(command, batch);
   AddScaleOutOptions(command, *request, *shard);
   command->callback([request, agent, seed, seed_option, verbose, shard, threads_option]() {
     request->batch.agents = AgentsOf(*agent);
@@ -257,6 +266,7 @@ void AddBenchCommand(CLI::App& app) {
                       "Scenario override KEY=VALUE, e.g. agent.policy_len=3 (repeatable)");
   command->add_option("--scenario", batch.scenario_path,
                       "Scenario file (default: scenarios/data/paper.yaml)");
+  AddSkipReachCheckFlag(command, batch);
   AddScaleOutOptions(command, *request, *shard);
   command->callback([request, seed, seed_option, shard, threads_option, agent]() {
     request->batch.agents = AgentsOf(*agent);

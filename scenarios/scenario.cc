@@ -27,6 +27,9 @@ struct Context {
   std::string base_dir;
   // an override patch: keys are optional, named lists are maps from name to partial element
   bool partial = false;
+  // a file that extends another (`extends:`): a patch as above, whose `format` is checked and
+  // whose `cases`, when a list, replace the base's
+  bool extending = false;
 };
 
 // what the loader tracks beyond the struct while it parses
@@ -301,6 +304,51 @@ void ParseGrid(const Context& ctx, const YAML::Node& node, Grid* grid) {
 
 // --- robots -----------------------------------------------------------------
 
+// the keys of one posture besides its name (face, keep_out, q), into `posture`; an override
+// patches only the keys it gives
+void ParsePostureFields(const Context& ctx, const YAML::Node& p, const Scenario& s, int self,
+                        const std::vector<std::string>& robot_names, const std::string& ppath,
+                        Posture* posture) {
+  if (YAML::Node face = p["face"]; face.IsDefined()) {
+    posture->face = ReadPoint(ctx, face, s.grid, ppath + ".face");
+  }
+  if (YAML::Node keep = p["keep_out"];
+      keep.IsDefined() && keep.IsScalar() && keep.Scalar() == "auto") {
+    posture->keep_out_auto = true;
+    posture->keep_out.clear();
+  } else if (keep.IsDefined()) {
+    if (!keep.IsMap()) {
+      Fail(ctx, keep,
+           "expected a map from robot name to points or auto for " + ppath + ".keep_out, found " +
+               Found(keep));
+    }
+    posture->keep_out_auto = false;
+    posture->keep_out.clear();
+    for (const auto& item : keep) {
+      const std::string robot = ReadString(ctx, item.first, ppath + ".keep_out");
+      const auto it = std::find(robot_names.begin(), robot_names.end(), robot);
+      if (it == robot_names.end()) {
+        Fail(ctx, item.first,
+             "expected a robot name (" + Join(robot_names) + ") in " + ppath +
+                 ".keep_out, found '" + robot + "'");
+      }
+      const int r = static_cast<int>(it - robot_names.begin());
+      if (r == self) {
+        Fail(ctx, item.first,
+             "expected another robot in " + ppath + ".keep_out, found the robot itself ('" + robot +
+                 "')");
+      }
+      if (posture->keep_out.count(r)) {
+        Fail(ctx, item.first,
+             "expected each robot once in " + ppath + ".keep_out, found '" + robot + "' twice");
+      }
+      posture->keep_out[r] =
+          ReadPointSet(ctx, item.second, s.grid, ppath + ".keep_out." + robot, true);
+    }
+  }
+  if (YAML::Node q = p["q"]; q.IsDefined()) posture->q = ReadNumbers(ctx, q, ppath + ".q");
+}
+
 std::vector<Posture> ParsePostures(const Context& ctx, const YAML::Node& node, const Scenario& s,
                                    int self, const std::vector<std::string>& robot_names,
                                    const std::string& path) {
@@ -321,44 +369,33 @@ std::vector<Posture> ParsePostures(const Context& ctx, const YAML::Node& node, c
              "expected a unique posture name in " + path + ", found '" + posture.name + "' twice");
       }
     }
-    if (YAML::Node face = p["face"]; face.IsDefined()) {
-      posture.face = ReadPoint(ctx, face, s.grid, ppath + ".face");
-    }
-    if (YAML::Node keep = p["keep_out"];
-        keep.IsDefined() && keep.IsScalar() && keep.Scalar() == "auto") {
-      posture.keep_out_auto = true;
-    } else if (keep.IsDefined()) {
-      if (!keep.IsMap()) {
-        Fail(ctx, keep,
-             "expected a map from robot name to points or auto for " + ppath + ".keep_out, found " +
-                 Found(keep));
-      }
-      for (const auto& item : keep) {
-        const std::string robot = ReadString(ctx, item.first, ppath + ".keep_out");
-        const auto it = std::find(robot_names.begin(), robot_names.end(), robot);
-        if (it == robot_names.end()) {
-          Fail(ctx, item.first,
-               "expected a robot name (" + Join(robot_names) + ") in " + ppath +
-                   ".keep_out, found '" + robot + "'");
-        }
-        const int r = static_cast<int>(it - robot_names.begin());
-        if (r == self) {
-          Fail(ctx, item.first,
-               "expected another robot in " + ppath + ".keep_out, found the robot itself ('" +
-                   robot + "')");
-        }
-        if (posture.keep_out.count(r)) {
-          Fail(ctx, item.first,
-               "expected each robot once in " + ppath + ".keep_out, found '" + robot + "' twice");
-        }
-        posture.keep_out[r] =
-            ReadPointSet(ctx, item.second, s.grid, ppath + ".keep_out." + robot, true);
-      }
-    }
-    if (YAML::Node q = p["q"]; q.IsDefined()) posture.q = ReadNumbers(ctx, q, ppath + ".q");
+    ParsePostureFields(ctx, p, s, self, robot_names, ppath, &posture);
     postures.push_back(std::move(posture));
   }
   return postures;
+}
+
+// an override of postures: {POSTURE: {face, keep_out, q}}, each naming a posture of the robot
+void PatchPostures(const Context& ctx, const YAML::Node& node, const Scenario& s, int self,
+                   const std::vector<std::string>& robot_names, const std::string& path,
+                   Robot* robot) {
+  if (!node.IsMap()) {
+    Fail(ctx, node, "expected " + path + ".POSTURE.KEY in an override, found " + Found(node));
+  }
+  for (const auto& item : node) {
+    const std::string name = ReadString(ctx, item.first, path);
+    const int p = FindPosture(*robot, name);
+    if (p < 0) {
+      std::vector<std::string> names;
+      for (const Posture& posture : robot->postures) names.push_back(posture.name);
+      Fail(ctx, item.first,
+           "expected a posture of " + robot->name + " (" + Join(names) + ") in " + path +
+               ", found '" + name + "'");
+    }
+    CheckMap(ctx, item.second, path + "." + name, {"face", "keep_out", "q"});
+    ParsePostureFields(ctx, item.second, s, self, robot_names, path + "." + name,
+                       &robot->postures[static_cast<std::size_t>(p)]);
+  }
 }
 
 void ParseRobot(const Context& ctx, const YAML::Node& node, const Scenario& s, int self,
@@ -410,9 +447,10 @@ void ParseRobot(const Context& ctx, const YAML::Node& node, const Scenario& s, i
   }
   if (YAML::Node v = Get(ctx, node, "postures", path, true); v.IsDefined()) {
     if (ctx.partial) {
-      Fail(ctx, v, "expected " + path + ".postures to come from the file only, found an override");
+      PatchPostures(ctx, v, s, self, robot_names, path + ".postures", robot);
+    } else {
+      robot->postures = ParsePostures(ctx, v, s, self, robot_names, path + ".postures");
     }
-    robot->postures = ParsePostures(ctx, v, s, self, robot_names, path + ".postures");
   }
   robot->posture = ctx.partial ? robot->posture : 0;
   if (YAML::Node v = node["posture"]; v.IsDefined()) {
@@ -838,11 +876,14 @@ bool DefaultFaults(const FaultSettings& f) {
 void ParseTop(const Context& ctx, const YAML::Node& root, ParseState* state) {
   Scenario* s = state->scenario;
   CheckMap(ctx, root, "the scenario",
-           {"format", "name", "description", "scene", "grid", "robots", "objects", "cases", "agent",
-            "faults", "seed"});
+           {"format", "extends", "name", "description", "scene", "grid", "robots", "objects",
+            "cases", "agent", "faults", "seed"});
+  if (YAML::Node v = root["extends"]; v.IsDefined() && !ctx.extending) {
+    Fail(ctx, v, "expected extends only at the top of a scenario file, found it in an override");
+  }
   if (YAML::Node v = Get(ctx, root, "format", "the scenario", true); v.IsDefined()) {
     const std::string format = ReadString(ctx, v, "format");
-    if (ctx.partial || format != kScenarioFormat) {
+    if ((ctx.partial && !ctx.extending) || format != kScenarioFormat) {
       Fail(ctx, v, "expected format " + std::string(kScenarioFormat) + ", found '" + format + "'");
     }
   }
@@ -868,8 +909,12 @@ void ParseTop(const Context& ctx, const YAML::Node& root, ParseState* state) {
     }
     s->seed = seed;
   }
-  if (YAML::Node v = Get(ctx, root, "cases", "the scenario", true); v.IsDefined())
-    ParseCases(ctx, v, state);
+  if (YAML::Node v = Get(ctx, root, "cases", "the scenario", true); v.IsDefined()) {
+    // an extending file's list of cases replaces the base's
+    Context cases_ctx = ctx;
+    if (ctx.extending && v.IsSequence()) cases_ctx.partial = false;
+    ParseCases(cases_ctx, v, state);
+  }
 }
 
 YAML::Node LoadYaml(const Context& ctx, const std::string& text) {
@@ -958,18 +1003,41 @@ void EmitPoints(YAML::Emitter& out, const Grid& grid, const std::vector<int>& po
 
 }  // namespace
 
-Scenario ParseScenario(const std::string& yaml, const std::string& label,
-                       const std::string& base_dir, const std::vector<std::string>& overrides) {
-  Scenario scenario;
-  ParseState state;
-  state.scenario = &scenario;
+namespace {
+
+// Parses a scenario file's text into `state`: first the file it extends, if any (at most 8 deep),
+// then the text itself, as a patch of it.
+void ParseText(const std::string& yaml, const std::string& label, const std::string& base_dir,
+               int depth, ParseState* state) {
   Context ctx;
   ctx.label = label;
   ctx.base_dir = base_dir;
   const YAML::Node root = LoadYaml(ctx, yaml);
   if (!root.IsMap())
     throw ScenarioError(label + ":1:1: expected a map at the top level, found " + Found(root));
-  ParseTop(ctx, root, &state);
+  if (YAML::Node extends = root["extends"]; extends.IsDefined()) {
+    const std::string path = ResolvePath(ctx, ReadString(ctx, extends, "extends"));
+    if (depth >= 8) Fail(ctx, extends, "expected at most 8 files extending each other, found more");
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+      Fail(ctx, extends, "expected a readable scenario file to extend, found none at " + path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    ParseText(text.str(), path, fs::path(path).parent_path().string(), depth + 1, state);
+    ctx.partial = true;
+    ctx.extending = true;
+  }
+  ParseTop(ctx, root, state);
+}
+
+}  // namespace
+
+Scenario ParseScenario(const std::string& yaml, const std::string& label,
+                       const std::string& base_dir, const std::vector<std::string>& overrides) {
+  Scenario scenario;
+  ParseState state;
+  state.scenario = &scenario;
+  ParseText(yaml, label, base_dir, 0, &state);
   for (const std::string& text : overrides) ApplyOverride(text, base_dir, &state);
   FinishCases(&state);
   scenario.format = std::string(kScenarioFormat);

@@ -212,7 +212,14 @@ SkillOutcome SkillRunner::SolvePose(Robot& robot, const Eigen::Vector3d& p_WT,
   pose.yaw = robot.config.grasp_yaw;
   IkOptions ik;
   ik.max_restarts = options_.ik_restarts;
-  ik.allowed_contacts = ExpectedObjectContacts(robot, HeldBy(robot));
+  const int held = HeldBy(robot);
+  ik.allowed_contacts = ExpectedObjectContacts(robot, held);
+  if (held >= 0) {
+    // the held object moves with the hand: where it is now says nothing about the target pose
+    // (the planner checks it, attached, along the path and at the goal)
+    const int held_body = simulation_.layout().objects[held].body;
+    for (int body : robot.arm.body_ids) ik.allowed_contacts.emplace_back(body, held_body);
+  }
   std::mt19937_64 rng(seed);
   IkResult result;
   if (yaw && options_.keep_grasp_yaw) {

@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -160,22 +161,41 @@ TEST(BatchTest, MujocoResultsDoNotDependOnTheThreadCountOrOnWorldReuse) {
   EXPECT_NE(episodes.rows[0][episodes.Column("sim_time_s")], "0");
 }
 
-TEST(BatchTest, PhysicsDecidesAsTheSymbolicSemanticsInEveryCase) {
-  // the MuJoCo cell must realise SPEC.md's discrete rules: same decisions, same outcomes
-  RunRequest request;
-  request.batch.scenario_path = kPaper;
-  const std::filesystem::path symbolic = FreshDir("ecaif_batch_semantics_symbolic");
-  const std::filesystem::path mujoco = FreshDir("ecaif_batch_semantics_mujoco");
-  ASSERT_EQ(RunInto(request, symbolic, 2), 0);
-  request.batch.backend = "mujoco";
-  ASSERT_EQ(RunInto(request, mujoco, 2), 0);
-  const CsvTable a = WithoutWallClock(symbolic / "decisions.csv");
-  const CsvTable b = WithoutWallClock(mujoco / "decisions.csv");
-  ASSERT_EQ(a.rows.size(), b.rows.size());
-  EXPECT_GT(a.rows.size(), 60U);  // 6 cases x 2 agents
-  for (std::size_t r = 0; r < a.rows.size(); ++r)
-    EXPECT_EQ(a.rows[r], b.rows[r]) << "row " << r + 1;
-  EXPECT_EQ(ReadAll(symbolic / "placements.csv"), ReadAll(mujoco / "placements.csv"));
+TEST(BatchTest, PhysicsDecidesAsTheSymbolicSemanticsInEveryCaseOfEveryScenario) {
+  // the MuJoCo cell assembled from each scenario file must realise the discrete rules
+  // (docs/semantics.md): same decisions, same outcomes, same placements, for both agents
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(ECAIF_SOURCE_DIR) + "/scenarios/data")) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 3u);  // paper.yaml and at least two others
+  for (const std::filesystem::path& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    RunRequest request;
+    request.batch.scenario_path = file.string();
+    const std::string stem = file.stem().string();
+    const std::filesystem::path symbolic = FreshDir("ecaif_batch_semantics_symbolic_" + stem);
+    const std::filesystem::path mujoco = FreshDir("ecaif_batch_semantics_mujoco_" + stem);
+    ASSERT_EQ(RunInto(request, symbolic, 2), 0);
+    request.batch.backend = "mujoco";
+    ASSERT_EQ(RunInto(request, mujoco, 2), 0);
+    const CsvTable a = WithoutWallClock(symbolic / "decisions.csv");
+    const CsvTable b = WithoutWallClock(mujoco / "decisions.csv");
+    ASSERT_EQ(a.rows.size(), b.rows.size());
+    EXPECT_GT(a.rows.size(), 10U);
+    for (std::size_t r = 0; r < a.rows.size(); ++r)
+      EXPECT_EQ(a.rows[r], b.rows[r]) << "row " << r + 1;
+    EXPECT_EQ(ReadAll(symbolic / "placements.csv"), ReadAll(mujoco / "placements.csv"));
+    // and EC-AIF solves every case of the files of this repository on MuJoCo
+    const CsvTable episodes = WithoutWallClock(mujoco / "episodes.csv");
+    for (const auto& row : episodes.rows) {
+      if (row[episodes.Column("agent")] == "ecaif") {
+        EXPECT_EQ(row[episodes.Column("success")], "1") << row[episodes.Column("case")];
+      }
+    }
+  }
 }
 
 TEST(BatchTest, FramesRenderTheFirstSeedWithoutChangingTheResults) {
@@ -316,6 +336,34 @@ TEST(BatchTest, BadInputIsOneLineAndExitCodeTwo) {
     EXPECT_FALSE(
         std::filesystem::exists(std::filesystem::path(request.batch.out_dir) / "episodes.csv"));
   }
+}
+
+TEST(BatchTest, ADeclaredReachThatPhysicsContradictsIsRefusedBeforeAnyEpisode) {
+  // P15 lies beyond UR5e's safety zone: declaring it reachable is refused on MuJoCo, in one line
+  // naming the robot and the point, with exit code 2 and no files; the symbolic world, which has
+  // no physics, runs it, and so does MuJoCo with the check skipped
+  RunRequest request;
+  request.batch.scenario_path = kPaper;
+  request.batch.cases = {"S1a"};
+  request.batch.agents = {scenarios::AgentKind::kEcaif};
+  request.batch.backend = "mujoco";
+  request.batch.overrides = {
+      "robots.UR5e.reach=[P1, UO, Int, P6, P7, P8, P9, P11, P12, P13, P14, P15]"};
+  request.batch.out_dir = FreshDir("ecaif_batch_bad_reach").string();
+  std::ostringstream out, err;
+  EXPECT_EQ(RunScenarios(request, out, err), 2);
+  EXPECT_TRUE(std::regex_match(
+      err.str(), std::regex("ecaif run: reach check of [^\n]*paper.yaml: robot UR5e at P15: the "
+                            "scenario declares it reachable, physics does not reach it "
+                            "\\(outside_safety_zone[^\n]*--skip-reach-check runs anyway\n")))
+      << err.str();
+  EXPECT_FALSE(
+      std::filesystem::exists(std::filesystem::path(request.batch.out_dir) / "episodes.csv"));
+  request.batch.check_reach = false;
+  EXPECT_EQ(RunInto(request, FreshDir("ecaif_batch_bad_reach_skipped"), 1), 0);
+  request.batch.check_reach = true;
+  request.batch.backend = "symbolic";
+  EXPECT_EQ(RunInto(request, FreshDir("ecaif_batch_bad_reach_symbolic"), 1), 0);
 }
 
 TEST(BatchTest, ProgressLineCountsEpisodes) {

@@ -195,3 +195,23 @@ TEST_F(MujocoWorldTest, EcaifEpisodeOfS1aMatchesThePaper) {
 
 }  // namespace
 }  // namespace ecaif::scenarios
+
+namespace ecaif::scenarios {
+namespace {
+
+TEST_F(MujocoWorldTest, AHeldObjectIsPlacedBackWhereItWasGrasped) {
+  // the semantics' rule 3 at the hand's own point: carried nowhere, set down, released
+  Scenario s = scenario_;
+  s.objects[0].start = P("Int");
+  MujocoWorld world(s);
+  Case c = FindCase(s, "S1b");
+  c.starts = {P("Int")};
+  world.Reset(c, 0);
+  ASSERT_EQ(Move(world, "COBOTTA", "Int").outcome, Outcome::kGrasped);
+  const ActionResult back = Move(world, "COBOTTA", "Int");
+  EXPECT_EQ(back.outcome, Outcome::kPlaced) << back.text;
+  EXPECT_EQ(world.Observe().objects[0], std::optional<int>(P("Int")));
+}
+
+}  // namespace
+}  // namespace ecaif::scenarios

@@ -70,6 +70,9 @@ TEST(PhysicsFaultTest, TheBatchRecordsAFailedRowAndRunsTheNextEpisode) {
   request.backend = "mujoco";
   request.seeds = 1;
   request.threads = 1;
+  // the broken cell fails the reach check before any episode (every move is unstable): skip it
+  // to see the fault inside a run
+  request.check_reach = false;
   CollectingReporter reporter;
   bench::RunBatch(request, {&reporter});
   ASSERT_EQ(reporter.reports.size(), 2u);

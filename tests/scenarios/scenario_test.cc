@@ -157,6 +157,65 @@ TEST(ScenarioTest, KeepsThePhysicalKeys) {
             "found unknown key 'x_top'");
 }
 
+TEST(ScenarioTest, AFileThatExtendsAnotherPatchesItAndReplacesItsCases) {
+  const Scenario base = LoadScenario(kPaper);
+  const Scenario moved =
+      LoadScenario(std::string(ECAIF_SOURCE_DIR) + "/scenarios/data/moved_base.yaml");
+  EXPECT_EQ(moved.name, "moved_base");
+  EXPECT_EQ(moved.source, std::string(ECAIF_SOURCE_DIR) + "/scenarios/data/moved_base.yaml");
+  // the base's cell, the patched robot, the base's other robot, the file's own cases
+  EXPECT_EQ(moved.grid.points.size(), base.grid.points.size());
+  EXPECT_EQ(moved.scene, base.scene);
+  const Robot& cobotta = moved.robots[FindRobot(moved, "COBOTTA")];
+  EXPECT_EQ(cobotta.base_xyz, (std::array<double, 3>{0.20, -0.10, 0.0}));
+  EXPECT_EQ(cobotta.model, base.robots[FindRobot(base, "COBOTTA")].model);
+  EXPECT_TRUE(cobotta.reach_auto);
+  EXPECT_TRUE(cobotta.postures[FindPosture(cobotta, "toward_P14")].keep_out_auto);
+  EXPECT_FALSE(cobotta.postures[FindPosture(cobotta, "away")].keep_out_auto);
+  EXPECT_EQ(moved.robots[FindRobot(moved, "UR5e")].base_xyz,
+            base.robots[FindRobot(base, "UR5e")].base_xyz);
+  ASSERT_EQ(moved.cases.size(), 3u);
+  EXPECT_EQ(moved.cases[1].name, "M2");
+  EXPECT_EQ(moved.cases[1].starts, (std::vector<int>{FindPoint(moved.grid, "P10")}));
+  EXPECT_EQ(moved.cases[0].starts, (std::vector<int>{FindPoint(moved.grid, "P7")}));
+  // saved, it stands alone, with the auto marks kept
+  const Scenario again = ParseScenario(SaveScenario(moved), "saved.yaml", "/");
+  EXPECT_EQ(SaveScenario(again), SaveScenario(moved));
+  EXPECT_TRUE(again.robots[FindRobot(again, "COBOTTA")].reach_auto);
+}
+
+TEST(ScenarioTest, ObjectsCarryTheirBoxAndCasesTheirStarts) {
+  const Scenario s =
+      LoadScenario(kPaper, {"objects.object.size=[0.03, 0.02, 0.04]", "objects.object.mass=0.05",
+                            "objects.object.start=P6", "cases.S1b.starts={object: P9}"});
+  EXPECT_EQ(s.objects[0].size, (std::array<double, 3>{0.03, 0.02, 0.04}));
+  EXPECT_EQ(s.objects[0].mass, 0.05);
+  // a case without starts follows the object's start, one with starts keeps its own
+  EXPECT_EQ(FindCase(s, "S1a").starts, (std::vector<int>{FindPoint(s.grid, "P6")}));
+  EXPECT_EQ(FindCase(s, "S1b").starts, (std::vector<int>{FindPoint(s.grid, "P9")}));
+  const Scenario again = ParseScenario(SaveScenario(s), "saved.yaml", "/");
+  EXPECT_EQ(again.objects[0].size, s.objects[0].size);
+  EXPECT_EQ(FindCase(again, "S1b").starts, FindCase(s, "S1b").starts);
+  try {
+    LoadScenario(kPaper, {"objects.object.size=[0.03, 0, 0.04]"});
+    FAIL() << "expected ScenarioError";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected three edge lengths in (0, 1] m for "
+                                         "objects.object.size, found 0"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    LoadScenario(kPaper, {"cases.S1a.starts={box: P9}"});
+    FAIL() << "expected ScenarioError";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("expected an object name in cases.S1a.starts, found 'box'"),
+        std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ScenarioTest, TinyScenarioParses) {
   const Scenario s = ParseScenario(Tiny(), "t.yaml", "/base");
   EXPECT_EQ(s.robots[0].reach, (std::vector<int>{0, 1}));

@@ -1,0 +1,41 @@
+#pragma once
+
+// Reach checked before a batch runs (scenarios/reach.h): a scenario whose declared reach or
+// keep-outs disagree with the physics of its MuJoCo cell is refused before any episode, and
+// `reach: auto` / `keep_out: auto` are filled from physics. The table is computed once per
+// cell: cached in memory, and on disk under $ECAIF_CACHE_DIR (else $XDG_CACHE_HOME/ecaif, else
+// ~/.cache/ecaif) as reach/<SHA-256 of the cell>.json, written atomically.
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "scenarios/reach.h"
+#include "scenarios/scenario.h"
+
+namespace ecaif::bench {
+
+// The key of a scenario's reach table: the SHA-256 (hex) of its assembled cell and of every
+// robot's postures (q) and safety zone, which together decide every pick of the table.
+std::string ReachKey(const scenarios::Scenario& scenario);
+
+// The reach table of the scenario's cell (scenarios::ComputeReach with the defaults), from the
+// cache when it holds the key. Throws what ComputeReach throws; a cache file that cannot be read
+// or written is ignored (the table is then computed, or not kept).
+scenarios::ReachTable CachedReach(const scenarios::Scenario& scenario);
+
+// Fills `reach: auto` and `keep_out: auto` of the scenario from its reach table; nothing (and no
+// physics) when it has neither.
+void ResolveAutoReach(scenarios::Scenario* scenario);
+
+// Throws BatchInputError when the declared reach and keep-outs disagree with the table: one line
+// naming the robot, the posture and the point of the first disagreement, the count of the
+// others, and how to see the table (`ecaif reach`) or skip the check (--skip-reach-check).
+void CheckReach(const scenarios::Scenario& scenario);
+
+// Registers `ecaif reach SCENARIO [--case C] [--set KEY=VALUE]...`: prints the table and every
+// disagreement; exit code 0 when the declaration agrees with physics, 1 when it does not, 2 on
+// bad input.
+void AddReachCommand(CLI::App& app);
+
+}  // namespace ecaif::bench
