@@ -19,25 +19,25 @@ namespace ecaif::sim {
 
 // How the skills drive one robot. Speeds are the largest joint speed of a motion (max-norm over
 // the joints, rad/s), reached after SkillOptions::acceleration. Every value but the safety zone
-// comes from the robot file (BindRobot).
+// comes from the robot file (BindRobot); the zeros of a default-constructed one move nothing.
 struct RobotConfig {
   // Safety zone of the tool: targets with x > x_max (W, m) are refused; nullopt = no zone.
   std::optional<double> safety_x_max;
   // Gripper ctrl (one finger's target, m) used to approach and release; 0 closes.
-  double gripper_open = 0.025;
+  double gripper_open = 0.0;
   // Joint speed, rad/s, of a free move (nothing held).
-  double free_speed = 3.0;
+  double free_speed = 0.0;
   // Joint speed, rad/s, of a move carrying an object (gentle: a held object creeps along the
   // pads with speed).
-  double carry_speed = 1.2;
+  double carry_speed = 0.0;
   // Joint speed, rad/s, of the vertical descents and lifts near the table with nothing held.
-  double approach_speed = 1.5;
+  double approach_speed = 0.0;
   // Joint speed, rad/s, of the vertical lift after a grasp and the descent to a place.
-  double lift_speed = 0.8;
+  double lift_speed = 0.0;
   // Yaw of the top-down grasp, rad (TopDownPose::yaw; the gripper is symmetric under +pi).
-  double grasp_yaw = 1.5707963267948966;
+  double grasp_yaw = 0.0;
   // Height of the tool site above the table top in a top-down grasp, m.
-  double grasp_height = 0.024;
+  double grasp_height = 0.0;
 };
 
 // A robot of a compiled model.
