@@ -26,6 +26,7 @@ include(cmake/EcaifCompileOptions.cmake)
 
 add_subdirectory(core)
 add_subdirectory(sim)
+add_subdirectory(io)
 add_subdirectory(scenarios)
 add_subdirectory(bench)
 

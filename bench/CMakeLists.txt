@@ -1,49 +1,52 @@
-# ecaif_bench: the `ecaif` command line, model-file reader, batch runner and reporters.
+# ecaif_bench: the `ecaif` command line (cli/), the batch runner (run/) and the run folder's
+# files and reporters (output/); the micro-benchmarks are in perf/.
 add_library(ecaif_bench
-  batch.cc
-  check_command.cc
-  csv.cc
-  csv_table.cc
-  doctor_command.cc
-  figures.cc
-  frames.cc
-  infer_command.cc
-  merge_command.cc
-  model_file.cc
-  output_files.cc
-  report_command.cc
-  reporters.cc
-  run_command.cc
-  statistics.cc
-  sweep.cc
+  cli/check_command.cc
+  cli/doctor_command.cc
+  cli/infer_command.cc
+  cli/merge_command.cc
+  cli/report_command.cc
+  cli/run_command.cc
+  output/build_info.cc
+  output/console_reporter.cc
+  output/csv.cc
+  output/csv_schema.cc
+  output/csv_table.cc
+  output/derived_outputs.cc
+  output/figures.cc
+  output/files_reporter.cc
+  output/frames.cc
+  output/manifest.cc
+  output/output_files.cc
+  output/partial_run.cc
+  output/process_info.cc
+  output/sha256.cc
+  output/statistics.cc
+  run/batch.cc
+  run/merge.cc
+  run/recorded_frames.cc
+  run/shard.cc
+  run/sweep.cc
 )
 add_library(ecaif::bench ALIAS ecaif_bench)
-# the commit the build was configured from and whether the tree differed from it (tracked
-# changes or untracked files), for manifest.json; re-run cmake to refresh them
-execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse HEAD
-                OUTPUT_VARIABLE ECAIF_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-                RESULT_VARIABLE git_commit_status ERROR_QUIET)
-execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} status --porcelain
-                OUTPUT_VARIABLE git_status_text RESULT_VARIABLE git_status_status ERROR_QUIET)
-if(NOT git_commit_status EQUAL 0)
-  set(ECAIF_GIT_COMMIT "unknown")
-endif()
-if(git_status_status EQUAL 0 AND git_status_text STREQUAL "")
-  set(ECAIF_GIT_DIRTY 0)
-else()
-  set(ECAIF_GIT_DIRTY 1)
-endif()
-set_source_files_properties(reporters.cc PROPERTIES COMPILE_DEFINITIONS
-  "ECAIF_GIT_COMMIT=\"${ECAIF_GIT_COMMIT}\";ECAIF_GIT_DIRTY=${ECAIF_GIT_DIRTY}")
+# the commit the binary is built from, for manifest.json: rewritten on every build when HEAD or
+# the tree's state changed (cmake/EcaifGitStamp.cmake), so no configure step is needed
+set(ECAIF_GIT_STAMP ${CMAKE_CURRENT_BINARY_DIR}/generated/ecaif_git_stamp.h)
+add_custom_target(ecaif_git_stamp
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${ECAIF_GIT_STAMP}
+          -P ${PROJECT_SOURCE_DIR}/cmake/EcaifGitStamp.cmake
+  BYPRODUCTS ${ECAIF_GIT_STAMP}
+  COMMENT "Stamping the git commit for manifest.json")
+add_dependencies(ecaif_bench ecaif_git_stamp)
+target_include_directories(ecaif_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(ecaif_bench
-  PUBLIC ecaif_core ecaif_scenarios nlohmann_json::nlohmann_json CLI11::CLI11
+  PUBLIC ecaif_core ecaif_io ecaif_scenarios ecaif_mujoco_world nlohmann_json::nlohmann_json
+         CLI11::CLI11
   PRIVATE ecaif_options PkgConfig::CAIRO ecaif_csv ecaif_sim ecaif_ompl yaml-cpp OpenSSL::Crypto)
 
-add_executable(ecaif main.cc)
+add_executable(ecaif cli/main.cc)
 target_link_libraries(ecaif PRIVATE ecaif_bench ecaif_options)
 
 if(ECAIF_BUILD_BENCHMARKS)
-  # one decision on the paper's EC-AIF joint model at horizons 1..8, with peak memory
-  add_executable(ecaif_core_benchmark core_benchmark.cc)
-  target_link_libraries(ecaif_core_benchmark PRIVATE ecaif_bench ecaif_options benchmark::benchmark)
+  add_subdirectory(perf)
 endif()

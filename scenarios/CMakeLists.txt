@@ -1,25 +1,22 @@
 # ecaif_scenarios: scenario files, the model builders (EC-AIF and agent-centric), the world
-# interface with its symbolic implementation, and the episode runner (paper, Algorithm 1).
+# interface with its symbolic implementation, and the episode runner (paper, Algorithm 1). It
+# needs the core and yaml-cpp only: no MuJoCo, OMPL or rendering.
 add_library(ecaif_scenarios
   episode_runner.cc
   model_builder.cc
-  mujoco_world.cc
   rules.cc
   scenario.cc
   symbolic_world.cc
+  yaml_error.cc
 )
 add_library(ecaif::scenarios ALIAS ecaif_scenarios)
 target_link_libraries(ecaif_scenarios
-  PUBLIC ecaif_core ecaif_sim
-  PRIVATE yaml-cpp ecaif_options)
+  PUBLIC ecaif_core yaml-cpp
+  PRIVATE ecaif_options)
 
-if(ECAIF_BUILD_BENCHMARKS)
-  # one EC-AIF decision at horizons 1..8 and the symbolic episode rate (bench/scenario_benchmark.cc)
-  add_executable(ecaif_scenario_benchmark ${PROJECT_SOURCE_DIR}/bench/scenario_benchmark.cc)
-  target_link_libraries(ecaif_scenario_benchmark
-    PRIVATE ecaif_scenarios ecaif_options benchmark::benchmark)
-  # wall and simulated time per MuJoCo episode and per action, current vs legacy settings
-  add_executable(ecaif_mujoco_benchmark ${PROJECT_SOURCE_DIR}/bench/mujoco_benchmark.cc)
-  target_link_libraries(ecaif_mujoco_benchmark
-    PRIVATE ecaif_scenarios ecaif_options benchmark::benchmark)
-endif()
+# ecaif_mujoco_world: the World on MuJoCo physics (scenarios/mujoco_world.h), through ecaif_sim.
+add_library(ecaif_mujoco_world mujoco_world.cc)
+add_library(ecaif::mujoco_world ALIAS ecaif_mujoco_world)
+target_link_libraries(ecaif_mujoco_world
+  PUBLIC ecaif_scenarios ecaif_sim
+  PRIVATE ecaif_options)

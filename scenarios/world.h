@@ -1,6 +1,6 @@
 #pragma once
 
-// The world an episode runs in: the interface both the symbolic world (SPEC.md section 2, no
+// The world an episode runs in: the interface both the symbolic world (docs/semantics.md, no
 // physics; scenarios/symbolic_world.h) and the MuJoCo world implement. The episode runner
 // (scenarios/episode_runner.h) sees the world only through it.
 
@@ -84,6 +84,19 @@ struct InjectedFaults {
   int disturbances = 0;
 };
 
+// One rendered picture of a world's state, a frame of an episode's motion sequence (the paper's
+// Fig. 9).
+struct WorldFrame {
+  // Size in pixels.
+  int width = 0;
+  int height = 0;
+  // The picture: RGB, 3 bytes per pixel, rows top to bottom (width * height * 3 bytes).
+  std::vector<std::uint8_t> rgb;
+  // What the frame shows: "t=0 start" after Reset, "t=k <action>" after the k-th Apply since
+  // Reset (e.g. "t=1 Move(UR5e,P7)"), "t=k <robot> posture <name>" after a posture motion.
+  std::string label;
+};
+
 // A world. Not thread-safe; one per episode at a time.
 class World {
  public:
@@ -97,7 +110,7 @@ class World {
   // Returns what is observable now.
   virtual WorldObservation Observe() const = 0;
 
-  // Executes one action (SPEC.md rules 1-5 in the symbolic world; physics in MuJoCo) and
+  // Executes one action (docs/semantics.md rules 1-5 in the symbolic world; physics in MuJoCo) and
   // returns its outcome. Stop returns kNothing. Throws std::invalid_argument for a robot or
   // point index out of range.
   virtual ActionResult Apply(const RobotAction& action) = 0;
@@ -120,6 +133,15 @@ class World {
 
   // The faults injected since the last Reset; the default (a world that injects none) is zeros.
   virtual InjectedFaults injected_faults() const { return {}; }
+
+  // Turns the recording of frames on or off. While on, a world that can render records a frame
+  // after Reset, after every Apply and after every posture motion, without changing what it
+  // simulates. The default (a world that cannot render) records nothing.
+  virtual void set_record_frames(bool on) { static_cast<void>(on); }
+
+  // Returns the frames recorded since the last Reset or call, oldest first, and forgets them.
+  // The default (a world that cannot render) returns none.
+  virtual std::vector<WorldFrame> TakeRecordedFrames() { return {}; }
 };
 
 }  // namespace ecaif::scenarios

@@ -16,13 +16,3 @@ target_link_libraries(ecaif_sim
   PUBLIC mujoco::mujoco Eigen3::Eigen ecaif_options
   PRIVATE ecaif_ompl Threads::Threads PNG::PNG $<$<BOOL:${ECAIF_WITH_OSMESA}>:ecaif_osmesa>)
 
-if(ECAIF_BUILD_BENCHMARKS)
-  # median planning time per move and IK time per pose in models/scene.xml
-  add_executable(ecaif_planning_benchmark bench/planning_benchmark.cc)
-  target_link_libraries(ecaif_planning_benchmark PRIVATE ecaif::sim ecaif_options
-                        benchmark::benchmark)
-  # steps per second of models/scene.xml in the harness vs mujoco-testspeed; planning per move
-  add_executable(ecaif_physics_benchmark bench/physics_benchmark.cc)
-  target_link_libraries(ecaif_physics_benchmark PRIVATE ecaif::sim ecaif_options
-                        benchmark::benchmark)
-endif()

@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
-#include "bench/check_command.h"
-#include "bench/model_file.h"
-#include "bench/sweep.h"
+#include "bench/cli/check_command.h"
+#include "bench/run/sweep.h"
+#include "io/model_file.h"
 #include "scenarios/mujoco_world.h"
 #include "scenarios/scenario.h"
 
@@ -40,7 +40,7 @@ std::string Message(const std::filesystem::path& input) {
       const scenarios::Scenario s = scenarios::LoadScenario(input.string());
       scenarios::MujocoWorld world(s);  // the MJCF it names must load too
     } else if (name.rfind("model_", 0) == 0) {
-      LoadModelFile(input);
+      io::LoadModelFile(input);
     } else if (name.rfind("expect_", 0) == 0) {
       LoadExpectations(input);
     } else if (name.rfind("sweep_", 0) == 0) {

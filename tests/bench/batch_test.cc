@@ -1,7 +1,7 @@
 // The batch runner: canonical order, thread-count independence, world reuse, failed episodes,
 // bad input and the report rebuilt from a run's CSV files.
 
-#include "bench/batch.h"
+#include "bench/run/batch.h"
 
 #include <unistd.h>
 
@@ -19,10 +19,17 @@
 
 #include <gtest/gtest.h>
 
-#include "bench/csv_table.h"
-#include "bench/report_command.h"
-#include "bench/reporters.h"
-#include "bench/run_command.h"
+#include "bench/cli/report_command.h"
+#include "bench/cli/run_command.h"
+#include "bench/output/console_reporter.h"
+#include "bench/output/csv_schema.h"
+#include "bench/output/csv_table.h"
+#include "bench/output/derived_outputs.h"
+#include "bench/output/files_reporter.h"
+#include "bench/output/manifest.h"
+#include "bench/output/output_files.h"
+#include "bench/output/partial_run.h"
+#include "bench/output/sha256.h"
 #include "scenarios/symbolic_world.h"
 
 #include "tests/bench/run_folders.h"

@@ -1,6 +1,6 @@
 // `ecaif check`: interval-aware bands, and one message per kind of bad expectation file.
 
-#include "bench/check_command.h"
+#include "bench/cli/check_command.h"
 
 #include <fstream>
 

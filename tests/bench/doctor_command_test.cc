@@ -1,4 +1,4 @@
-#include "bench/doctor_command.h"
+#include "bench/cli/doctor_command.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Figures, statistics and atomic output files.
 
-#include "bench/figures.h"
+#include "bench/output/figures.h"
 
 #include <cairo.h>
 
@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "bench/output_files.h"
-#include "bench/statistics.h"
+#include "bench/output/output_files.h"
+#include "bench/output/statistics.h"
 
 namespace ecaif::bench {
 namespace {

@@ -1,7 +1,7 @@
 // The model-file reader and `ecaif infer`: the fixture format as it is, and one clear error per
 // kind of bad file.
 
-#include "bench/model_file.h"
+#include "io/model_file.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -9,10 +9,15 @@
 
 #include <gtest/gtest.h>
 
-#include "bench/infer_command.h"
+#include "bench/cli/infer_command.h"
 
 namespace ecaif::bench {
 namespace {
+
+using io::LoadModelFile;
+using io::ModelFile;
+using io::ModelFileError;
+using io::ParseModelFile;
 
 // A valid one-factor model file: 2 states, 2 observations, 2 controls, one step.
 std::string ValidFile() {

@@ -1,7 +1,14 @@
 // Regex golden tests of every file a run folder holds (benchmark reporter_output_test style):
 // each CSV header exactly, the shape of every row, the manifest's keys.
 
-#include "bench/reporters.h"
+#include "bench/output/console_reporter.h"
+#include "bench/output/csv_schema.h"
+#include "bench/output/derived_outputs.h"
+#include "bench/output/files_reporter.h"
+#include "bench/output/manifest.h"
+#include "bench/output/output_files.h"
+#include "bench/output/partial_run.h"
+#include "bench/output/sha256.h"
 
 #include <unistd.h>
 
@@ -14,7 +21,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "bench/run_command.h"
+#include "bench/cli/run_command.h"
 
 #include "tests/bench/test_files.h"
 

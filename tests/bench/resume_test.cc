@@ -19,8 +19,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "bench/reporters.h"
-#include "bench/run_command.h"
+#include "bench/cli/run_command.h"
+#include "bench/output/console_reporter.h"
+#include "bench/output/csv_schema.h"
+#include "bench/output/derived_outputs.h"
+#include "bench/output/files_reporter.h"
+#include "bench/output/manifest.h"
+#include "bench/output/output_files.h"
+#include "bench/output/partial_run.h"
+#include "bench/output/sha256.h"
 #include "tests/bench/run_folders.h"
 #include "tests/bench/test_files.h"
 

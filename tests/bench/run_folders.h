@@ -12,8 +12,8 @@
 
 #include <gtest/gtest.h>
 
-#include "bench/csv_table.h"
-#include "bench/run_command.h"
+#include "bench/cli/run_command.h"
+#include "bench/output/csv_table.h"
 #include "tests/bench/test_files.h"
 
 namespace ecaif::bench::run_folders {

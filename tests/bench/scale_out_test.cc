@@ -12,10 +12,10 @@
 
 #include <gtest/gtest.h>
 
-#include "bench/batch.h"
-#include "bench/merge_command.h"
-#include "bench/run_command.h"
-#include "bench/sweep.h"
+#include "bench/cli/run_command.h"
+#include "bench/run/batch.h"
+#include "bench/run/merge.h"
+#include "bench/run/sweep.h"
 #include "tests/bench/run_folders.h"
 #include "tests/bench/test_files.h"
 

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "bench/model_file.h"
 #include "core/agent.h"
+#include "io/model_file.h"
 
 namespace ecaif::core {
 namespace {
@@ -34,7 +34,7 @@ class FixtureTest : public testing::TestWithParam<std::tuple<std::string, Planne
 
 TEST_P(FixtureTest, ReproducesPymdpStepByStep) {
   const auto& [name, planner] = GetParam();
-  const bench::ModelFile file = bench::LoadModelFile("tests/testdata/pymdp/" + name + ".json");
+  const io::ModelFile file = io::LoadModelFile("tests/testdata/pymdp/" + name + ".json");
   AgentOptions options = file.options;
   options.planner.kind = planner;
 
@@ -56,7 +56,7 @@ TEST_P(FixtureTest, ReproducesPymdpStepByStep) {
   ASSERT_FALSE(file.steps.empty());
   for (std::size_t k = 0; k < file.steps.size(); ++k) {
     SCOPED_TRACE("step " + std::to_string(k));
-    const bench::ModelFileStep& step = file.steps[k];
+    const io::ModelFileStep& step = file.steps[k];
     const Decision decision = Decide(file.model, options, beliefs, step.obs, rng);
     ExpectNear(decision.qs, *step.qs, "qs");
     ExpectNear(decision.policies.G, *step.G, "G");

@@ -5,13 +5,13 @@
 #include <cstdint>
 #include <string>
 
-#include "bench/model_file.h"
+#include "io/model_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    ecaif::bench::ParseModelFile(text, "fuzz.json");
-  } catch (const ecaif::bench::ModelFileError&) {
+    ecaif::io::ParseModelFile(text, "fuzz.json");
+  } catch (const ecaif::io::ModelFileError&) {
     // the expected outcome for malformed input
   }
   return 0;

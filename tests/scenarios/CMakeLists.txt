@@ -5,12 +5,12 @@ ecaif_add_test(ecaif_scenarios_tests
     model_builder_test.cc
     symbolic_world_test.cc
     scenario_test.cc
-  LIBS ecaif_scenarios ecaif_bench)
+  LIBS ecaif_scenarios ecaif_io)
 # the MuJoCo world (physics, about 20 s of simulated motion)
-ecaif_add_test(ecaif_mujoco_world_test SOURCES mujoco_world_test.cc LIBS ecaif_scenarios LABELS sim)
+ecaif_add_test(ecaif_mujoco_world_test SOURCES mujoco_world_test.cc LIBS ecaif_mujoco_world LABELS sim)
 # physics faults end the episode, not the batch (a broken scene, a few steps of physics)
 ecaif_add_test(ecaif_physics_fault_test SOURCES physics_fault_test.cc
-  LIBS ecaif_scenarios ecaif_bench LABELS sim)
+  LIBS ecaif_bench LABELS sim)
 # injected faults in the MuJoCo world (slips, disturbances, planner limits; a few s of physics)
-ecaif_add_test(ecaif_mujoco_faults_test SOURCES mujoco_faults_test.cc LIBS ecaif_scenarios
+ecaif_add_test(ecaif_mujoco_faults_test SOURCES mujoco_faults_test.cc LIBS ecaif_mujoco_world
   LABELS sim)

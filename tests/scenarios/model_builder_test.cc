@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "bench/model_file.h"
 #include "core/agent.h"
 #include "core/generative_model.h"
+#include "io/model_file.h"
 #include "scenarios/rules.h"
 #include "scenarios/scenario.h"
 
@@ -56,14 +56,14 @@ void ExpectSameModel(const core::GenerativeModel& built, const core::GenerativeM
 }
 
 // runs the fixture's steps on the built model and compares every number pymdp computed
-void ExpectSameDecisions(const ControllerModel& cm, const bench::ModelFile& file,
+void ExpectSameDecisions(const ControllerModel& cm, const io::ModelFile& file,
                          core::PlannerKind planner) {
   core::AgentOptions options = file.options;
   options.planner.kind = planner;
   core::AgentBeliefs beliefs;
   core::Rng rng(0);
   for (std::size_t k = 0; k < file.steps.size(); ++k) {
-    const bench::ModelFileStep& step = file.steps[k];
+    const io::ModelFileStep& step = file.steps[k];
     const core::Decision d = core::Decide(cm.model, options, beliefs, step.obs, rng);
     ASSERT_TRUE(step.qs && step.G && step.q_pi && step.action);
     EXPECT_LE((d.qs[0] - (*step.qs)[0]).cwiseAbs().maxCoeff(), kTolerance) << "step " << k;
@@ -84,7 +84,7 @@ class ModelBuilderTest : public ::testing::Test {
 };
 
 TEST_F(ModelBuilderTest, EcaifModelEqualsThePymdpFixture) {
-  const bench::ModelFile file = bench::LoadModelFile(kEcaifFixture);
+  const io::ModelFile file = io::LoadModelFile(kEcaifFixture);
   // the fixture: target P5, each robot with one posture during the case: S1b
   const Case& c = FindCase(scenario_, "S1b");
   const ControllerModel cm = BuildEcaifModel(scenario_, c, 0);
@@ -100,20 +100,20 @@ TEST_F(ModelBuilderTest, EcaifModelEqualsThePymdpFixture) {
 }
 
 TEST_F(ModelBuilderTest, BaselineModelEqualsThePymdpFixture) {
-  const bench::ModelFile file = bench::LoadModelFile(kBaselineFixture);
+  const io::ModelFile file = io::LoadModelFile(kBaselineFixture);
   const ControllerModel cm = BuildBaselineModel(scenario_, FindCase(scenario_, "S1a"), 0);
   ExpectSameModel(cm.model, file.model);
 }
 
 TEST_F(ModelBuilderTest, EcaifDecisionsEqualPymdp) {
-  const bench::ModelFile file = bench::LoadModelFile(kEcaifFixture);
+  const io::ModelFile file = io::LoadModelFile(kEcaifFixture);
   const ControllerModel cm = BuildEcaifModel(scenario_, FindCase(scenario_, "S1b"), 1);
   ExpectSameDecisions(cm, file, core::PlannerKind::kTree);
   ExpectSameDecisions(cm, file, core::PlannerKind::kEnumerate);
 }
 
 TEST_F(ModelBuilderTest, BaselineDecisionsEqualPymdp) {
-  const bench::ModelFile file = bench::LoadModelFile(kBaselineFixture);
+  const io::ModelFile file = io::LoadModelFile(kBaselineFixture);
   const ControllerModel cm = BuildBaselineModel(scenario_, FindCase(scenario_, "S1a"), 0);
   ExpectSameDecisions(cm, file, core::PlannerKind::kTree);
   ExpectSameDecisions(cm, file, core::PlannerKind::kEnumerate);

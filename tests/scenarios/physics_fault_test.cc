@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bench/batch.h"
+#include "bench/run/batch.h"
 #include "scenarios/mujoco_world.h"
 #include "scenarios/scenario.h"
 #include "sim/simulation.h"

@@ -1,0 +1,33 @@
+#pragma once
+
+// `ecaif infer FILE.json`: runs a model file's agent step by step and prints its results.
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "io/model_file.h"
+
+namespace ecaif::bench {
+
+// Options of one `ecaif infer` run.
+struct InferRequest {
+  std::string path;  // the model file
+  core::PlannerKind planner = core::PlannerKind::kTree;
+  bool full = false;            // print q_pi and G even above 100000 policies
+  unsigned long long seed = 0;  // seeds stochastic selection
+};
+
+// Runs the file's steps: at each, infer states from the observation and the prior (D, then B
+// under the previous step's chosen action), infer policies, select an action. Returns
+// {"name", "planner", "num_policies", "steps": [{"qs", "G", "q_pi", "action_marginals",
+// "action_probabilities", "action"}, ...]} with the fixture format's field names; G and q_pi
+// are left out when there are more than 100000 policies, unless request.full.
+nlohmann::json RunInfer(const io::ModelFile& file, const InferRequest& request);
+
+// Registers the `infer` subcommand on `app`. Errors in the file print one line on stderr and
+// leave exit code 2 in `exit_code` (0 otherwise).
+void AddInferCommand(CLI::App& app, int& exit_code);
+
+}  // namespace ecaif::bench

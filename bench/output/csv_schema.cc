@@ -1,0 +1,65 @@
+#include "bench/output/csv_schema.h"
+
+#include "bench/output/csv.h"
+#include "scenarios/model_builder.h"
+
+namespace ecaif::bench {
+
+const char kEpisodesCsvHeader[] =
+    "condition,case,agent,seed,success,timesteps,sim_time_s,wall_time_s,failures,object_route,"
+    "final_target,slips,disturbances,noisy_observations,dropped_observations,failed,"
+    "error_message";
+const char kDecisionsCsvHeader[] =
+    "condition,case,agent,seed,timestep,controller,action,sent,probability,G,latency_us,outcome";
+const char kPlacementsCsvHeader[] = "condition,case,agent,where,count";
+const char kSummaryCsvHeader[] =
+    "condition,case,agent,runs,successes,success_rate,ci_low,ci_high,mean_timesteps,"
+    "median_decision_us";
+
+namespace {
+
+using scenarios::DecisionRecord;
+using scenarios::EpisodeResult;
+using scenarios::Scenario;
+
+// `text` with every line break replaced by a space (error messages stay on one CSV line)
+std::string OneLine(std::string text) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  return text;
+}
+
+}  // namespace
+
+std::string DecisionRows(const Scenario& s, const std::string& condition, const EpisodeResult& r) {
+  std::string rows;
+  const scenarios::EpisodeRecord& e = r.episode;
+  for (const DecisionRecord& d : r.decisions) {
+    rows += CsvField(condition) + "," + CsvField(e.case_name) + "," +
+            scenarios::AgentKindName(e.agent) + "," + std::to_string(e.seed) + "," +
+            std::to_string(d.timestep) + "," +
+            s.robots[static_cast<std::size_t>(d.controller)].name + "," +
+            CsvField(scenarios::ActionName(s, d.action)) + "," + (d.sent ? "1" : "0") + "," +
+            CsvNumber(d.probability, 10) + "," + CsvNumber(d.G, 10) + "," +
+            CsvNumber(d.latency_us, 6) + "," + scenarios::DecisionOutcomeName(d) + "\n";
+  }
+  return rows;
+}
+
+std::string EpisodeRow(const Scenario& s, const std::string& condition, const EpisodeResult& r,
+                       const std::string& error) {
+  const scenarios::EpisodeRecord& e = r.episode;
+  const bool failed = !error.empty();
+  return CsvField(condition) + "," + CsvField(e.case_name) + "," +
+         scenarios::AgentKindName(e.agent) + "," + std::to_string(e.seed) + "," +
+         (e.success ? "1" : "0") + "," + std::to_string(e.timesteps) + "," +
+         CsvNumber(e.sim_time_s, 6) + "," + CsvNumber(e.wall_time_s, 6) + "," +
+         std::to_string(e.failures) + "," + CsvField(scenarios::RouteText(s, e.object_route)) +
+         "," + (failed ? "" : scenarios::PointLabel(s.grid, e.final_target)) + "," +
+         std::to_string(e.slips) + "," + std::to_string(e.disturbances) + "," +
+         std::to_string(e.noisy_observations) + "," + std::to_string(e.dropped_observations) + "," +
+         (failed ? "1" : "0") + "," + CsvField(OneLine(error)) + "\n";
+}
+
+}  // namespace ecaif::bench

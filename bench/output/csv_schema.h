@@ -1,0 +1,50 @@
+#pragma once
+
+// The columns of a run folder's CSV files (docs/scenarios.md, "Outputs") and the rows the batch
+// writes into them. Every row ends in '\n'; fields are written as bench/output/csv.h does.
+
+#include <string>
+
+#include "scenarios/episode_runner.h"
+#include "scenarios/scenario.h"
+
+namespace ecaif::bench {
+
+// The header of episodes.csv, without the newline; ends with failed,error_message.
+// condition is the batch condition's name (Condition::name: "default" without a sweep);
+// success is 0/1; timesteps as scenarios::EpisodeRecord; sim_time_s and wall_time_s in
+// seconds; failures counts sent actions whose outcome was "failed"; object_route the labels
+// joined by " -> "; final_target a label; slips, disturbances, noisy_observations and
+// dropped_observations count the faults injected into the episode (scenario `faults`; 0 when
+// off; noisy and dropped count observed values); failed 1 when the episode threw
+// (error_message says why, on one line; the route and final_target are then empty).
+extern const char kEpisodesCsvHeader[];
+// The header of decisions.csv, without the newline. condition, case, agent and seed name the
+// episode; action is Move(UR5e,P7) / Stop(COBOTTA)
+// (CSV-quoted, as it holds a comma); sent 0/1; probability the action marginal; G pymdp's sign;
+// latency_us the decision's wall time in microseconds; outcome as scenarios::OutcomeName or
+// "not_sent".
+extern const char kDecisionsCsvHeader[];
+// The header of placements.csv: one row per condition x case x agent x grid point, in grid
+// order; count is
+// the number of occurrences of the point in the object routes of that case x agent's episodes
+// (consecutive repeats are already dropped from a route): the paper's heatmap data.
+extern const char kPlacementsCsvHeader[];
+// The header of summary.csv: one row per condition x case x agent. runs counts every episode
+// (failed ones too), successes the successful ones, success_rate = successes / runs with its 95%
+// Wilson interval ci_low..ci_high; mean_timesteps is over the episodes that did not fail (0 when
+// all failed), median_decision_us the median decision latency (0 when there was no decision).
+extern const char kSummaryCsvHeader[];
+
+// Returns one decisions.csv row per decision of `result` in condition `condition`, each
+// ending in '\n'.
+std::string DecisionRows(const scenarios::Scenario& scenario, const std::string& condition,
+                         const scenarios::EpisodeResult& result);
+
+// Returns the episodes.csv row of `result` in condition `condition`, ending in '\n'; failed is
+// 1 and error_message `error` (line breaks replaced by spaces, CSV-quoted when needed) when
+// `error` is not empty.
+std::string EpisodeRow(const scenarios::Scenario& scenario, const std::string& condition,
+                       const scenarios::EpisodeResult& result, const std::string& error);
+
+}  // namespace ecaif::bench

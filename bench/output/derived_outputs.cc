@@ -1,0 +1,401 @@
+#include "bench/output/derived_outputs.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "bench/output/csv.h"
+#include "bench/output/csv_schema.h"
+#include "bench/output/figures.h"
+#include "bench/output/output_files.h"
+#include "bench/output/statistics.h"
+#include "scenarios/model_builder.h"
+
+namespace ecaif::bench {
+namespace {
+
+using scenarios::Scenario;
+
+long ParseInteger(const std::string& text, const std::string& where) {
+  char* end = nullptr;
+  errno = 0;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || errno != 0 || *end != '\0') {
+    throw std::runtime_error(where + ": expected an integer, found '" + text + "'");
+  }
+  return value;
+}
+
+double ParseReal(const std::string& text, const std::string& where) {
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || errno != 0 || *end != '\0') {
+    throw std::runtime_error(where + ": expected a number, found '" + text + "'");
+  }
+  return value;
+}
+
+double Median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// the target a case ends with: its last set_target event's point, else its initial target
+int FinalTarget(const scenarios::Case& c) {
+  int target = c.target;
+  for (const scenarios::Event& e : c.events) {
+    if (e.kind == scenarios::EventKind::kSetTarget) target = e.point;
+  }
+  return target;
+}
+
+// the rows of the action traces: the robots' moves in action order (Move(r, w) for w in
+// reach(r)), then "no motion" for a timestep in which every controller stopped
+struct TraceRows {
+  std::vector<std::string> labels;
+  std::map<std::string, int> row_of;  // by action name
+  int no_motion = 0;
+};
+
+TraceRows MakeTraceRows(const Scenario& s) {
+  TraceRows rows;
+  for (std::size_t r = 0; r < s.robots.size(); ++r) {
+    for (const int w : s.robots[r].reach) {
+      const std::string label = scenarios::ActionName(s, {static_cast<int>(r), w});
+      rows.row_of[label] = static_cast<int>(rows.labels.size());
+      rows.labels.push_back(label);
+    }
+  }
+  rows.no_motion = static_cast<int>(rows.labels.size());
+  rows.labels.push_back("no motion");
+  return rows;
+}
+
+// the condition of a row; run folders written before conditions existed have no condition
+// column: one condition, "default"
+class ConditionColumn {
+ public:
+  explicit ConditionColumn(const CsvTable& table)
+      : has_(std::find(table.header.begin(), table.header.end(), "condition") !=
+             table.header.end()),
+        column_(has_ ? table.Column("condition") : 0) {}
+
+  std::string operator()(const std::vector<std::string>& row) const {
+    return has_ ? row[column_] : "default";
+  }
+
+ private:
+  bool has_;
+  std::size_t column_;
+};
+
+// "FILE:LINE" of record `i` of `table` (its header is line 1)
+std::string RecordPlace(const CsvTable& table, std::size_t i) {
+  return table.source + ":" + std::to_string(i + 2);
+}
+
+// the aggregates of one condition x case x agent
+struct Group {
+  std::string condition;
+  std::string case_name;
+  scenarios::AgentKind agent = scenarios::AgentKind::kEcaif;
+  const scenarios::Case* scenario_case = nullptr;
+  int runs = 0;
+  int successes = 0;
+  int completed = 0;  // episodes that did not fail
+  long timesteps = 0;
+  std::vector<double> latencies_us;
+  std::vector<int> placements;          // per grid point
+  std::vector<std::vector<int>> trace;  // [timestep][trace row]
+};
+
+// condition, case, agent and seed of one episode
+using EpisodeId = std::tuple<std::string, std::string, std::string, std::string>;
+
+// a completed episode: its group and length
+struct CompletedRun {
+  std::size_t group = 0;
+  int timesteps = 0;
+};
+
+// every group in order of first appearance, and the completed episodes
+struct Groups {
+  std::vector<Group> list;
+  std::map<std::tuple<std::string, std::string, std::string>, std::size_t> index_of;
+  std::map<EpisodeId, CompletedRun> completed;
+};
+
+// the group of a new condition x case x agent
+Group NewGroup(const Scenario& s, const TraceRows& trace_rows, std::string condition,
+               const std::string& case_name, const std::string& agent, const std::string& where) {
+  Group g;
+  g.condition = std::move(condition);
+  g.case_name = case_name;
+  try {
+    g.agent = scenarios::ParseAgentKind(agent);
+  } catch (const std::invalid_argument&) {
+    throw std::runtime_error(where + ": expected agent ecaif or aif, found '" + agent + "'");
+  }
+  for (const scenarios::Case& c : s.cases) {
+    if (c.name == case_name) g.scenario_case = &c;
+  }
+  if (g.scenario_case == nullptr) {
+    throw std::runtime_error(where + ": expected a case of scenario " + s.name + ", found '" +
+                             case_name + "'");
+  }
+  g.placements.assign(s.grid.points.size(), 0);
+  g.trace.assign(static_cast<std::size_t>(g.scenario_case->T),
+                 std::vector<int>(trace_rows.labels.size(), 0));
+  return g;
+}
+
+// counts every point of an object route ("P7 -> Int -> P5") once per occurrence (consecutive
+// repeats are not in a route)
+void CountRoute(const Scenario& s, const std::string& route, const std::string& where, Group& g) {
+  std::size_t begin = 0;
+  while (!route.empty() && begin <= route.size()) {
+    const std::size_t end = std::min(route.find(" -> ", begin), route.size());
+    const std::string label = route.substr(begin, end - begin);
+    const int point = scenarios::FindPoint(s.grid, label);
+    if (point < 0) {
+      throw std::runtime_error(where + ": expected a point of the grid in object_route, found '" +
+                               label + "'");
+    }
+    ++g.placements[static_cast<std::size_t>(point)];
+    begin = end + 4;
+  }
+}
+
+// episodes.csv: one group per condition x case x agent, runs, successes and placements
+Groups ReadEpisodes(const Scenario& s, const TraceRows& trace_rows, const CsvTable& episodes) {
+  const ConditionColumn condition_of(episodes);
+  const std::size_t case_column = episodes.Column("case");
+  const std::size_t agent_column = episodes.Column("agent");
+  const std::size_t seed_column = episodes.Column("seed");
+  const std::size_t success_column = episodes.Column("success");
+  const std::size_t timesteps_column = episodes.Column("timesteps");
+  const std::size_t route_column = episodes.Column("object_route");
+  const std::size_t failed_column = episodes.Column("failed");
+  Groups groups;
+  for (std::size_t i = 0; i < episodes.rows.size(); ++i) {
+    const std::vector<std::string>& row = episodes.rows[i];
+    const std::string where = RecordPlace(episodes, i);
+    const std::string condition = condition_of(row);
+    const auto key = std::make_tuple(condition, row[case_column], row[agent_column]);
+    auto found = groups.index_of.find(key);
+    if (found == groups.index_of.end()) {
+      groups.list.push_back(
+          NewGroup(s, trace_rows, condition, row[case_column], row[agent_column], where));
+      found = groups.index_of.emplace(key, groups.list.size() - 1).first;
+    }
+    Group& g = groups.list[found->second];
+    ++g.runs;
+    if (ParseInteger(row[failed_column], where + ": failed") != 0) continue;
+    g.successes += ParseInteger(row[success_column], where + ": success") != 0 ? 1 : 0;
+    const long timesteps = ParseInteger(row[timesteps_column], where + ": timesteps");
+    if (timesteps < 0 || timesteps > g.scenario_case->T) {
+      throw std::runtime_error(where + ": expected timesteps in 0.." +
+                               std::to_string(g.scenario_case->T) + ", found " +
+                               std::to_string(timesteps));
+    }
+    ++g.completed;
+    g.timesteps += timesteps;
+    groups.completed[{condition, row[case_column], row[agent_column], row[seed_column]}] = {
+        found->second, static_cast<int>(timesteps)};
+    CountRoute(s, row[route_column], where, g);
+  }
+  return groups;
+}
+
+// decisions.csv: the latencies per group, and the trace row of the sent action per episode and
+// timestep
+std::map<EpisodeId, std::map<int, int>> ReadDecisions(const TraceRows& trace_rows,
+                                                      const CsvTable& decisions, Groups& groups) {
+  const ConditionColumn condition_of(decisions);
+  const std::size_t case_column = decisions.Column("case");
+  const std::size_t agent_column = decisions.Column("agent");
+  const std::size_t seed_column = decisions.Column("seed");
+  const std::size_t timestep_column = decisions.Column("timestep");
+  const std::size_t action_column = decisions.Column("action");
+  const std::size_t sent_column = decisions.Column("sent");
+  const std::size_t latency_column = decisions.Column("latency_us");
+  std::map<EpisodeId, std::map<int, int>> sent;
+  for (std::size_t i = 0; i < decisions.rows.size(); ++i) {
+    const std::vector<std::string>& row = decisions.rows[i];
+    const std::string where = RecordPlace(decisions, i);
+    const std::string condition = condition_of(row);
+    const auto found = groups.index_of.find({condition, row[case_column], row[agent_column]});
+    if (found == groups.index_of.end()) {
+      throw std::runtime_error(where + ": expected a condition, case and agent of episodes.csv, " +
+                               "found " + condition + " " + row[case_column] + " " +
+                               row[agent_column]);
+    }
+    groups.list[found->second].latencies_us.push_back(
+        ParseReal(row[latency_column], where + ": latency_us"));
+    if (ParseInteger(row[sent_column], where + ": sent") == 0) continue;
+    const auto action = trace_rows.row_of.find(row[action_column]);
+    if (action == trace_rows.row_of.end()) {
+      throw std::runtime_error(where + ": expected a sent Move action of the scenario, found '" +
+                               row[action_column] + "'");
+    }
+    const long timestep = ParseInteger(row[timestep_column], where + ": timestep");
+    sent[{condition, row[case_column], row[agent_column], row[seed_column]}]
+        [static_cast<int>(timestep)] = action->second;
+  }
+  return sent;
+}
+
+// adds every timestep of every completed episode to its group's trace: the sent action's row,
+// or "no motion"
+void CountTraces(const TraceRows& trace_rows, const std::map<EpisodeId, std::map<int, int>>& sent,
+                 Groups& groups) {
+  for (const auto& [key, run] : groups.completed) {
+    Group& g = groups.list[run.group];
+    const auto actions = sent.find(key);
+    for (int t = 0; t < run.timesteps; ++t) {
+      int row = trace_rows.no_motion;
+      if (actions != sent.end()) {
+        const auto a = actions->second.find(t);
+        if (a != actions->second.end()) row = a->second;
+      }
+      ++g.trace[static_cast<std::size_t>(t)][static_cast<std::size_t>(row)];
+    }
+  }
+}
+
+void WriteTables(const Scenario& s, const std::vector<Group>& groups,
+                 const std::filesystem::path& dir) {
+  std::string placements = std::string(kPlacementsCsvHeader) + "\n";
+  std::string summary = std::string(kSummaryCsvHeader) + "\n";
+  for (const Group& g : groups) {
+    const std::string agent = scenarios::AgentKindName(g.agent);
+    const std::string names = CsvField(g.condition) + "," + CsvField(g.case_name) + "," + agent;
+    for (std::size_t w = 0; w < g.placements.size(); ++w) {
+      placements += names + "," + scenarios::PointLabel(s.grid, static_cast<int>(w)) + "," +
+                    std::to_string(g.placements[w]) + "\n";
+    }
+    const Proportion p = WilsonInterval(g.successes, g.runs);
+    const double mean_timesteps =
+        g.completed > 0 ? static_cast<double>(g.timesteps) / g.completed : 0.0;
+    summary += names + "," + std::to_string(g.runs) + "," + std::to_string(g.successes) + "," +
+               CsvNumber(p.rate, 6) + "," + CsvNumber(p.low, 6) + "," + CsvNumber(p.high, 6) + "," +
+               CsvNumber(mean_timesteps, 6) + "," + CsvNumber(Median(g.latencies_us), 6) + "\n";
+  }
+  WriteFileAtomically(dir / "placements.csv", placements);
+  WriteFileAtomically(dir / "summary.csv", summary);
+}
+
+// how figures name the conditions: not at all without a sweep (one condition, "default"),
+// else the n-th condition to appear as c<n> in file names and [condition] in titles
+class FigureNames {
+ public:
+  explicit FigureNames(const std::vector<Group>& groups) {
+    for (const Group& g : groups) {
+      if (std::find(conditions_.begin(), conditions_.end(), g.condition) == conditions_.end()) {
+        conditions_.push_back(g.condition);
+      }
+    }
+    named_ = conditions_.size() > 1 || (conditions_.size() == 1 && conditions_[0] != "default");
+  }
+
+  const std::vector<std::string>& conditions() const { return conditions_; }
+
+  std::string FilePrefix(const std::string& condition) const {
+    const auto n =
+        std::find(conditions_.begin(), conditions_.end(), condition) - conditions_.begin();
+    return named_ ? "c" + std::to_string(n + 1) + "_" : std::string();
+  }
+
+  std::string TitlePrefix(const std::string& condition) const {
+    return named_ ? "[" + condition + "] " : std::string();
+  }
+
+  std::string SuccessFile(std::size_t k) const {
+    return named_ ? "success_c" + std::to_string(k + 1) + ".png" : "success.png";
+  }
+
+ private:
+  std::vector<std::string> conditions_;  // in order of appearance
+  bool named_ = false;
+};
+
+std::vector<GridCell> GridCells(const Scenario& s) {
+  std::vector<GridCell> cells;
+  for (std::size_t w = 0; w < s.grid.points.size(); ++w) {
+    cells.push_back({scenarios::PointLabel(s.grid, static_cast<int>(w)), s.grid.points[w].xy[0],
+                     s.grid.points[w].xy[1]});
+  }
+  return cells;
+}
+
+// a heatmap and an action trace per group
+void WriteGroupFigures(const Scenario& s, const std::vector<Group>& groups,
+                       const TraceRows& trace_rows, const FigureNames& names,
+                       const std::filesystem::path& figures) {
+  const std::vector<GridCell> cells = GridCells(s);
+  for (const Group& g : groups) {
+    const std::string stem =
+        names.FilePrefix(g.condition) + g.case_name + "_" + scenarios::AgentKindName(g.agent);
+    const std::string name =
+        names.TitlePrefix(g.condition) + g.case_name + " " + AgentTitle(g.agent);
+    const std::string runs_text =
+        std::to_string(g.completed) + (g.completed == 1 ? " run" : " runs");
+    HeatmapFigure heatmap;
+    heatmap.title = name + ": object placements, " + runs_text;
+    heatmap.cells = cells;
+    heatmap.counts = g.placements;
+    heatmap.target = FinalTarget(*g.scenario_case);
+    WriteHeatmap(heatmap, figures / ("heatmap_" + stem + ".png"));
+    ActionTraceFigure trace;
+    trace.title = name + ": sent action per timestep, " + runs_text;
+    trace.actions = trace_rows.labels;
+    trace.counts = g.trace;
+    trace.runs = g.completed;
+    WriteActionTrace(trace, figures / ("trace_" + stem + ".png"));
+  }
+}
+
+// one success chart per condition
+void WriteSuccessCharts(const std::vector<Group>& groups, const FigureNames& names,
+                        const std::filesystem::path& figures) {
+  for (std::size_t k = 0; k < names.conditions().size(); ++k) {
+    const std::string& condition = names.conditions()[k];
+    int most_runs = 0;
+    std::vector<RateBar> bars;
+    for (const Group& g : groups) {
+      if (g.condition != condition) continue;
+      most_runs = std::max(most_runs, g.runs);
+      const Proportion p = WilsonInterval(g.successes, g.runs);
+      bars.push_back({g.case_name, AgentTitle(g.agent), p.rate, p.low, p.high});
+    }
+    WriteSuccessChart(names.TitlePrefix(condition) + "Success rate per case, " +
+                          std::to_string(most_runs) + " seeds",
+                      bars, figures / names.SuccessFile(k));
+  }
+}
+
+}  // namespace
+
+void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvTable& decisions,
+                         const std::filesystem::path& dir) {
+  const TraceRows trace_rows = MakeTraceRows(s);
+  Groups groups = ReadEpisodes(s, trace_rows, episodes);
+  CountTraces(trace_rows, ReadDecisions(trace_rows, decisions, groups), groups);
+  WriteTables(s, groups.list, dir);
+  const FigureNames names(groups.list);
+  const std::filesystem::path figures = dir / "figures";
+  std::filesystem::create_directories(figures);
+  WriteGroupFigures(s, groups.list, trace_rows, names, figures);
+  WriteSuccessCharts(groups.list, names, figures);
+}
+
+}  // namespace ecaif::bench

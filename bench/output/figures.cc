@@ -1,0 +1,307 @@
+#include "bench/output/figures.h"
+
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "bench/output/output_files.h"
+
+namespace ecaif::bench {
+namespace {
+
+struct Colour {
+  double r, g, b;
+};
+
+constexpr Colour kInk{0.15, 0.15, 0.18};
+constexpr Colour kGridLine{0.85, 0.85, 0.88};
+constexpr Colour kSeries[] = {{0.84, 0.37, 0.0},
+                              {0.0, 0.45, 0.70},
+                              {0.0, 0.62, 0.45},
+                              {0.80, 0.47, 0.65},
+                              {0.34, 0.71, 0.91}};
+
+// An image surface with its context, released together.
+class Canvas {
+ public:
+  Canvas(int width, int height)
+      : surface_(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height)),
+        cr_(cairo_create(surface_)) {
+    cairo_set_source_rgb(cr_, 1, 1, 1);
+    cairo_paint(cr_);
+    cairo_select_font_face(cr_, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  }
+  Canvas(const Canvas&) = delete;
+  Canvas& operator=(const Canvas&) = delete;
+  ~Canvas() {
+    cairo_destroy(cr_);
+    cairo_surface_destroy(surface_);
+  }
+
+  cairo_t* cr() const { return cr_; }
+
+  void SetColour(const Colour& c, double alpha = 1.0) const {
+    cairo_set_source_rgba(cr_, c.r, c.g, c.b, alpha);
+  }
+
+  // Draws `text` at (x, y); `align` 0 left, 0.5 centre, 1 right; y is the text's middle.
+  void Text(const std::string& text, double x, double y, double size, double align = 0.0,
+            bool bold = false) const {
+    cairo_select_font_face(cr_, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                           bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr_, size);
+    cairo_text_extents_t extents;
+    cairo_text_extents(cr_, text.c_str(), &extents);
+    cairo_move_to(cr_, x - align * extents.x_advance, y - extents.y_bearing - extents.height / 2);
+    cairo_show_text(cr_, text.c_str());
+  }
+
+  // Draws a bold title centred at (x, y), at `size` px or smaller (down to 9 px) so that it
+  // fits in `max_width` px (long titles: a sweep's condition names).
+  void Title(const std::string& text, double x, double y, double size, double max_width) const {
+    cairo_select_font_face(cr_, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+    cairo_set_font_size(cr_, size);
+    cairo_text_extents_t extents;
+    cairo_text_extents(cr_, text.c_str(), &extents);
+    if (extents.x_advance > max_width) size = std::max(9.0, size * max_width / extents.x_advance);
+    Text(text, x, y, size, 0.5, true);
+  }
+
+  // Draws a thin light guide line at height y from x0 to x1.
+  void GuideLine(double y, double x0, double x1) const {
+    SetColour(kGridLine);
+    cairo_set_line_width(cr_, 1.0);
+    cairo_move_to(cr_, x0, y);
+    cairo_line_to(cr_, x1, y);
+    cairo_stroke(cr_);
+  }
+
+  // Writes the picture to `path` through a temporary file renamed into place.
+  void Save(const std::filesystem::path& path) const {
+    cairo_surface_flush(surface_);
+    const std::filesystem::path temporary = TemporaryPathFor(path);
+    if (cairo_surface_write_to_png(surface_, temporary.c_str()) != CAIRO_STATUS_SUCCESS) {
+      std::filesystem::remove(temporary);
+      throw std::runtime_error(path.string() + ": cannot be written (PNG)");
+    }
+    RenameAtomically(temporary, path);
+  }
+
+ private:
+  cairo_surface_t* surface_;
+  cairo_t* cr_;
+};
+
+// Returns the rank of every value among the distinct values (within 1 mm), ascending.
+std::vector<int> Ranks(const std::vector<double>& values, int& distinct) {
+  std::vector<double> sorted = values;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<double> levels;
+  for (double v : sorted) {
+    if (levels.empty() || v - levels.back() > 1e-3) levels.push_back(v);
+  }
+  distinct = static_cast<int>(levels.size());
+  std::vector<int> ranks;
+  for (double v : values) {
+    int r = 0;
+    while (r + 1 < distinct && v - levels[static_cast<std::size_t>(r)] > 1e-3) ++r;
+    ranks.push_back(r);
+  }
+  return ranks;
+}
+
+// Returns white-to-orange-to-dark-red for a share in [0, 1].
+Colour Heat(double share) {
+  const double s = std::clamp(share, 0.0, 1.0);
+  if (s < 0.5) return {1.0, 1.0 - 0.5 * s / 0.5 * 0.9, 1.0 - s / 0.5 * 0.85};
+  const double t = (s - 0.5) / 0.5;
+  return {1.0 - 0.45 * t, 0.55 - 0.5 * t, 0.15 - 0.1 * t};
+}
+
+}  // namespace
+
+void WriteHeatmap(const HeatmapFigure& figure, const std::filesystem::path& path) {
+  if (figure.cells.size() != figure.counts.size()) {
+    throw std::invalid_argument("heatmap: " + std::to_string(figure.cells.size()) + " cells but " +
+                                std::to_string(figure.counts.size()) + " counts");
+  }
+  // rows by y; within a row, columns by x (a grid whose rows are offset, like the paper's,
+  // keeps its 5 columns instead of one column per distinct x)
+  std::vector<double> ys;
+  for (const GridCell& cell : figure.cells) ys.push_back(cell.y);
+  int rows = 0;
+  const std::vector<int> row = Ranks(ys, rows);
+  std::vector<int> column(figure.cells.size(), 0);
+  int columns = 0;
+  for (int r = 0; r < rows; ++r) {
+    std::vector<double> xs;
+    std::vector<std::size_t> members;
+    for (std::size_t i = 0; i < figure.cells.size(); ++i) {
+      if (row[i] != r) continue;
+      xs.push_back(figure.cells[i].x);
+      members.push_back(i);
+    }
+    int distinct = 0;
+    const std::vector<int> ranks = Ranks(xs, distinct);
+    for (std::size_t k = 0; k < members.size(); ++k) column[members[k]] = ranks[k];
+    columns = std::max(columns, distinct);
+  }
+  const double cell_size = 96.0, left = 40.0, top = 56.0;
+  const int width = static_cast<int>(left * 2 + cell_size * columns);
+  const int height = static_cast<int>(top + cell_size * rows + 40);
+  Canvas canvas(width, height);
+  cairo_t* cr = canvas.cr();
+  const int max_count = std::max(1, *std::max_element(figure.counts.begin(), figure.counts.end()));
+
+  canvas.SetColour(kInk);
+  canvas.Title(figure.title, width / 2.0, 24, 16, width - 16.0);
+  for (std::size_t i = 0; i < figure.cells.size(); ++i) {
+    const double x = left + cell_size * column[i];
+    const double y = top + cell_size * (rows - 1 - row[i]);
+    const double share = static_cast<double>(figure.counts[i]) / max_count;
+    const Colour fill = Heat(share);
+    canvas.SetColour(fill);
+    cairo_rectangle(cr, x + 2, y + 2, cell_size - 4, cell_size - 4);
+    cairo_fill(cr);
+    canvas.SetColour(kGridLine);
+    cairo_set_line_width(cr, 1.0);
+    cairo_rectangle(cr, x + 2, y + 2, cell_size - 4, cell_size - 4);
+    cairo_stroke(cr);
+    if (static_cast<int>(i) == figure.target) {
+      canvas.SetColour(kSeries[1]);
+      cairo_set_line_width(cr, 4.0);
+      cairo_rectangle(cr, x + 5, y + 5, cell_size - 10, cell_size - 10);
+      cairo_stroke(cr);
+    }
+    const Colour text = share > 0.6 ? Colour{1, 1, 1} : kInk;
+    canvas.SetColour(text);
+    canvas.Text(figure.cells[i].label, x + cell_size / 2, y + cell_size * 0.35, 14, 0.5, true);
+    canvas.Text(std::to_string(figure.counts[i]), x + cell_size / 2, y + cell_size * 0.65, 18, 0.5);
+  }
+  canvas.SetColour(kInk);
+  canvas.Text("object placements per point (outlined: target)", width / 2.0, height - 18, 12, 0.5);
+  canvas.Save(path);
+}
+
+void WriteActionTrace(const ActionTraceFigure& figure, const std::filesystem::path& path) {
+  const int timesteps = static_cast<int>(figure.counts.size());
+  const auto num_actions = static_cast<int>(figure.actions.size());
+  const double label_width = 150.0, row_height = 20.0, column_width = 44.0, top = 56.0;
+  const int width =
+      std::max(460, static_cast<int>(label_width + column_width * std::max(timesteps, 1) + 30));
+  const int height = static_cast<int>(top + row_height * num_actions + 50);
+  Canvas canvas(width, height);
+  cairo_t* cr = canvas.cr();
+  canvas.SetColour(kInk);
+  canvas.Title(figure.title, width / 2.0, 24, 16, width - 16.0);
+
+  // rows: one per action, with light guide lines
+  for (int a = 0; a < num_actions; ++a) {
+    const double y = top + row_height * (a + 0.5);
+    canvas.GuideLine(y, label_width, width - 20.0);
+    canvas.SetColour(kInk);
+    canvas.Text(figure.actions[static_cast<std::size_t>(a)], label_width - 8, y, 11, 1.0);
+  }
+  // columns: timesteps
+  for (int t = 0; t < timesteps; ++t) {
+    const double x = label_width + column_width * (t + 0.5);
+    canvas.SetColour(kInk);
+    canvas.Text(std::to_string(t), x, top + row_height * num_actions + 14, 11, 0.5);
+    for (int a = 0; a < num_actions; ++a) {
+      const int count = figure.counts[static_cast<std::size_t>(t)][static_cast<std::size_t>(a)];
+      if (count == 0) continue;
+      const double share = figure.runs > 0 ? static_cast<double>(count) / figure.runs : 0.0;
+      const double radius = std::max(2.0, 8.5 * std::sqrt(share));
+      canvas.SetColour(kSeries[0], 0.85);
+      cairo_arc(cr, x, top + row_height * (a + 0.5), radius, 0, 2 * M_PI);
+      cairo_fill(cr);
+    }
+  }
+  canvas.SetColour(kInk);
+  canvas.Text("timestep (disc area: share of " + std::to_string(figure.runs) + " runs)",
+              label_width + column_width * timesteps / 2.0, height - 14, 12, 0.5);
+  canvas.Save(path);
+}
+
+void WriteSuccessChart(const std::string& title, const std::vector<RateBar>& bars,
+                       const std::filesystem::path& path) {
+  std::vector<std::string> groups, series;
+  for (const RateBar& bar : bars) {
+    if (std::find(groups.begin(), groups.end(), bar.group) == groups.end())
+      groups.push_back(bar.group);
+    if (std::find(series.begin(), series.end(), bar.series) == series.end())
+      series.push_back(bar.series);
+  }
+  const double left = 60.0, top = 60.0, plot_height = 260.0, bar_width = 26.0;
+  const double group_width = bar_width * static_cast<double>(series.size()) + 24.0;
+  const int width = std::max(
+      460,
+      static_cast<int>(
+          left + group_width * static_cast<double>(std::max<std::size_t>(groups.size(), 1)) + 40));
+  const int height = static_cast<int>(top + plot_height + 70);
+  Canvas canvas(width, height);
+  cairo_t* cr = canvas.cr();
+  canvas.SetColour(kInk);
+  canvas.Title(title, width / 2.0, 22, 16, width - 16.0);
+
+  // axis with 0, 25, 50, 75, 100 %
+  for (int tick = 0; tick <= 4; ++tick) {
+    const double y = top + plot_height * (1.0 - tick / 4.0);
+    canvas.GuideLine(y, left, width - 20.0);
+    canvas.SetColour(kInk);
+    canvas.Text(std::to_string(tick * 25) + "%", left - 6, y, 11, 1.0);
+  }
+  // legend
+  double legend_x = left;
+  for (std::size_t s = 0; s < series.size(); ++s) {
+    canvas.SetColour(kSeries[s % 5]);
+    cairo_rectangle(cr, legend_x, 38, 12, 12);
+    cairo_fill(cr);
+    canvas.SetColour(kInk);
+    canvas.Text(series[s], legend_x + 16, 44, 12);
+    legend_x += 110;
+  }
+  for (const RateBar& bar : bars) {
+    const auto g =
+        static_cast<double>(std::find(groups.begin(), groups.end(), bar.group) - groups.begin());
+    const auto s = static_cast<std::size_t>(std::find(series.begin(), series.end(), bar.series) -
+                                            series.begin());
+    const double x = left + 12 + group_width * g + bar_width * static_cast<double>(s);
+    // a 0% bar keeps a 2 px stub in its series colour, so that it can still be told apart
+    const double y = std::min(top + plot_height * (1.0 - bar.rate), top + plot_height - 2.0);
+    canvas.SetColour(kSeries[s % 5]);
+    cairo_rectangle(cr, x + 2, y, bar_width - 4, top + plot_height - y);
+    cairo_fill(cr);
+    // the interval
+    canvas.SetColour(kInk);
+    cairo_set_line_width(cr, 1.5);
+    const double cx = x + bar_width / 2;
+    const double y_low = top + plot_height * (1.0 - bar.low);
+    const double y_high = top + plot_height * (1.0 - bar.high);
+    cairo_move_to(cr, cx, y_low);
+    cairo_line_to(cr, cx, y_high);
+    cairo_move_to(cr, cx - 5, y_low);
+    cairo_line_to(cr, cx + 5, y_low);
+    cairo_move_to(cr, cx - 5, y_high);
+    cairo_line_to(cr, cx + 5, y_high);
+    cairo_stroke(cr);
+  }
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    canvas.SetColour(kInk);
+    canvas.Text(groups[g],
+                left + 12 + group_width * static_cast<double>(g) +
+                    bar_width * static_cast<double>(series.size()) / 2,
+                top + plot_height + 16, 12, 0.5, true);
+  }
+  canvas.Text("success rate with 95% Wilson interval", width / 2.0, height - 16, 12, 0.5);
+  canvas.Save(path);
+}
+
+std::string AgentTitle(scenarios::AgentKind kind) {
+  return kind == scenarios::AgentKind::kEcaif ? "EC-AIF" : "AIF";
+}
+
+}  // namespace ecaif::bench

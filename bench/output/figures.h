@@ -1,0 +1,67 @@
+#pragma once
+
+// PNG figures of a run, drawn with cairo: object-placement heatmaps over the grid (the paper's
+// Fig. 6 and 8), action traces (Fig. 5 and 7) and a success-rate chart with intervals.
+// Every writer draws to memory and writes the file atomically; it throws std::runtime_error
+// naming the file when it cannot be written.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scenarios/model_builder.h"
+
+namespace ecaif::bench {
+
+// One grid point as the figures show it: its label (e.g. "Int") and table position in metres.
+struct GridCell {
+  std::string label;
+  double x = 0.0;
+  double y = 0.0;
+};
+
+// A heatmap: counts[i] for cells[i] (same length), drawn at the cells' column and row: rows are
+// the distinct y values (largest y on top), and within a row the cells are ordered by x, so
+// uneven spacing, and rows offset against each other, keep the grid's columns.
+struct HeatmapFigure {
+  std::string title;
+  std::vector<GridCell> cells;
+  std::vector<int> counts;
+  // Optional: index of a cell to outline as the target (-1: none).
+  int target = -1;
+};
+
+// Writes a heatmap PNG (about 560 x 360 px).
+void WriteHeatmap(const HeatmapFigure& figure, const std::filesystem::path& path);
+
+// An action trace: for every timestep, how many runs chose each action. counts[t][a] over
+// actions[a] (the labels, in action order, e.g. "Move(UR5e,P7)"), runs in total.
+struct ActionTraceFigure {
+  std::string title;
+  std::vector<std::string> actions;
+  std::vector<std::vector<int>> counts;
+  int runs = 0;
+};
+
+// Writes an action-trace PNG: timesteps across, actions down, a disc per (t, action) whose
+// area is the share of runs, so one seed shows the trace itself.
+void WriteActionTrace(const ActionTraceFigure& figure, const std::filesystem::path& path);
+
+// One bar of the success-rate chart.
+struct RateBar {
+  std::string group;   // e.g. the case, "S1b"
+  std::string series;  // e.g. the agent, "EC-AIF"
+  double rate = 0.0;   // in [0, 1]
+  double low = 0.0;    // interval, in [0, 1]
+  double high = 0.0;
+};
+
+// Writes a grouped bar chart of success rates with interval whiskers; series are coloured in
+// the order they first appear.
+void WriteSuccessChart(const std::string& title, const std::vector<RateBar>& bars,
+                       const std::filesystem::path& path);
+
+// Returns how figures and titles name an agent kind: "EC-AIF" or "AIF".
+std::string AgentTitle(scenarios::AgentKind kind);
+
+}  // namespace ecaif::bench

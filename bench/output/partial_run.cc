@@ -1,0 +1,105 @@
+#include "bench/output/partial_run.h"
+
+#include <stdexcept>
+#include <vector>
+
+#include "bench/output/csv_schema.h"
+#include "bench/output/csv_table.h"
+#include "bench/output/output_files.h"
+#include "scenarios/model_builder.h"
+
+namespace ecaif::bench {
+namespace {
+
+// the lines of `text` that end in '\n', without it
+std::vector<std::string> CompleteLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::size_t begin = 0;
+  for (std::size_t end = text.find('\n'); end != std::string::npos;
+       begin = end + 1, end = text.find('\n', begin)) {
+    lines.push_back(text.substr(begin, end - begin));
+  }
+  return lines;
+}
+
+// the condition, case, agent and seed of a row of episodes.csv or decisions.csv (both start
+// with them), parsed alone under `header`
+std::string RowKey(const std::string& header, const std::string& line, const std::string& where) {
+  const CsvTable table = ParseCsv(header + "\n" + line + "\n", where);
+  const std::vector<std::string>& row = table.rows.at(0);
+  return row[table.Column("condition")] + "|" + row[table.Column("case")] + "|" +
+         row[table.Column("agent")] + "|" + row[table.Column("seed")];
+}
+
+std::string EpisodeKeyText(const BatchInfo& info, const EpisodeKey& key) {
+  return info.conditions[static_cast<std::size_t>(key.condition_index)].name + "|" +
+         info.cases[static_cast<std::size_t>(key.case_index)].name + "|" +
+         scenarios::AgentKindName(key.agent) + "|" + std::to_string(key.seed);
+}
+
+}  // namespace
+
+std::string PartialName(const std::string& csv_name) { return csv_name + ".partial"; }
+
+PartialRun ScanPartialRun(const std::filesystem::path& dir, const BatchInfo& info) {
+  // the partial files, or the final ones when a kill came between the final renames
+  auto pick = [&](const std::string& name) {
+    const std::filesystem::path partial = dir / PartialName(name);
+    return std::filesystem::exists(partial) ? partial : dir / name;
+  };
+  const std::filesystem::path episodes_path = pick("episodes.csv");
+  const std::filesystem::path decisions_path = pick("decisions.csv");
+  // a run killed while it started may have no rows yet: nothing is done
+  auto lines = [](const std::filesystem::path& path, const char* header) {
+    if (!std::filesystem::exists(path)) return std::vector<std::string>{header};
+    return CompleteLines(ReadFileText(path));
+  };
+  const std::vector<std::string> episode_lines = lines(episodes_path, kEpisodesCsvHeader);
+  const std::vector<std::string> decision_lines = lines(decisions_path, kDecisionsCsvHeader);
+  auto check_header = [](const std::vector<std::string>& lines, const std::filesystem::path& path,
+                         const char* header) {
+    if (lines.empty() || lines[0] != header) {
+      throw std::runtime_error(path.string() + ":1: expected the header " + header +
+                               (lines.empty() ? ", found none" : ", found '" + lines[0] + "'"));
+    }
+  };
+  check_header(episode_lines, episodes_path, kEpisodesCsvHeader);
+  check_header(decision_lines, decisions_path, kDecisionsCsvHeader);
+
+  PartialRun run;
+  run.episodes_csv = std::string(kEpisodesCsvHeader) + "\n";
+  run.decisions_csv = std::string(kDecisionsCsvHeader) + "\n";
+  std::vector<std::string> done;  // the keys of the complete episodes, in order
+  for (std::size_t i = 1; i < episode_lines.size(); ++i) {
+    const std::string where = episodes_path.string() + ":" + std::to_string(i + 1);
+    const std::string key = RowKey(kEpisodesCsvHeader, episode_lines[i], where);
+    if (done.size() >= info.episodes.size() ||
+        key != EpisodeKeyText(info, info.episodes[done.size()])) {
+      throw std::runtime_error(
+          where + ": expected the episode " +
+          (done.size() < info.episodes.size() ? EpisodeKeyText(info, info.episodes[done.size()])
+                                              : std::string("(none: the batch is complete)")) +
+          " (condition|case|agent|seed), found " + key + ": the folder holds another batch");
+    }
+    done.push_back(key);
+    run.episodes_csv += episode_lines[i] + "\n";
+  }
+  run.episodes = done.size();
+  // decisions come in episode order, before their episode's row
+  std::size_t episode = 0;
+  for (std::size_t i = 1; i < decision_lines.size(); ++i) {
+    const std::string where = decisions_path.string() + ":" + std::to_string(i + 1);
+    std::string key;
+    try {
+      key = RowKey(kDecisionsCsvHeader, decision_lines[i], where);
+    } catch (const CsvError&) {
+      break;  // a row of the interrupted episode
+    }
+    while (episode < done.size() && done[episode] != key) ++episode;
+    if (episode == done.size()) break;  // the decisions of an episode that did not finish
+    run.decisions_csv += decision_lines[i] + "\n";
+  }
+  return run;
+}
+
+}  // namespace ecaif::bench

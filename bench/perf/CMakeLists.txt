@@ -1,0 +1,21 @@
+# Google Benchmark micro-benchmarks of every layer (docs/performance.md).
+
+# one decision on the paper's EC-AIF joint model at horizons 1..8, with peak memory
+add_executable(ecaif_core_benchmark core_benchmark.cc)
+target_link_libraries(ecaif_core_benchmark PRIVATE ecaif_io ecaif_options benchmark::benchmark)
+# one EC-AIF decision at horizons 1..8 and the symbolic episode rate
+add_executable(ecaif_scenario_benchmark scenario_benchmark.cc)
+target_link_libraries(ecaif_scenario_benchmark
+  PRIVATE ecaif_scenarios ecaif_options benchmark::benchmark)
+# wall and simulated time per MuJoCo episode and per action, current vs legacy settings
+add_executable(ecaif_mujoco_benchmark mujoco_benchmark.cc)
+target_link_libraries(ecaif_mujoco_benchmark
+  PRIVATE ecaif_mujoco_world ecaif_options benchmark::benchmark)
+# median planning time per move and IK time per pose in models/scene.xml
+add_executable(ecaif_planning_benchmark planning_benchmark.cc)
+target_link_libraries(ecaif_planning_benchmark PRIVATE ecaif::sim ecaif_options
+                      benchmark::benchmark)
+# steps per second of models/scene.xml in the harness vs mujoco-testspeed; planning per move
+add_executable(ecaif_physics_benchmark physics_benchmark.cc)
+target_link_libraries(ecaif_physics_benchmark PRIVATE ecaif::sim ecaif_options
+                      benchmark::benchmark)

@@ -1,0 +1,370 @@
+#include "bench/run/batch.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <ctime>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+#include <utility>
+
+#include "bench/output/figures.h"
+#include "bench/output/frames.h"
+#include "bench/run/recorded_frames.h"
+#include "bench/run/sweep.h"
+#include "scenarios/mujoco_world.h"
+#include "scenarios/symbolic_world.h"
+
+namespace ecaif::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using scenarios::AgentKind;
+
+constexpr auto kProgressInterval = std::chrono::milliseconds(100);
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+std::unique_ptr<scenarios::World> MakeWorld(const BatchRequest& request,
+                                            const scenarios::Scenario& scenario) {
+  if (request.make_world) return request.make_world(scenario);
+  if (request.backend == "mujoco") return std::make_unique<scenarios::MujocoWorld>(scenario);
+  return std::make_unique<scenarios::SymbolicWorld>(scenario);
+}
+
+// "1m05s" / "42s"
+std::string Duration(double seconds) {
+  const long s = std::lround(seconds);
+  char buffer[32];
+  if (s >= 3600) {
+    std::snprintf(buffer, sizeof(buffer), "%ldh%02ldm", s / 3600, s / 60 % 60);
+  } else if (s >= 60) {
+    std::snprintf(buffer, sizeof(buffer), "%ldm%02lds", s / 60, s % 60);
+  } else {
+    std::snprintf(buffer, sizeof(buffer), "%lds", s);
+  }
+  return buffer;
+}
+
+void WriteProgress(std::ostream& out, std::size_t done, std::size_t total, double elapsed_s) {
+  const double rate = elapsed_s > 0 ? static_cast<double>(done) / elapsed_s : 0.0;
+  const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
+  char line[160];
+  std::snprintf(line, sizeof(line), "\r%zu/%zu episodes  %.1f/s  eta %s   ", done, total, rate,
+                Duration(eta).c_str());
+  out << line << std::flush;
+}
+
+// the conditions of `request`: one "default" without a sweep, else one per combination
+std::vector<Condition> ResolveConditions(const BatchRequest& request,
+                                         const scenarios::Scenario& base) {
+  if (request.sweep_path.empty()) return {Condition{"default", {}, base}};
+  std::vector<SweepCombination> combinations;
+  try {
+    combinations = LoadSweep(request.sweep_path);
+  } catch (const SweepError& e) {
+    throw BatchInputError(std::string("--sweep: ") + e.what());
+  }
+  std::vector<Condition> conditions;
+  for (const SweepCombination& combination : combinations) {
+    Condition c;
+    c.overrides = combination.overrides;
+    for (const std::string& o : c.overrides) c.name += (c.name.empty() ? "" : " ") + o;
+    std::vector<std::string> overrides = request.overrides;
+    overrides.insert(overrides.end(), c.overrides.begin(), c.overrides.end());
+    try {
+      c.scenario = scenarios::LoadScenario(request.scenario_path, overrides);
+    } catch (const scenarios::ScenarioError& e) {
+      // name the sweep value that did not apply
+      std::string where = request.sweep_path;
+      const std::string message = e.what();
+      for (std::size_t i = 0; i < c.overrides.size(); ++i) {
+        if (message.find("\"" + c.overrides[i] + "\"") != std::string::npos) {
+          where = combination.locations[i];
+        }
+      }
+      throw BatchInputError("--sweep: " + where + ": " + message);
+    }
+    conditions.push_back(std::move(c));
+  }
+  return conditions;
+}
+
+// writes the motion sequence of the episode `key` of case `c` into out_dir/figures (none when
+// the world recorded no frames)
+void WriteFrames(const BatchRequest& request, const scenarios::Case& c, const EpisodeKey& key,
+                 const std::vector<scenarios::WorldFrame>& frames) {
+  if (frames.empty()) return;
+  const std::string name = c.name + "_" + scenarios::AgentKindName(key.agent);
+  const std::filesystem::path figures = std::filesystem::path(request.out_dir) / "figures";
+  std::filesystem::create_directories(figures);
+  WriteMotionSequence(frames, figures / ("frames_" + name + ".png"),
+                      c.name + " " + AgentTitle(key.agent) + ", seed " + std::to_string(key.seed));
+}
+
+}  // namespace
+
+std::size_t CanonicalPosition(const BatchShape& shape, std::size_t condition,
+                              std::size_t case_index, std::size_t agent,
+                              std::uint64_t seed_offset) {
+  return ((condition * shape.cases + case_index) * shape.agents + agent) * shape.seeds +
+         static_cast<std::size_t>(seed_offset);
+}
+
+BatchInfo ResolveBatch(const BatchRequest& request) {
+  BatchInfo info;
+  info.request = request;
+  info.request.make_world = nullptr;
+  try {
+    info.scenario = scenarios::LoadScenario(request.scenario_path, request.overrides);
+  } catch (const scenarios::ScenarioError& e) {
+    throw BatchInputError(e.what());
+  }
+  const scenarios::Scenario& s = info.scenario;
+
+  // cases: the request's order, else the scenario's
+  if (request.cases.empty()) info.cases = s.cases;
+  for (const std::string& name : request.cases) {
+    for (const scenarios::Case& c : info.cases) {
+      if (c.name == name) throw BatchInputError("--case: " + name + " is given twice");
+    }
+    try {
+      info.cases.push_back(scenarios::FindCase(s, name));
+    } catch (const scenarios::ScenarioError& e) {
+      throw BatchInputError(std::string("--case: ") + e.what());
+    }
+  }
+  // agents: EC-AIF first
+  for (AgentKind kind : {AgentKind::kEcaif, AgentKind::kBaseline}) {
+    const auto n = std::count(request.agents.begin(), request.agents.end(), kind);
+    if (n > 1) {
+      throw BatchInputError(std::string("--agent: ") + scenarios::AgentKindName(kind) +
+                            " is given twice");
+    }
+    if (n == 1) info.agents.push_back(kind);
+  }
+  if (info.agents.empty())
+    throw BatchInputError("--agent: expected ecaif, aif or both, found none");
+  if (request.backend != "symbolic" && request.backend != "mujoco") {
+    throw BatchInputError("--backend: expected symbolic or mujoco, found '" + request.backend +
+                          "'");
+  }
+  if (request.seeds < 1) {
+    throw BatchInputError("--seeds: expected an integer >= 1, found " +
+                          std::to_string(request.seeds));
+  }
+  if (request.threads < 1) {
+    throw BatchInputError("--threads: expected an integer >= 1, found " +
+                          std::to_string(request.threads));
+  }
+  if (request.frames && (request.backend != "mujoco" || request.make_world)) {
+    throw BatchInputError("--frames: rendered frames need --backend mujoco");
+  }
+  if (request.frames && request.out_dir.empty()) {
+    throw BatchInputError("--frames: rendered frames need --out DIR");
+  }
+  if (request.shard.index < 1 || request.shard.index > request.shard.count) {
+    throw BatchInputError("--shard: expected K/N with 1 <= K <= N, found '" +
+                          ShardText(request.shard) + "'");
+  }
+  if (!std::isfinite(request.episode_time_limit_s) || request.episode_time_limit_s < 0) {
+    throw BatchInputError("--episode-timeout: expected seconds >= 0 (0: no limit), found " +
+                          std::to_string(request.episode_time_limit_s));
+  }
+  info.conditions = ResolveConditions(request, s);
+
+  // the episodes in canonical order, then this shard's share
+  info.first_seed = request.first_seed.value_or(s.seed);
+  const auto count = static_cast<std::size_t>(request.shard.count);
+  const auto index = static_cast<std::size_t>(request.shard.index - 1);
+  const BatchShape shape{info.cases.size(), info.agents.size(),
+                         static_cast<std::size_t>(request.seeds)};
+  for (std::size_t k = 0; k < info.conditions.size(); ++k) {
+    for (std::size_t c = 0; c < info.cases.size(); ++c) {
+      for (std::size_t a = 0; a < info.agents.size(); ++a) {
+        for (std::uint64_t n = 0; n < shape.seeds; ++n) {
+          const std::size_t position = CanonicalPosition(shape, k, c, a, n);
+          if (position % count != index) continue;
+          info.episodes.push_back({position, static_cast<int>(k), static_cast<int>(c),
+                                   info.agents[a], info.first_seed + n});
+        }
+      }
+    }
+  }
+  info.total_episodes = info.conditions.size() * shape.cases * shape.agents * shape.seeds;
+  if (request.resume_done > info.episodes.size()) {
+    throw BatchInputError("--resume: " + std::to_string(request.resume_done) +
+                          " episodes are done, but the batch has only " +
+                          std::to_string(info.episodes.size()));
+  }
+  info.threads = static_cast<int>(
+      std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(request.threads),
+                                                     info.episodes.size() - request.resume_done)));
+  return info;
+}
+
+std::string UtcTimestamp() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char buffer[32];
+  std::strftime(buffer, sizeof(buffer), "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return buffer;
+}
+
+BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& reporters,
+                     std::ostream* progress) {
+  // inputs, the models (read-only, shared by the workers) and one world per worker, built here
+  // one after another so that a scene that does not load is bad input
+  BatchInfo info = ResolveBatch(request);
+  std::vector<scenarios::CaseModels> models;  // [(condition * cases + case) * agents + agent]
+  for (const Condition& condition : info.conditions) {
+    for (const scenarios::Case& c : info.cases) {
+      for (AgentKind kind : info.agents) {
+        models.push_back(scenarios::BuildCaseModels(condition.scenario, c, kind));
+      }
+    }
+  }
+  // conditions that differ only in agent settings share worlds: world_of[k] is the first
+  // condition whose scenario, agent settings aside, equals condition k's
+  std::vector<std::size_t> world_of(info.conditions.size());
+  {
+    std::vector<std::string> world_text;
+    for (std::size_t k = 0; k < info.conditions.size(); ++k) {
+      scenarios::Scenario world_scenario = info.conditions[k].scenario;
+      world_scenario.agent = scenarios::AgentSettings{};
+      world_text.push_back(scenarios::SaveScenario(world_scenario));
+      world_of[k] = static_cast<std::size_t>(
+          std::find(world_text.begin(), world_text.end(), world_text.back()) - world_text.begin());
+    }
+  }
+  // one world per worker and condition of the first episode it may run, built now so that a
+  // scene that does not load is bad input; the others are built when first needed
+  using Worlds = std::vector<std::unique_ptr<scenarios::World>>;  // [world_of index]
+  std::vector<Worlds> worlds(static_cast<std::size_t>(info.threads));
+  try {
+    const std::size_t first_world =
+        request.resume_done < info.episodes.size()
+            ? world_of[static_cast<std::size_t>(info.episodes[request.resume_done].condition_index)]
+            : 0;
+    for (Worlds& w : worlds) {
+      w.resize(info.conditions.size());
+      w[first_world] = MakeWorld(request, info.conditions[first_world].scenario);
+    }
+  } catch (const std::exception& e) {
+    throw BatchInputError(std::string("--backend ") + request.backend + ": " + e.what());
+  }
+
+  info.start_time = UtcTimestamp();
+  const Clock::time_point start = Clock::now();
+  for (Reporter* r : reporters) r->Begin(info);
+
+  // the workers take episodes in canonical order and leave each result in its slot
+  const std::size_t total = info.episodes.size();
+  std::vector<std::optional<EpisodeReport>> slots(total);
+  std::mutex mutex;
+  std::mutex build_mutex;
+  std::condition_variable finished;
+  const std::size_t first = request.resume_done;
+  std::atomic<std::size_t> next{first};
+  std::atomic<bool> stop{false};
+  auto work = [&](Worlds owned) {
+    while (!stop) {
+      const std::size_t i = next++;
+      if (i >= total) break;
+      const EpisodeKey& key = info.episodes[i];
+      const scenarios::Case& c = info.cases[static_cast<std::size_t>(key.case_index)];
+      const std::size_t agent = key.agent == info.agents.front() ? 0 : 1;
+      const Condition& condition = info.conditions[static_cast<std::size_t>(key.condition_index)];
+      const std::size_t model_index = CanonicalPosition(
+          {info.cases.size(), info.agents.size(), 1}, static_cast<std::size_t>(key.condition_index),
+          static_cast<std::size_t>(key.case_index), agent, 0);
+      std::unique_ptr<scenarios::World>& world =
+          owned[world_of[static_cast<std::size_t>(key.condition_index)]];
+      EpisodeReport report;
+      report.index = i;
+      try {
+        if (!world || !request.reuse_worlds) {
+          // worlds are built one at a time (a scene loader need not be reentrant)
+          std::lock_guard<std::mutex> lock(build_mutex);
+          world = MakeWorld(
+              request,
+              info.conditions[world_of[static_cast<std::size_t>(key.condition_index)]].scenario);
+        }
+        // the first seed of each case x agent (of the first condition) records its motion when
+        // frames are asked for
+        const bool record =
+            request.frames && key.seed == info.first_seed && key.condition_index == 0;
+        world->set_record_frames(record);
+        scenarios::EpisodeOptions options;
+        options.wall_time_limit_s = request.episode_time_limit_s;
+        report.result = scenarios::RunEpisode(condition.scenario, c, models[model_index], key.seed,
+                                              *world, options);
+        if (record) WriteFrames(request, c, key, TakeWorldFrames(*world));
+      } catch (const std::exception& e) {
+        report.error = *e.what() != '\0' ? e.what() : "unknown error";
+      } catch (...) {
+        report.error = "unknown error (not a std::exception)";
+      }
+      if (!report.error.empty()) {
+        // a failed row; the world may be left in any state, so the next episode gets a new one
+        report.result = scenarios::EpisodeResult{};
+        report.result.episode.case_name = c.name;
+        report.result.episode.agent = key.agent;
+        report.result.episode.seed = key.seed;
+        report.result.episode.final_target = c.target;
+        world.reset();
+      }
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        slots[i] = std::move(report);
+      }
+      finished.notify_one();
+    }
+  };
+  std::vector<std::thread> threads;
+  threads.reserve(worlds.size());
+  for (Worlds& w : worlds) threads.emplace_back(work, std::move(w));
+
+  // delivery in canonical order: wait for the next slot, whatever finished before it
+  BatchTotals totals;
+  Clock::time_point last_progress = start;
+  try {
+    for (std::size_t i = first; i < total; ++i) {
+      EpisodeReport report;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        finished.wait(lock, [&] { return slots[i].has_value(); });
+        report = std::move(*slots[i]);
+        slots[i].reset();
+      }
+      ++totals.episodes;
+      if (!report.error.empty()) ++totals.failed;
+      for (Reporter* r : reporters) r->Episode(report);
+      // the progress line, at most ten times a second and always for the last episode
+      const Clock::time_point now = Clock::now();
+      if (progress != nullptr && (i + 1 == total || now - last_progress >= kProgressInterval)) {
+        WriteProgress(*progress, i + 1 - first, total - first, Seconds(now - start));
+        last_progress = now;
+      }
+    }
+  } catch (...) {
+    stop = true;
+    for (std::thread& t : threads) t.join();
+    throw;
+  }
+  for (std::thread& t : threads) t.join();
+  if (progress != nullptr) *progress << "\n" << std::flush;
+
+  totals.wall_time_s = Seconds(Clock::now() - start);
+  totals.end_time = UtcTimestamp();
+  for (Reporter* r : reporters) r->End(totals);
+  return totals;
+}
+
+}  // namespace ecaif::bench

@@ -1,0 +1,218 @@
+#pragma once
+
+// The batch runner: every case x agent x seed of a request, as episodes of Algorithm 1
+// (scenarios/episode_runner.h) on K worker threads, delivered to reporters in one canonical
+// order (benchmark's Reporter shape: begin, one call per run, end).
+//
+// Canonical order: the conditions of a sweep in sweep order (one condition, "default", without
+// a sweep), within a condition the cases in request order (the scenario's order when none is
+// named), within a case the agents EC-AIF then the baseline, within an agent the seeds
+// ascending. An episode's seed is first_seed + k for k = 0 .. seeds - 1, whatever the thread
+// count, the shard or the number of shards, and every worker owns its own world, so every
+// column of every output except the wall-clock ones (wall_time_s, latency_us and what is
+// derived from them) is the same, byte for byte, for any K, and a merge of the shards of a batch
+// (bench/run/merge.h) equals the batch run in one process.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "bench/run/shard.h"
+#include "scenarios/episode_runner.h"
+#include "scenarios/model_builder.h"
+#include "scenarios/scenario.h"
+#include "scenarios/world.h"
+
+namespace ecaif::bench {
+
+// Thrown by RunBatch for bad input, before any episode runs and before any reporter is called.
+// what() is one line that names the argument, e.g. "--threads: expected an integer >= 1,
+// found 0".
+class BatchInputError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// Builds a world for the scenario; used instead of the backend when set (tests inject worlds).
+using WorldFactory = std::function<std::unique_ptr<scenarios::World>(const scenarios::Scenario&)>;
+
+// Options of one batch (OMPL tools/benchmark's Request shape).
+struct BatchRequest {
+  // The scenario file (YAML, docs/scenarios.md). Required.
+  std::string scenario_path;
+  // KEY=VALUE overrides applied after the file (scenarios::LoadScenario), in order. Default none.
+  std::vector<std::string> overrides;
+  // Case names to run, in this order, no duplicates; empty (the default) runs every case of the
+  // scenario in file order.
+  std::vector<std::string> cases;
+  // Agent kinds to run, no duplicates, at least one; they always run EC-AIF first, whatever the
+  // order here. Default: both.
+  std::vector<scenarios::AgentKind> agents = {scenarios::AgentKind::kEcaif,
+                                              scenarios::AgentKind::kBaseline};
+  // World backend: "symbolic" (scenarios/symbolic_world.h, no physics) or "mujoco"
+  // (scenarios/mujoco_world.h). Default symbolic.
+  std::string backend = "symbolic";
+  // First seed; unset (the default) takes the scenario's `seed`.
+  std::optional<std::uint64_t> first_seed;
+  // Seeds per case x agent, >= 1: seeds first_seed .. first_seed + seeds - 1. Default 1.
+  int seeds = 1;
+  // Worker threads, >= 1 (more than the number of episodes are not started). Default 1.
+  int threads = 1;
+  // Output folder for the files reporter; empty writes no files. RunBatch itself writes
+  // nothing: the commands make a FilesReporter for it (bench/output/files_reporter.h). Default
+  // empty.
+  std::string out_dir;
+  // Rendered motion sequences (the paper's Fig. 9): with the MuJoCo backend, the first seed of
+  // every case x agent records a frame after Reset and after every action (OSMesa, no display)
+  // and writes them as one sheet, out_dir/figures/frames_<case>_<agent>.png. Needs out_dir and
+  // backend mujoco (else BatchInputError). Recording does not change the physics. Default false.
+  bool frames = false;
+  // The command line that made the request, for the manifest; empty when not from the CLI.
+  std::vector<std::string> arguments;
+  // True (the default): each worker builds its world once and reuses it through World::Reset
+  // (a world is rebuilt only after an episode threw). False: a fresh world per episode (the
+  // reference that tests compare reuse against).
+  bool reuse_worlds = true;
+  // The part of the episode list to run (Shard). Default: all of it.
+  Shard shard;
+  // A sweep file (bench/run/sweep.h): every combination of its values is one condition, applied as
+  // overrides after `overrides`. Empty (the default): one condition, "default".
+  std::string sweep_path;
+  // Per-episode wall-clock limit, seconds (> 0), or 0 (the default) for none: an episode that
+  // runs longer ends as a failed row (scenarios::EpisodeOptions).
+  double episode_time_limit_s = 0.0;
+  // Episodes at the start of this request's episode list (BatchInfo::episodes) that an earlier,
+  // interrupted run already delivered (--resume): RunBatch starts after them and reporters get
+  // only the rest. 0 (the default) runs everything.
+  std::size_t resume_done = 0;
+  // When set, builds every world instead of `backend` (which is then only recorded).
+  WorldFactory make_world;
+};
+
+// One condition of a batch: the scenario with a sweep's combination of values applied.
+struct Condition {
+  // The overrides joined by spaces ("agent.gamma=4 agent.policy_len=2"), or "default" without a
+  // sweep: the `condition` column of every output.
+  std::string name;
+  // The sweep's overrides of this condition ("KEY=VALUE"), applied after the request's; empty
+  // without a sweep.
+  std::vector<std::string> overrides;
+  // The resolved scenario of this condition (file, request overrides, condition overrides).
+  scenarios::Scenario scenario;
+};
+
+// One episode of the batch.
+struct EpisodeKey {
+  // Position in the whole batch's canonical list (before sharding).
+  std::size_t position = 0;
+  // Index into BatchInfo::conditions.
+  int condition_index = 0;
+  // Index into BatchInfo::cases.
+  int case_index = 0;
+  // The agent kind.
+  scenarios::AgentKind agent = scenarios::AgentKind::kEcaif;
+  // The episode's seed.
+  std::uint64_t seed = 0;
+};
+
+// The sizes of a batch's canonical episode list below the conditions.
+struct BatchShape {
+  std::size_t cases = 0;
+  std::size_t agents = 0;
+  std::size_t seeds = 0;
+};
+
+// Returns the 0-based position in the canonical list (the file comment) of the episode of
+// condition `condition`, case `case_index`, agent `agent` (0: the first that runs) and seed
+// first_seed + seed_offset, in a batch of shape `shape`.
+std::size_t CanonicalPosition(const BatchShape& shape, std::size_t condition,
+                              std::size_t case_index, std::size_t agent, std::uint64_t seed_offset);
+
+// What reporters know before the first episode; valid until End returns.
+struct BatchInfo {
+  // The resolved scenario (file, then the request's overrides; no sweep values): the grid,
+  // robots and cases every condition shares.
+  scenarios::Scenario scenario;
+  // The conditions in canonical order; at least one.
+  std::vector<Condition> conditions;
+  // The request as given.
+  BatchRequest request;
+  // The cases that run, in canonical order (pointers into `scenario`'s cases are not kept:
+  // copies).
+  std::vector<scenarios::Case> cases;
+  // The agent kinds that run, in canonical order (EC-AIF first).
+  std::vector<scenarios::AgentKind> agents;
+  // The first seed actually used.
+  std::uint64_t first_seed = 0;
+  // Worker threads actually started: min(request.threads, number of episodes).
+  int threads = 1;
+  // The episodes of this shard in canonical order (every episode without sharding), including
+  // the request's resume_done first ones, which RunBatch does not run again.
+  std::vector<EpisodeKey> episodes;
+  // Episodes of the whole batch, every shard together.
+  std::size_t total_episodes = 0;
+  // Wall-clock start of the batch, UTC, ISO 8601 ("2026-12-12T10:34:33Z").
+  std::string start_time;
+};
+
+// One finished episode as reporters receive it.
+struct EpisodeReport {
+  // Position in BatchInfo::episodes (>= request.resume_done).
+  std::size_t index = 0;
+  // The episode; when it threw, only the case name, agent and seed of `result.episode` are set
+  // and `result.decisions` is empty.
+  scenarios::EpisodeResult result;
+  // Empty, or the exception's message when the episode threw (a failed=1 row).
+  std::string error;
+};
+
+// What reporters know after the last episode.
+struct BatchTotals {
+  // Episodes run by this call (not the resume_done ones), and how many of them threw.
+  int episodes = 0;
+  int failed = 0;
+  // Wall time of the whole batch, seconds.
+  double wall_time_s = 0.0;
+  // Wall-clock end of the batch, UTC, ISO 8601.
+  std::string end_time;
+};
+
+// Receives a batch. Calls come from the thread that called RunBatch, never concurrently.
+class Reporter {
+ public:
+  virtual ~Reporter() = default;
+  // Called once before the first episode.
+  virtual void Begin(const BatchInfo& info) = 0;
+  // Called once per episode, strictly in canonical order.
+  virtual void Episode(const EpisodeReport& report) = 0;
+  // Called once after the last episode; may throw std::runtime_error (a file not written).
+  virtual void End(const BatchTotals& totals) = 0;
+};
+
+// Returns the current UTC wall-clock time as ISO 8601 with seconds ("2026-12-12T10:34:33Z").
+std::string UtcTimestamp();
+
+// Checks `request` and resolves it into the batch it describes (start_time left empty), without
+// building any world. Throws BatchInputError as RunBatch does, except for worlds.
+BatchInfo ResolveBatch(const BatchRequest& request);
+
+// Runs `request` and hands every episode to every reporter in canonical order. An exception
+// inside an episode becomes a report with `error` set and the batch goes on. When `progress` is
+// not null, a carriage-return-updated line ("\r37/1200 episodes  12.3/s  eta 1m34s") is written
+// to it after an episode at most every 0.1 s and after the last one, then ended with '\n' (pass
+// it only when it is a terminal).
+// Throws BatchInputError for bad input: a scenario that does not load or an override that does
+// not apply, an unknown or repeated case, no or repeated agents, an unknown backend, seeds < 1,
+// threads < 1, frames, a sweep file that does not load or whose values do not apply, a
+// negative or non-finite episode time limit, resume_done beyond the episode list, or a world
+// that cannot be built (a MuJoCo scene that does not load).
+// Exceptions from reporters propagate after the workers have stopped.
+BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& reporters,
+                     std::ostream* progress = nullptr);
+
+}  // namespace ecaif::bench
