@@ -88,6 +88,52 @@ TEST(OutputFilesTest, UnwritableFolderNamesThePath) {
   }
 }
 
+// The colour of one pixel of a PNG, 0..255 per channel.
+struct Rgb {
+  int r = -1;
+  int g = -1;
+  int b = -1;
+};
+
+// Returns the colour of pixel (x, y) of the PNG at `path` ({-1, -1, -1} when it cannot be read).
+Rgb PixelAt(const std::filesystem::path& path, int x, int y) {
+  cairo_surface_t* image = cairo_image_surface_create_from_png(path.c_str());
+  Rgb pixel;
+  if (cairo_surface_status(image) == CAIRO_STATUS_SUCCESS) {
+    const unsigned char* data = cairo_image_surface_get_data(image);
+    const int stride = cairo_image_surface_get_stride(image);
+    const std::uint32_t word = reinterpret_cast<const std::uint32_t*>(data + y * stride)[x];
+    pixel = {static_cast<int>(word >> 16 & 0xff), static_cast<int>(word >> 8 & 0xff),
+             static_cast<int>(word & 0xff)};
+  }
+  cairo_surface_destroy(image);
+  return pixel;
+}
+
+// Expects `pixel` within 2 of `expected` in every channel (cairo's rounding of a double colour).
+void ExpectColour(const Rgb& pixel, const Rgb& expected, const std::string& what) {
+  EXPECT_NEAR(pixel.r, expected.r, 2) << what;
+  EXPECT_NEAR(pixel.g, expected.g, 2) << what;
+  EXPECT_NEAR(pixel.b, expected.b, 2) << what;
+}
+
+TEST(FiguresTest, HeatmapColoursEachCellByItsShareOfTheMostVisitedOne) {
+  const std::filesystem::path dir = testing::TempDir() + "/ecaif_heatmap_colours";
+  std::filesystem::create_directories(dir);
+  HeatmapFigure heatmap{"S1b EC-AIF", PaperLikeGrid(), std::vector<int>(15, 0), 4};
+  heatmap.counts[6] = 100;  // P7: the hottest cell, dark red
+  heatmap.counts[2] = 50;   // Int: half of it, orange
+  WriteHeatmap(heatmap, dir / "heatmap.png");
+  // 96 px cells from (40, 56), the largest y on top: Int is column 2 of the top row, P7 column
+  // 1 of the middle row, P1 column 0 of the top row; each sampled 12 px inside its corner, away
+  // from the labels
+  ExpectColour(PixelAt(dir / "heatmap.png", 40 + 96 * 1 + 12, 56 + 96 * 1 + 12), {140, 13, 13},
+               "P7, share 1");
+  ExpectColour(PixelAt(dir / "heatmap.png", 40 + 96 * 2 + 12, 56 + 12), {255, 140, 38},
+               "Int, share 0.5");
+  ExpectColour(PixelAt(dir / "heatmap.png", 40 + 12, 56 + 12), {255, 255, 255}, "P1, share 0");
+}
+
 TEST(FiguresTest, HeatmapTraceAndChartAreDrawn) {
   const std::filesystem::path dir = testing::TempDir() + "/ecaif_figures";
   std::filesystem::create_directories(dir);

@@ -1,2 +1,0 @@
-- just
-- a list
