@@ -19,7 +19,7 @@ target_include_directories(ecaif_csv SYSTEM INTERFACE ${CSV_INCLUDE_DIR})
 target_link_libraries(ecaif_csv INTERFACE ${CSV_LIBRARY})
 
 # OMPL 1.5.2 has no imported target and its OMPL_LIBRARIES names boost libraries that
-# libompl-dev does not install: link libompl.so alone (NOTES.md).
+# libompl-dev does not install: link libompl.so alone.
 find_path(OMPL_INCLUDE_DIR ompl/config.h PATH_SUFFIXES ompl-1.5 REQUIRED)
 find_library(OMPL_LIBRARY ompl REQUIRED)
 find_package(Boost REQUIRED)

@@ -1,6 +1,6 @@
 #pragma once
 
-// Reader of ecaif's model files: the `ecaif-aif-fixture/1` JSON format of shared/fixtures
+// Reader of ecaif's model files: the `ecaif-aif-fixture/1` JSON format of docs/model-files.md
 // (a generative model, pymdp agent options and a sequence of observations, optionally with the
 // results pymdp computed for each step).
 

@@ -3,7 +3,7 @@
 # $ECAIF_RUN/merged with
 #   $ECAIF_BIN merge $ECAIF_RUN/merged $ECAIF_RUN/shard-1 ... $ECAIF_RUN/shard-N
 # Submit it after the array, e.g. (scripts/slurm/submit does this):
-#   ECAIF_BIN=/abs/path/ecaif ECAIF_RUN=/shared/runs/sweep1 ECAIF_SHARDS=N \
+#   ECAIF_BIN=/abs/path/ecaif ECAIF_RUN=/cluster/runs/sweep1 ECAIF_SHARDS=N \
 #     sbatch --dependency=afterok:<array job id> scripts/slurm/ecaif-merge.sbatch
 # Inputs (environment):
 #   ECAIF_RUN     the run folder holding shard-1 ... shard-N (required)

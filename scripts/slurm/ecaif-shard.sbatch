@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One shard of an ecaif batch per Slurm array task (docs/cluster.md).
 #
-#   ECAIF_BIN=/abs/path/ecaif ECAIF_RUN=/shared/runs/sweep1 \
+#   ECAIF_BIN=/abs/path/ecaif ECAIF_RUN=/cluster/runs/sweep1 \
 #     sbatch --array=1-N scripts/slurm/ecaif-shard.sbatch [ecaif bench args...]
 #
 # Usually submitted by scripts/slurm/submit, which also queues the merge job. Each array task

@@ -168,7 +168,7 @@ TEST(BatchTest, MujocoResultsDoNotDependOnTheThreadCountOrOnWorldReuse) {
 }
 
 TEST(BatchTest, PhysicsDecidesAsTheSymbolicSemanticsInEveryCase) {
-  // the MuJoCo cell must realise SPEC.md's discrete rules: same decisions, same outcomes
+  // the MuJoCo cell must realise the discrete rules (docs/semantics.md): same decisions, same outcomes
   RunRequest request;
   request.batch.scenario_path = kPaper;
   const std::filesystem::path symbolic = FreshDir("ecaif_batch_semantics_symbolic");

@@ -123,7 +123,7 @@ TEST_F(EpisodeRunnerTest, DecisionsFollowAlgorithmOne) {
 }
 
 TEST_F(EpisodeRunnerTest, ShortHorizonFailsTheHandover) {
-  // SPEC.md: S1b needs four moves; with policy_len 3 no policy reaches P5
+  // scenarios/data/paper.yaml: S1b needs four moves; with policy_len 3 no policy reaches P5
   const Scenario s = LoadScenario(kPaper, {"agent.policy_len=3", "cases.S1b.T=6"});
   const EpisodeResult r = RunCase(s, "S1b", AgentKind::kEcaif);
   EXPECT_FALSE(r.episode.success);

@@ -76,7 +76,7 @@ TEST(ScenarioTest, LoadsThePaperScenario) {
   const Robot& cobotta = s.robots[1];
   EXPECT_EQ(ur5e.name, "UR5e");
   EXPECT_EQ(ur5e.home, FindPoint(s.grid, "UO"));
-  // SPEC.md: UR5e reaches P1, UO, P6, P7, P8, P11, P12, P13, Int, P9, P14, stored in grid order
+  // docs/semantics.md, the paper's cell: UR5e reaches P1, UO, P6, P7, P8, P11, P12, P13, Int, P9, P14, stored in grid order
   std::vector<std::string> reach;
   for (int p : ur5e.reach) reach.push_back(PointLabel(s.grid, p));
   EXPECT_EQ(reach, (std::vector<std::string>{"P1", "UO", "Int", "P6", "P7", "P8", "P9", "P11",
