@@ -28,8 +28,11 @@ class ConsoleReporter final : public Reporter {
  public:
   // `out` must outlive the reporter.
   ConsoleReporter(std::ostream& out, ConsoleDetail detail);
+  // Prints the header line.
   void Begin(const BatchInfo& info) override;
+  // Counts the episode and prints what the detail asks for.
   void Episode(const EpisodeReport& report) override;
+  // Prints the table of success rates and the totals.
   void End(const BatchTotals& totals) override;
 
  private:

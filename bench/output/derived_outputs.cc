@@ -328,20 +328,10 @@ class FigureNames {
   bool named_ = false;
 };
 
-std::vector<GridCell> GridCells(const Scenario& s) {
-  std::vector<GridCell> cells;
-  for (std::size_t w = 0; w < s.grid.points.size(); ++w) {
-    cells.push_back({scenarios::PointLabel(s.grid, static_cast<int>(w)), s.grid.points[w].xy[0],
-                     s.grid.points[w].xy[1]});
-  }
-  return cells;
-}
-
 // a heatmap and an action trace per group
 void WriteGroupFigures(const Scenario& s, const std::vector<Group>& groups,
                        const TraceRows& trace_rows, const FigureNames& names,
                        const std::filesystem::path& figures) {
-  const std::vector<GridCell> cells = GridCells(s);
   for (const Group& g : groups) {
     const std::string stem =
         names.FilePrefix(g.condition) + g.case_name + "_" + scenarios::AgentKindName(g.agent);
@@ -351,7 +341,7 @@ void WriteGroupFigures(const Scenario& s, const std::vector<Group>& groups,
         std::to_string(g.completed) + (g.completed == 1 ? " run" : " runs");
     HeatmapFigure heatmap;
     heatmap.title = name + ": object placements, " + runs_text;
-    heatmap.cells = cells;
+    heatmap.grid = s.grid;
     heatmap.counts = g.placements;
     heatmap.target = FinalTarget(*g.scenario_case);
     WriteHeatmap(heatmap, figures / ("heatmap_" + stem + ".png"));

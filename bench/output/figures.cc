@@ -124,24 +124,25 @@ Colour Heat(double share) {
 }  // namespace
 
 void WriteHeatmap(const HeatmapFigure& figure, const std::filesystem::path& path) {
-  if (figure.cells.size() != figure.counts.size()) {
-    throw std::invalid_argument("heatmap: " + std::to_string(figure.cells.size()) + " cells but " +
+  const std::vector<scenarios::GridPoint>& points = figure.grid.points;
+  if (points.size() != figure.counts.size()) {
+    throw std::invalid_argument("heatmap: " + std::to_string(points.size()) + " cells but " +
                                 std::to_string(figure.counts.size()) + " counts");
   }
   // rows by y; within a row, columns by x (a grid whose rows are offset, like the paper's,
   // keeps its 5 columns instead of one column per distinct x)
   std::vector<double> ys;
-  for (const GridCell& cell : figure.cells) ys.push_back(cell.y);
+  for (const scenarios::GridPoint& point : points) ys.push_back(point.xy[1]);
   int rows = 0;
   const std::vector<int> row = Ranks(ys, rows);
-  std::vector<int> column(figure.cells.size(), 0);
+  std::vector<int> column(points.size(), 0);
   int columns = 0;
   for (int r = 0; r < rows; ++r) {
     std::vector<double> xs;
     std::vector<std::size_t> members;
-    for (std::size_t i = 0; i < figure.cells.size(); ++i) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
       if (row[i] != r) continue;
-      xs.push_back(figure.cells[i].x);
+      xs.push_back(points[i].xy[0]);
       members.push_back(i);
     }
     int distinct = 0;
@@ -158,7 +159,7 @@ void WriteHeatmap(const HeatmapFigure& figure, const std::filesystem::path& path
 
   canvas.SetColour(kInk);
   canvas.Title(figure.title, width / 2.0, 24, 16, width - 16.0);
-  for (std::size_t i = 0; i < figure.cells.size(); ++i) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
     const double x = left + cell_size * column[i];
     const double y = top + cell_size * (rows - 1 - row[i]);
     const double share = static_cast<double>(figure.counts[i]) / max_count;
@@ -178,7 +179,8 @@ void WriteHeatmap(const HeatmapFigure& figure, const std::filesystem::path& path
     }
     const Colour text = share > 0.6 ? Colour{1, 1, 1} : kInk;
     canvas.SetColour(text);
-    canvas.Text(figure.cells[i].label, x + cell_size / 2, y + cell_size * 0.35, 14, 0.5, true);
+    canvas.Text(scenarios::PointLabel(figure.grid, static_cast<int>(i)), x + cell_size / 2,
+                y + cell_size * 0.35, 14, 0.5, true);
     canvas.Text(std::to_string(figure.counts[i]), x + cell_size / 2, y + cell_size * 0.65, 18, 0.5);
   }
   canvas.SetColour(kInk);

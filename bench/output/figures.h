@@ -10,22 +10,17 @@
 #include <vector>
 
 #include "scenarios/model_builder.h"
+#include "scenarios/scenario.h"
 
 namespace ecaif::bench {
 
-// One grid point as the figures show it: its label (e.g. "Int") and table position in metres.
-struct GridCell {
-  std::string label;
-  double x = 0.0;
-  double y = 0.0;
-};
-
-// A heatmap: counts[i] for cells[i] (same length), drawn at the cells' column and row: rows are
-// the distinct y values (largest y on top), and within a row the cells are ordered by x, so
-// uneven spacing, and rows offset against each other, keep the grid's columns.
+// A heatmap over a scenario's grid: counts[i] for grid point i (as many as the grid's points),
+// each cell labelled as output names the point (scenarios::PointLabel) and drawn at its column
+// and row: rows are the distinct y values (largest y on top), and within a row the points are
+// ordered by x, so uneven spacing, and rows offset against each other, keep the grid's columns.
 struct HeatmapFigure {
   std::string title;
-  std::vector<GridCell> cells;
+  scenarios::Grid grid;
   std::vector<int> counts;
   // Optional: index of a cell to outline as the target (-1: none).
   int target = -1;

@@ -41,9 +41,13 @@ namespace ecaif::bench {
 // std::runtime_error naming the file that could not be written.
 class FilesReporter final : public Reporter {
  public:
+  // Writes into `dir`; `resume` holds what an interrupted run left there (none: a new run).
   explicit FilesReporter(std::filesystem::path dir, std::optional<PartialRun> resume = {});
+  // Starts the folder (or, resuming, rewrites its partial files to the kept rows).
   void Begin(const BatchInfo& info) override;
+  // Appends the episode's decision rows, then its episode row, and flushes them.
   void Episode(const EpisodeReport& report) override;
+  // Writes the derived files, makes the rows final and rewrites manifest.json as complete.
   void End(const BatchTotals& totals) override;
 
  private:

@@ -122,8 +122,11 @@ struct EpisodeKey {
 
 // The sizes of a batch's canonical episode list below the conditions.
 struct BatchShape {
+  // Cases that run (BatchInfo::cases).
   std::size_t cases = 0;
+  // Agent kinds that run (BatchInfo::agents).
   std::size_t agents = 0;
+  // Seeds per case x agent (BatchRequest::seeds).
   std::size_t seeds = 0;
 };
 

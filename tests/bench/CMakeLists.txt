@@ -6,6 +6,7 @@ ecaif_add_test(ecaif_bench_tests
     doctor_command_test.cc
     figures_test.cc
     frames_test.cc
+    manifest_test.cc
     model_file_test.cc
     reporters_test.cc
     resume_test.cc

@@ -36,14 +36,15 @@ double InkShare(const std::filesystem::path& path, int* width = nullptr) {
   return static_cast<double>(ink) / (static_cast<double>(w) * h);
 }
 
-std::vector<GridCell> PaperLikeGrid() {
-  std::vector<GridCell> cells;
-  const char* labels[] = {"P1", "UO",  "Int", "CO",  "P5",  "P6",  "P7", "P8",
-                          "P9", "P10", "P11", "P12", "P13", "P14", "P15"};
+// A grid laid out like the paper's: 5 columns x 3 rows, P2..P4 with aliases.
+scenarios::Grid PaperLikeGrid() {
+  scenarios::Grid grid;
+  const char* aliases[] = {"", "UO", "Int", "CO", "", "", "", "", "", "", "", "", "", "", ""};
   const double xs[] = {-0.45, -0.30, -0.10, 0.10, 0.24};
   const double ys[] = {0.14, 0.0, -0.14};
-  for (int i = 0; i < 15; ++i) cells.push_back({labels[i], xs[i % 5], ys[i / 5]});
-  return cells;
+  for (int i = 0; i < 15; ++i)
+    grid.points.push_back({"P" + std::to_string(i + 1), aliases[i], {xs[i % 5], ys[i / 5]}});
+  return grid;
 }
 
 TEST(StatisticsTest, WilsonIntervalMatchesTheFormula) {
