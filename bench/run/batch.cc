@@ -217,12 +217,12 @@ std::string UtcTimestamp() {
   return buffer;
 }
 
-BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& reporters,
-                     std::ostream* progress) {
-  // inputs, the models (read-only, shared by the workers) and one world per worker, built here
-  // one after another so that a scene that does not load is bad input
-  BatchInfo info = ResolveBatch(request);
-  std::vector<scenarios::CaseModels> models;  // [(condition * cases + case) * agents + agent]
+namespace {
+
+// every condition x case x agent's models, read-only and shared by the workers:
+// [CanonicalPosition({cases, agents, 1}, condition, case, agent, 0)]
+std::vector<scenarios::CaseModels> BuildModels(const BatchInfo& info) {
+  std::vector<scenarios::CaseModels> models;
   for (const Condition& condition : info.conditions) {
     for (const scenarios::Case& c : info.cases) {
       for (AgentKind kind : info.agents) {
@@ -230,22 +230,31 @@ BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& 
       }
     }
   }
-  // conditions that differ only in agent settings share worlds: world_of[k] is the first
-  // condition whose scenario, agent settings aside, equals condition k's
+  return models;
+}
+
+// conditions that differ only in agent settings share worlds: element k is the first condition
+// whose scenario, agent settings aside, equals condition k's
+std::vector<std::size_t> SharedWorlds(const BatchInfo& info) {
   std::vector<std::size_t> world_of(info.conditions.size());
-  {
-    std::vector<std::string> world_text;
-    for (std::size_t k = 0; k < info.conditions.size(); ++k) {
-      scenarios::Scenario world_scenario = info.conditions[k].scenario;
-      world_scenario.agent = scenarios::AgentSettings{};
-      world_text.push_back(scenarios::SaveScenario(world_scenario));
-      world_of[k] = static_cast<std::size_t>(
-          std::find(world_text.begin(), world_text.end(), world_text.back()) - world_text.begin());
-    }
+  std::vector<std::string> world_text;
+  for (std::size_t k = 0; k < info.conditions.size(); ++k) {
+    scenarios::Scenario world_scenario = info.conditions[k].scenario;
+    world_scenario.agent = scenarios::AgentSettings{};
+    world_text.push_back(scenarios::SaveScenario(world_scenario));
+    world_of[k] = static_cast<std::size_t>(
+        std::find(world_text.begin(), world_text.end(), world_text.back()) - world_text.begin());
   }
-  // one world per worker and condition of the first episode it may run, built now so that a
-  // scene that does not load is bad input; the others are built when first needed
-  using Worlds = std::vector<std::unique_ptr<scenarios::World>>;  // [world_of index]
+  return world_of;
+}
+
+// one worker's worlds, by the index of the condition that owns them (SharedWorlds)
+using Worlds = std::vector<std::unique_ptr<scenarios::World>>;
+
+// one world per worker for the condition of the first episode to run, built now so that a scene
+// that does not load is bad input; the others are built when first needed
+std::vector<Worlds> FirstWorlds(const BatchRequest& request, const BatchInfo& info,
+                                const std::vector<std::size_t>& world_of) {
   std::vector<Worlds> worlds(static_cast<std::size_t>(info.threads));
   try {
     const std::size_t first_world =
@@ -259,6 +268,74 @@ BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& 
   } catch (const std::exception& e) {
     throw BatchInputError(std::string("--backend ") + request.backend + ": " + e.what());
   }
+  return worlds;
+}
+
+// what a worker needs to run any episode of the batch
+struct BatchPlan {
+  const BatchRequest& request;
+  const BatchInfo& info;
+  const std::vector<scenarios::CaseModels>& models;
+  const std::vector<std::size_t>& world_of;
+  // held while a world is built (a scene loader need not be reentrant)
+  std::mutex& build_mutex;
+};
+
+// runs episode `i` of the plan in the worker's `owned` worlds; an exception becomes the report's
+// error, and the world it left in any state is dropped (the next episode gets a new one)
+EpisodeReport RunListedEpisode(const BatchPlan& plan, std::size_t i, Worlds& owned) {
+  const BatchRequest& request = plan.request;
+  const BatchInfo& info = plan.info;
+  const EpisodeKey& key = info.episodes[i];
+  const auto condition_index = static_cast<std::size_t>(key.condition_index);
+  const scenarios::Case& c = info.cases[static_cast<std::size_t>(key.case_index)];
+  const std::size_t agent = key.agent == info.agents.front() ? 0 : 1;
+  const std::size_t model_index =
+      CanonicalPosition({info.cases.size(), info.agents.size(), 1}, condition_index,
+                        static_cast<std::size_t>(key.case_index), agent, 0);
+  std::unique_ptr<scenarios::World>& world = owned[plan.world_of[condition_index]];
+  EpisodeReport report;
+  report.index = i;
+  try {
+    if (!world || !request.reuse_worlds) {
+      std::lock_guard<std::mutex> lock(plan.build_mutex);
+      world = MakeWorld(request, info.conditions[plan.world_of[condition_index]].scenario);
+    }
+    // the first seed of each case x agent (of the first condition) records its motion when
+    // frames are asked for
+    const bool record = request.frames && key.seed == info.first_seed && condition_index == 0;
+    world->set_record_frames(record);
+    scenarios::EpisodeOptions options;
+    options.wall_time_limit_s = request.episode_time_limit_s;
+    report.result = scenarios::RunEpisode(info.conditions[condition_index].scenario, c,
+                                          plan.models[model_index], key.seed, *world, options);
+    if (record) WriteFrames(request, c, key, TakeWorldFrames(*world));
+  } catch (const std::exception& e) {
+    report.error = *e.what() != '\0' ? e.what() : "unknown error";
+  } catch (...) {
+    report.error = "unknown error (not a std::exception)";
+  }
+  if (!report.error.empty()) {
+    report.result = scenarios::EpisodeResult{};
+    report.result.episode.case_name = c.name;
+    report.result.episode.agent = key.agent;
+    report.result.episode.seed = key.seed;
+    report.result.episode.final_target = c.target;
+    world.reset();
+  }
+  return report;
+}
+
+}  // namespace
+
+BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& reporters,
+                     std::ostream* progress) {
+  // inputs, the models and one world per worker, built here one after another so that a scene
+  // that does not load is bad input
+  BatchInfo info = ResolveBatch(request);
+  const std::vector<scenarios::CaseModels> models = BuildModels(info);
+  const std::vector<std::size_t> world_of = SharedWorlds(info);
+  std::vector<Worlds> worlds = FirstWorlds(request, info, world_of);
 
   info.start_time = UtcTimestamp();
   const Clock::time_point start = Clock::now();
@@ -273,53 +350,12 @@ BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& 
   const std::size_t first = request.resume_done;
   std::atomic<std::size_t> next{first};
   std::atomic<bool> stop{false};
+  const BatchPlan plan{request, info, models, world_of, build_mutex};
   auto work = [&](Worlds owned) {
     while (!stop) {
       const std::size_t i = next++;
       if (i >= total) break;
-      const EpisodeKey& key = info.episodes[i];
-      const scenarios::Case& c = info.cases[static_cast<std::size_t>(key.case_index)];
-      const std::size_t agent = key.agent == info.agents.front() ? 0 : 1;
-      const Condition& condition = info.conditions[static_cast<std::size_t>(key.condition_index)];
-      const std::size_t model_index = CanonicalPosition(
-          {info.cases.size(), info.agents.size(), 1}, static_cast<std::size_t>(key.condition_index),
-          static_cast<std::size_t>(key.case_index), agent, 0);
-      std::unique_ptr<scenarios::World>& world =
-          owned[world_of[static_cast<std::size_t>(key.condition_index)]];
-      EpisodeReport report;
-      report.index = i;
-      try {
-        if (!world || !request.reuse_worlds) {
-          // worlds are built one at a time (a scene loader need not be reentrant)
-          std::lock_guard<std::mutex> lock(build_mutex);
-          world = MakeWorld(
-              request,
-              info.conditions[world_of[static_cast<std::size_t>(key.condition_index)]].scenario);
-        }
-        // the first seed of each case x agent (of the first condition) records its motion when
-        // frames are asked for
-        const bool record =
-            request.frames && key.seed == info.first_seed && key.condition_index == 0;
-        world->set_record_frames(record);
-        scenarios::EpisodeOptions options;
-        options.wall_time_limit_s = request.episode_time_limit_s;
-        report.result = scenarios::RunEpisode(condition.scenario, c, models[model_index], key.seed,
-                                              *world, options);
-        if (record) WriteFrames(request, c, key, TakeWorldFrames(*world));
-      } catch (const std::exception& e) {
-        report.error = *e.what() != '\0' ? e.what() : "unknown error";
-      } catch (...) {
-        report.error = "unknown error (not a std::exception)";
-      }
-      if (!report.error.empty()) {
-        // a failed row; the world may be left in any state, so the next episode gets a new one
-        report.result = scenarios::EpisodeResult{};
-        report.result.episode.case_name = c.name;
-        report.result.episode.agent = key.agent;
-        report.result.episode.seed = key.seed;
-        report.result.episode.final_target = c.target;
-        world.reset();
-      }
+      EpisodeReport report = RunListedEpisode(plan, i, owned);
       {
         std::lock_guard<std::mutex> lock(mutex);
         slots[i] = std::move(report);
