@@ -26,6 +26,13 @@ std::vector<scenarios::AgentKind> AgentsOf(const std::string& agent) {
   return {scenarios::ParseAgentKind(agent)};
 }
 
+// adds --agent ecaif|aif|both (the agent kinds' names, or both) to `command`
+void AddAgentOption(CLI::App* command, std::string& agent) {
+  command->add_option("--agent", agent, "ecaif, aif or both (default; EC-AIF first)")
+      ->check(CLI::IsMember({scenarios::AgentKindName(scenarios::AgentKind::kEcaif),
+                             scenarios::AgentKindName(scenarios::AgentKind::kBaseline), "both"}));
+}
+
 // the paper's scenario: relative to the working directory, else in the source tree
 std::string PaperScenarioPath() {
   const std::filesystem::path relative = "scenarios/data/paper.yaml";
@@ -189,8 +196,7 @@ void AddRunCommand(CLI::App& app, int& exit_code) {
   command->add_option("SCENARIO", batch.scenario_path,
                       "Scenario file (YAML); required unless --resume is given");
   command->add_option("--case", batch.cases, "Case(s) to run, in this order (default: all)");
-  command->add_option("--agent", *agent, "ecaif, aif or both (default; EC-AIF first)")
-      ->check(CLI::IsMember({"ecaif", "aif", "both"}));
+  AddAgentOption(command, *agent);
   command->add_option("--backend", batch.backend, "World backend: symbolic (default) or mujoco");
   CLI::Option* seed_option =
       command->add_option("--seed", *seed, "First seed (default: the scenario's seed)");
@@ -251,8 +257,7 @@ void AddBenchCommand(CLI::App& app, int& exit_code) {
                           "Worker threads, >= 1 (default: the hardware threads, " +
                               std::to_string(batch.threads) + " here)");
   command->add_option("--backend", batch.backend, "World backend: mujoco (default) or symbolic");
-  command->add_option("--agent", *agent, "ecaif, aif or both (default; EC-AIF first)")
-      ->check(CLI::IsMember({"ecaif", "aif", "both"}));
+  AddAgentOption(command, *agent);
   command->add_flag("--frames", batch.frames,
                     "Render the first seed of each case x agent as a motion sequence, "
                     "figures/frames_<case>_<agent>.png");

@@ -37,42 +37,34 @@ std::string EpisodeKeyText(const BatchInfo& info, const EpisodeKey& key) {
          scenarios::AgentKindName(key.agent) + "|" + std::to_string(key.seed);
 }
 
-}  // namespace
+// the partial file of `name` in `dir`, or the final one when a kill came between the final
+// renames
+std::filesystem::path PickFile(const std::filesystem::path& dir, const std::string& name) {
+  const std::filesystem::path partial = dir / PartialName(name);
+  return std::filesystem::exists(partial) ? partial : dir / name;
+}
 
-std::string PartialName(const std::string& csv_name) { return csv_name + ".partial"; }
+// the complete lines of the file at `path`, checked to start with `header`; a missing file (a
+// run killed while it started) holds the header alone
+std::vector<std::string> CheckedLines(const std::filesystem::path& path, const char* header) {
+  if (!std::filesystem::exists(path)) return {header};
+  const std::vector<std::string> lines = CompleteLines(ReadFileText(path));
+  if (lines.empty() || lines[0] != header) {
+    throw std::runtime_error(path.string() + ":1: expected the header " + header +
+                             (lines.empty() ? ", found none" : ", found '" + lines[0] + "'"));
+  }
+  return lines;
+}
 
-PartialRun ScanPartialRun(const std::filesystem::path& dir, const BatchInfo& info) {
-  // the partial files, or the final ones when a kill came between the final renames
-  auto pick = [&](const std::string& name) {
-    const std::filesystem::path partial = dir / PartialName(name);
-    return std::filesystem::exists(partial) ? partial : dir / name;
-  };
-  const std::filesystem::path episodes_path = pick("episodes.csv");
-  const std::filesystem::path decisions_path = pick("decisions.csv");
-  // a run killed while it started may have no rows yet: nothing is done
-  auto lines = [](const std::filesystem::path& path, const char* header) {
-    if (!std::filesystem::exists(path)) return std::vector<std::string>{header};
-    return CompleteLines(ReadFileText(path));
-  };
-  const std::vector<std::string> episode_lines = lines(episodes_path, kEpisodesCsvHeader);
-  const std::vector<std::string> decision_lines = lines(decisions_path, kDecisionsCsvHeader);
-  auto check_header = [](const std::vector<std::string>& lines, const std::filesystem::path& path,
-                         const char* header) {
-    if (lines.empty() || lines[0] != header) {
-      throw std::runtime_error(path.string() + ":1: expected the header " + header +
-                               (lines.empty() ? ", found none" : ", found '" + lines[0] + "'"));
-    }
-  };
-  check_header(episode_lines, episodes_path, kEpisodesCsvHeader);
-  check_header(decision_lines, decisions_path, kDecisionsCsvHeader);
-
-  PartialRun run;
-  run.episodes_csv = std::string(kEpisodesCsvHeader) + "\n";
-  run.decisions_csv = std::string(kDecisionsCsvHeader) + "\n";
-  std::vector<std::string> done;  // the keys of the complete episodes, in order
-  for (std::size_t i = 1; i < episode_lines.size(); ++i) {
-    const std::string where = episodes_path.string() + ":" + std::to_string(i + 1);
-    const std::string key = RowKey(kEpisodesCsvHeader, episode_lines[i], where);
+// appends to `run` the episode rows of `lines` (from `path`), each the next episode of `info`,
+// and returns their keys in order
+std::vector<std::string> KeepEpisodes(const std::vector<std::string>& lines,
+                                      const std::filesystem::path& path, const BatchInfo& info,
+                                      PartialRun& run) {
+  std::vector<std::string> done;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::string where = path.string() + ":" + std::to_string(i + 1);
+    const std::string key = RowKey(kEpisodesCsvHeader, lines[i], where);
     if (done.size() >= info.episodes.size() ||
         key != EpisodeKeyText(info, info.episodes[done.size()])) {
       throw std::runtime_error(
@@ -82,23 +74,45 @@ PartialRun ScanPartialRun(const std::filesystem::path& dir, const BatchInfo& inf
           " (condition|case|agent|seed), found " + key + ": the folder holds another batch");
     }
     done.push_back(key);
-    run.episodes_csv += episode_lines[i] + "\n";
+    run.episodes_csv += lines[i] + "\n";
   }
-  run.episodes = done.size();
-  // decisions come in episode order, before their episode's row
+  return done;
+}
+
+// appends to `run` the decision rows of `lines` (from `path`) that belong to the episodes
+// `done`; decisions come in episode order, before their episode's row
+void KeepDecisions(const std::vector<std::string>& lines, const std::filesystem::path& path,
+                   const std::vector<std::string>& done, PartialRun& run) {
   std::size_t episode = 0;
-  for (std::size_t i = 1; i < decision_lines.size(); ++i) {
-    const std::string where = decisions_path.string() + ":" + std::to_string(i + 1);
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::string where = path.string() + ":" + std::to_string(i + 1);
     std::string key;
     try {
-      key = RowKey(kDecisionsCsvHeader, decision_lines[i], where);
+      key = RowKey(kDecisionsCsvHeader, lines[i], where);
     } catch (const CsvError&) {
       break;  // a row of the interrupted episode
     }
     while (episode < done.size() && done[episode] != key) ++episode;
     if (episode == done.size()) break;  // the decisions of an episode that did not finish
-    run.decisions_csv += decision_lines[i] + "\n";
+    run.decisions_csv += lines[i] + "\n";
   }
+}
+
+}  // namespace
+
+std::string PartialName(const std::string& csv_name) { return csv_name + ".partial"; }
+
+PartialRun ScanPartialRun(const std::filesystem::path& dir, const BatchInfo& info) {
+  const std::filesystem::path episodes_path = PickFile(dir, "episodes.csv");
+  const std::filesystem::path decisions_path = PickFile(dir, "decisions.csv");
+  const std::vector<std::string> episode_lines = CheckedLines(episodes_path, kEpisodesCsvHeader);
+  const std::vector<std::string> decision_lines = CheckedLines(decisions_path, kDecisionsCsvHeader);
+  PartialRun run;
+  run.episodes_csv = std::string(kEpisodesCsvHeader) + "\n";
+  run.decisions_csv = std::string(kDecisionsCsvHeader) + "\n";
+  const std::vector<std::string> done = KeepEpisodes(episode_lines, episodes_path, info, run);
+  run.episodes = done.size();
+  KeepDecisions(decision_lines, decisions_path, done, run);
   return run;
 }
 
