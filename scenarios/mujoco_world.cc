@@ -339,11 +339,12 @@ void MujocoWorld::RecordFrame(const std::string& label) {
     renderer_ = std::make_unique<sim::Renderer>(simulation_->model(), options_.frame_width,
                                                 options_.frame_height);
   }
-  frames_.push_back({renderer_->Render(simulation_->data(), options_.frame_camera), label});
+  sim::Image image = renderer_->Render(simulation_->data(), options_.frame_camera);
+  frames_.push_back({image.width, image.height, std::move(image.rgb), label});
 }
 
-std::vector<Frame> MujocoWorld::TakeFrames() {
-  std::vector<Frame> frames;
+std::vector<WorldFrame> MujocoWorld::TakeRecordedFrames() {
+  std::vector<WorldFrame> frames;
   frames.swap(frames_);
   return frames;
 }

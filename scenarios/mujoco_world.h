@@ -98,15 +98,6 @@ struct MujocoWorldOptions {
   double push_settle_time = 0.3;
 };
 
-// One rendered frame of a motion sequence (the paper's Fig. 9).
-struct Frame {
-  // The camera image: RGB, rows top to bottom.
-  sim::Image image;
-  // What the frame shows: "t=0 start" after Reset, "t=k <action>" after the k-th Apply since
-  // Reset (e.g. "t=1 Move(UR5e,P7)"), "t=k <robot> posture <name>" after a posture motion.
-  std::string label;
-};
-
 class MujocoWorld final : public World {
  public:
   // Assembles and compiles the scenario's cell (CellSpecOf) and binds each robot to it
@@ -186,17 +177,17 @@ class MujocoWorld final : public World {
 
   // Turns motion-frame recording on or off (off when the world is made). While on, Reset
   // discards the frames recorded so far and records the initial state, and every Apply and every
-  // SetPosture motion records the state after it (Frame::label), rendered from
+  // SetPosture motion records the state after it (WorldFrame::label), rendered from
   // MujocoWorldOptions::frame_camera through OSMesa (sim::Renderer, one per world, made at the
   // first frame and used on the calling thread only). Rendering reads the simulation and never
   // changes it: the physics is the same with recording on or off. A frame that cannot be
   // rendered (OSMesa not available) throws sim::SimError from the call that records it.
-  void set_record_frames(bool on) { record_frames_ = on; }
+  void set_record_frames(bool on) override { record_frames_ = on; }
   // True while frames are recorded.
   bool record_frames() const { return record_frames_; }
-  // Returns the frames recorded since the last Reset or TakeFrames, oldest first, and forgets
-  // them. Empty when recording is off.
-  std::vector<Frame> TakeFrames();
+  // Returns the frames recorded since the last Reset or call, oldest first, and forgets them
+  // (WorldFrame::label says what each shows). Empty when recording is off.
+  std::vector<WorldFrame> TakeRecordedFrames() override;
 
   // The simulation, read-only (for rendering and tests).
   const sim::Simulation& simulation() const { return *simulation_; }
@@ -256,7 +247,7 @@ class MujocoWorld final : public World {
   bool record_frames_ = false;
   // Apply calls since Reset (the t of a frame's label)
   int applied_ = 0;
-  std::vector<Frame> frames_;
+  std::vector<WorldFrame> frames_;
   // made at the first frame; declared after simulation_, so destroyed before its model
   std::unique_ptr<sim::Renderer> renderer_;
 };
