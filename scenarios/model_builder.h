@@ -8,7 +8,7 @@
 //    one posture or no event changes it, adds no component: its posture is a constant folded into
 //    B's keep-outs); one modality per component, observing it through an identity A; one control
 //    factor with Move(r, w) for w in reach(r) in grid order, then Stop(r), for each robot in order.
-//    B follows SPEC.md rules 1-5 (scenarios/rules.h). For the paper's cell this is the
+//    B follows the rules 1-5 of docs/semantics.md (scenarios/rules.h). For the paper's cell this is the
 //    3375-state, 3-modality, 20-control model of the world_ecaif_* fixtures.
 //  - Agent-centric (the baseline): the blanket drawn around one robot r. One factor, r's hand
 //    over reach(r) times the object over reach(r) plus one "outside" value (last); two

@@ -1,6 +1,6 @@
 #pragma once
 
-// The discrete transition semantics of SPEC.md section 2 (rules 1-5), written once and used by
+// The discrete transition semantics of docs/semantics.md (rules 1-5), written once and used by
 // both the generative models' B (scenarios/model_builder.h) and the symbolic world
 // (scenarios/symbolic_world.h), so that the generative model and the generative process agree
 // by construction.
@@ -47,10 +47,10 @@ struct Transition {
 DiscreteState InitialState(const Scenario& scenario, const Case& c);
 
 // True when robot r holds an object: its hand is away from home, at an object's point
-// (SPEC.md: a hand away from home at the object's `where` holds it).
+// (docs/semantics.md: a hand away from home at the object's `where` holds it).
 bool Holds(const Scenario& scenario, const DiscreteState& state, int robot);
 
-// Applies `action` to `state` (SPEC.md section 2), checking in order:
+// Applies `action` to `state` (docs/semantics.md), checking in order:
 //  1. the point is outside reach(r): nothing changes (kInfeasible);
 //  2. another present robot's hand is at the point, or the point lies in the keep-out that
 //     another present robot's posture casts on r: nothing changes (kBlocked);

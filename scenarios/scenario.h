@@ -185,7 +185,7 @@ struct Case {
 };
 
 // The agents' settings, shared by every controller. The defaults reproduce the paper
-// (SPEC.md section 2: pymdp's defaults and policy_len 4).
+// (docs/method.md: pymdp's defaults and policy_len 4).
 struct AgentSettings {
   // Planning horizon in timesteps (pymdp policy_len), >= 1.
   int policy_len = 4;

@@ -1,6 +1,6 @@
 #pragma once
 
-// The symbolic world: SPEC.md section 2's discrete semantics with no physics, the same rules
+// The symbolic world: the discrete semantics of docs/semantics.md with no physics, the same rules
 // (scenarios/rules.h) that the EC-AIF model's B is built from. Fast: thousands of episodes per
 // second, and every decision can be checked against pymdp.
 

@@ -406,7 +406,7 @@ SkillResult SkillRunner::Pick(int index, const Eigen::Vector2d& p_W, std::uint64
         [&] {
           const HandSnapshot hand = simulation_.Observe().hands[robot.hand];
           grasped = hand.holding && hand.gripper_opening > options_.min_grasp_opening;
-          // nothing between the fingers: reopen, lift, go back to rest (SPEC.md rule 5)
+          // nothing between the fingers: reopen, lift, go back to rest (docs/semantics.md, rule 5)
           if (!grasped) RunGripper(robot, robot.config.gripper_open);
           return grasped ? robot.config.lift_speed : robot.config.approach_speed;
         },

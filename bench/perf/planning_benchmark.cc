@@ -50,7 +50,7 @@ Cell& TheCell() {
   return cell;
 }
 
-// the arm of the robot named `robot` ("UR5e", "COBOTTA"), and its grasp height
+// the binding of the scenario's robot named `robot`
 const sim::RobotModel& Robot(const Cell& cell, const std::string& robot) {
   return cell.bound.robots[static_cast<std::size_t>(scenarios::FindRobot(cell.scenario, robot))];
 }
@@ -144,16 +144,25 @@ void BM_PlanMove(benchmark::State& state, const std::string& robot) {
   state.counters["goals"] = static_cast<double>(goals.size());
 }
 
-BENCHMARK_CAPTURE(BM_TopDownIk, ur5e, std::string("UR5e"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_TopDownIk, cobotta, std::string("COBOTTA"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PlanMove, ur5e, std::string("UR5e"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(50);
-BENCHMARK_CAPTURE(BM_PlanMove, cobotta, std::string("COBOTTA"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(50);
+// one IK and one planning row per robot of the scenario
+void RegisterRobotBenchmarks() {
+  for (const scenarios::Robot& robot : TheCell().scenario.robots) {
+    benchmark::RegisterBenchmark(("BM_TopDownIk/" + robot.name).c_str(), BM_TopDownIk, robot.name)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_PlanMove/" + robot.name).c_str(), BM_PlanMove, robot.name)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(50);
+  }
+}
 
 }  // namespace
 }  // namespace ecaif::sim
 
-BENCHMARK_MAIN();
+// Google Benchmark's main, with the rows of the scenario's robots registered first.
+int main(int argc, char** argv) {
+  ecaif::sim::RegisterRobotBenchmarks();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

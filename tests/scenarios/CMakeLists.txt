@@ -14,3 +14,5 @@ ecaif_add_test(ecaif_physics_fault_test SOURCES physics_fault_test.cc
 # injected faults in the MuJoCo world (slips, disturbances, planner limits; a few s of physics)
 ecaif_add_test(ecaif_mujoco_faults_test SOURCES mujoco_faults_test.cc LIBS ecaif_mujoco_world
   LABELS sim)
+# reach against physics (scenarios/reach.h): a pick at every point of the paper's cell, a few s
+ecaif_add_test(ecaif_reach_test SOURCES reach_test.cc LIBS ecaif_mujoco_world LABELS sim)

@@ -1,7 +1,6 @@
 # Tests of ecaif_sim.
 ecaif_add_test(ecaif_ik_test SOURCES ik_test.cc LIBS ecaif::sim LABELS sim)
 ecaif_add_test(ecaif_motion_planner_test SOURCES motion_planner_test.cc LIBS ecaif::sim LABELS sim)
-ecaif_add_test(ecaif_reach_test SOURCES reach_test.cc LIBS ecaif::sim ecaif::mujoco_world LABELS sim)
 ecaif_add_test(ecaif_skills_test SOURCES skills_test.cc LIBS ecaif::sim ecaif::mujoco_world LABELS sim)
 ecaif_add_test(ecaif_simulation_test SOURCES simulation_test.cc LIBS ecaif::sim ecaif::mujoco_world LABELS sim)
 ecaif_add_test(ecaif_cell_test SOURCES cell_test.cc LIBS ecaif::sim ecaif::mujoco_world LABELS sim)
