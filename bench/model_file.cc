@@ -293,9 +293,10 @@ core::AgentOptions ReadAgent(const Reader& reader, const json& agent,
       v && reader.String(*v, "agent.inference_algo") != "VANILLA") {
     reader.Fail("agent.inference_algo", "expected \"VANILLA\", found ", v->dump());
   }
-  if (const json* v = get("num_iter"))
-    options.inference.num_iter = static_cast<int>(reader.Integer(*v, "agent.num_iter"));
-  if (const json* v = get("dF_tol")) options.inference.dF_tol = reader.Number(*v, "agent.dF_tol");
+  // read for the format's sake only: pymdp 0.0.7.1's Agent constructor replaces its
+  // inference_params by the defaults (num_iter 10, dF_tol 0.001), so that is what ran
+  if (const json* v = get("num_iter")) reader.Integer(*v, "agent.num_iter");
+  if (const json* v = get("dF_tol")) reader.Number(*v, "agent.dF_tol");
   if (const json* v = get("control_fac_idx")) {
     const std::vector<int> factors = reader.Integers(*v, "agent.control_fac_idx");
     for (int f : factors) {

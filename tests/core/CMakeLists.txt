@@ -4,4 +4,5 @@ ecaif_add_test(ecaif_core_tests
     generative_model_test.cc
     planner_test.cc
     action_selection_test.cc
+    inference_test.cc
   LIBS ecaif_core ecaif_bench)

@@ -72,7 +72,8 @@ INSTANTIATE_TEST_SUITE_P(
     Pymdp, FixtureTest,
     testing::Combine(testing::Values("random_1f_L1", "random_1f_L2", "random_2f_L2_noinfogain",
                                      "random_3f_L2", "tmaze_L2", "world_baseline_ur5e_P12_L2",
-                                     "world_ecaif_P5_L1"),
+                                     "world_ecaif_P5_L1", "random_3f_L1_manyiter",
+                                     "world_ecaif_P5_L1_noisyA"),
                      testing::Values(PlannerKind::kEnumerate, PlannerKind::kTree)),
     [](const testing::TestParamInfo<FixtureTest::ParamType>& info) {
       return std::get<0>(info.param) + "_" + PlannerName(std::get<1>(info.param));
