@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/component_layout.h"
+
 namespace ecaif::bench {
 namespace {
 
@@ -350,6 +352,15 @@ ModelFile ParseModelFile(const std::string& text, const std::string& source_name
     const std::string what = e.what();
     throw ModelFileError(source_name + ": " + (what.rfind("model: ", 0) == 0 ? "" : "model.") +
                          what);
+  }
+  // optional "components": the joint state's product layout (core/component_layout.h)
+  if (model.contains("components")) {
+    const std::vector<int> sizes = reader.Integers(model["components"], "model.components");
+    try {
+      file.model.layout = core::MakeComponentLayout(file.model, sizes);
+    } catch (const std::invalid_argument& e) {
+      reader.Fail("model.components", e.what());
+    }
   }
 
   // agent options and policies

@@ -50,6 +50,8 @@ struct ModelFile {
 
 // Parses `text` (the content of a file named `source_name`, used in messages). Arrays may be
 // dense {"shape", "data"} (row-major) or sparse {"shape", "nonzeros": [[i0, .., value], ...]}.
+// An optional model.components, a list of component sizes, sets the model's component layout
+// (core::MakeComponentLayout); a layout A does not have is a ModelFileError.
 // Validates the model (core::ValidateModel) and every observation. Throws ModelFileError.
 ModelFile ParseModelFile(const std::string& text, const std::string& source_name);
 

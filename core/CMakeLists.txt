@@ -2,6 +2,7 @@
 add_library(ecaif_core
   action_selection.cc
   agent.cc
+  component_layout.cc
   expected_free_energy.cc
   generative_model.cc
   inference.cc

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "core/component_layout.h"
 #include "core/maths.h"
 
 namespace ecaif::core {
@@ -17,6 +18,14 @@ std::vector<Eigen::VectorXd> LogPreferences(const GenerativeModel& model) {
 
 std::vector<Eigen::VectorXd> PredictObservations(const GenerativeModel& model, const Belief& qs) {
   const Eigen::VectorXd joint = JointBelief(qs);
+  if (model.layout) {
+    JointSupport support;
+    support.reserve(static_cast<std::size_t>(joint.size()));
+    for (Eigen::Index s = 0; s < joint.size(); ++s) {
+      if (joint[s] != 0.0) support.emplace_back(s, joint[s]);
+    }
+    return LayoutPredictObservations(*model.layout, support);
+  }
   std::vector<Eigen::VectorXd> qo;
   qo.reserve(model.A.size());
   for (const auto& a : model.A) qo.emplace_back(a * joint);
@@ -45,6 +54,7 @@ JointSupport SupportAbove(const Eigen::VectorXd& joint, double threshold) {
 
 std::vector<Eigen::VectorXd> PredictObservations(const GenerativeModel& model,
                                                  const JointSupport& joint) {
+  if (model.layout) return LayoutPredictObservations(*model.layout, joint);
   std::vector<Eigen::VectorXd> qo;
   qo.reserve(model.A.size());
   for (std::size_t m = 0; m < model.A.size(); ++m) {
@@ -64,6 +74,7 @@ double StatesInfoGain(const GenerativeModel& model, const Belief& qs) {
 }
 
 double StatesInfoGain(const GenerativeModel& model, const JointSupport& joint) {
+  if (model.layout) return LayoutStatesInfoGain(*model.layout, joint);
   const double threshold = InfoGainThreshold();
   const std::size_t num_modalities = model.A.size();
 

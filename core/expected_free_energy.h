@@ -3,6 +3,9 @@
 // The terms of the expected free energy, one named function each (pymdp control.py).
 // pymdp scores a policy by G = expected utility + state information gain, which is the
 // NEGATIVE expected free energy; q(pi) = softmax(gamma * G + ln E). ecaif keeps that sign.
+// When the model has a component layout (GenerativeModel::layout), PredictObservations and
+// StatesInfoGain take its exact fast path (core/component_layout.h); the values agree with the
+// general path to rounding.
 
 #include <utility>
 #include <vector>

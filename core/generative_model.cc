@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/component_layout.h"
+
 namespace ecaif::core {
 namespace {
 
@@ -162,6 +164,7 @@ void ValidateModel(const GenerativeModel& model, double tolerance) {
       Fail("E: entry ", i, " is ", model.E[i], ", expected a finite probability >= 0");
     }
   }
+  if (model.layout) ValidateLayout(model, *model.layout);
 }
 
 void ValidateObservation(const GenerativeModel& model, const Observation& obs) {

@@ -8,6 +8,7 @@
 // Observations come in M modalities of sizes num_obs[m].
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,9 @@ inline constexpr int kMissingObservation = -1;
 // One control per factor: action[f] in [0, num_controls(f)).
 using Action = std::vector<int>;
 
+// The optional product structure of the joint state (core/component_layout.h).
+struct ComponentLayout;
+
 struct GenerativeModel {
   // Sizes of the hidden-state factors, F >= 1 entries, each >= 1.
   std::vector<int> num_states;
@@ -53,6 +57,11 @@ struct GenerativeModel {
   std::vector<std::string> factor_names;
   std::vector<std::string> modality_names;
   std::vector<std::vector<std::string>> control_names;  // [f][u]
+  // Optional: the joint state as a product of one component per modality, modality m reading
+  // component m only (see core/component_layout.h; made by MakeComponentLayout from A). When
+  // set, the expected free energy takes the exact fast path through it; when null, the general
+  // path. Shared and immutable, so copies of a model share it; remake it if A changes.
+  std::shared_ptr<const ComponentLayout> layout;
 };
 
 // Returns the number of controls of factor f (B[f].size()).

@@ -5,4 +5,5 @@ ecaif_add_test(ecaif_core_tests
     planner_test.cc
     action_selection_test.cc
     inference_test.cc
+    component_layout_test.cc
   LIBS ecaif_core ecaif_bench)

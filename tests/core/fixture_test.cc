@@ -8,6 +8,7 @@
 
 #include "bench/model_file.h"
 #include "core/agent.h"
+#include "core/component_layout.h"
 
 namespace ecaif::core {
 namespace {
@@ -30,11 +31,15 @@ void ExpectNear(const std::vector<Eigen::VectorXd>& actual,
   }
 }
 
-class FixtureTest : public testing::TestWithParam<std::tuple<std::string, PlannerKind>> {};
+// (fixture name, planner, whether the model gets its component layout: the world_ecaif
+// fixtures are 15 x 15 x 15 products with modality m reading component m)
+class FixtureTest : public testing::TestWithParam<std::tuple<std::string, PlannerKind, bool>> {};
 
 TEST_P(FixtureTest, ReproducesPymdpStepByStep) {
-  const auto& [name, planner] = GetParam();
-  const bench::ModelFile file = bench::LoadModelFile("tests/testdata/pymdp/" + name + ".json");
+  const auto& [name, planner, with_layout] = GetParam();
+  bench::ModelFile file = bench::LoadModelFile("tests/testdata/pymdp/" + name + ".json");
+  ASSERT_EQ(file.model.layout, nullptr);
+  if (with_layout) file.model.layout = MakeComponentLayout(file.model, {15, 15, 15});
   AgentOptions options = file.options;
   options.planner.kind = planner;
 
@@ -74,9 +79,19 @@ INSTANTIATE_TEST_SUITE_P(
                                      "random_3f_L2", "tmaze_L2", "world_baseline_ur5e_P12_L2",
                                      "world_ecaif_P5_L1", "random_3f_L1_manyiter",
                                      "world_ecaif_P5_L1_noisyA"),
-                     testing::Values(PlannerKind::kEnumerate, PlannerKind::kTree)),
+                     testing::Values(PlannerKind::kEnumerate, PlannerKind::kTree),
+                     testing::Values(false)),
     [](const testing::TestParamInfo<FixtureTest::ParamType>& info) {
       return std::get<0>(info.param) + "_" + PlannerName(std::get<1>(info.param));
+    });
+
+INSTANTIATE_TEST_SUITE_P(
+    PymdpLayout, FixtureTest,
+    testing::Combine(testing::Values("world_ecaif_P5_L1", "world_ecaif_P5_L1_noisyA"),
+                     testing::Values(PlannerKind::kEnumerate, PlannerKind::kTree),
+                     testing::Values(true)),
+    [](const testing::TestParamInfo<FixtureTest::ParamType>& info) {
+      return std::get<0>(info.param) + "_" + PlannerName(std::get<1>(info.param)) + "_layout";
     });
 
 }  // namespace

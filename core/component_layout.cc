@@ -1,0 +1,341 @@
+#include "core/component_layout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+#include "core/maths.h"
+
+namespace ecaif::core {
+namespace {
+
+// Throws std::invalid_argument with `message`.
+[[noreturn]] void Fail(const std::string& message) { throw std::invalid_argument(message); }
+
+// Returns the nonzero values of column `col` of `m`, sorted increasingly.
+std::vector<double> SortedColumnValues(const SparseMatrix& m, Eigen::Index col) {
+  std::vector<double> values;
+  for (SparseMatrix::InnerIterator it(m, col); it; ++it) {
+    if (it.value() != 0.0) values.push_back(it.value());
+  }
+  std::sort(values.begin(), values.end());
+  return values;
+}
+
+// Returns true when column `col` of `a` and column `k` of `compact` hold the same nonzero
+// entries at the same rows, bit for bit.
+bool SameColumn(const SparseMatrix& a, Eigen::Index col, const SparseMatrix& compact,
+                Eigen::Index k) {
+  SparseMatrix::InnerIterator x(a, col);
+  SparseMatrix::InnerIterator y(compact, k);
+  while (true) {
+    while (x && x.value() == 0.0) ++x;
+    while (y && y.value() == 0.0) ++y;
+    if (!x || !y) return !x && !y;
+    if (x.row() != y.row() || x.value() != y.value()) return false;
+    ++x;
+    ++y;
+  }
+}
+
+// Returns sum_o p(o) log(p(o) + exp(-16)) over the joint outcomes whose probability is the
+// product of one entry of each list (modality order), the per-state term of spm_MDP_G.
+double NegativeOutcomeEntropy(const std::vector<const std::vector<double>*>& lists) {
+  std::vector<double> products(1, 1.0);
+  std::vector<double> next;
+  for (const std::vector<double>* list : lists) {
+    next.clear();
+    next.reserve(products.size() * list->size());
+    for (double p : products) {
+      for (double v : *list) next.push_back(p * v);
+    }
+    products.swap(next);
+  }
+  const double threshold = InfoGainThreshold();
+  double total = 0.0;
+  for (double p : products) total += p * std::log(p + threshold);
+  return total;
+}
+
+// Returns the component value of flat joint state `s` in component m.
+int ComponentValue(const ComponentLayout& layout, std::size_t m, std::size_t s) {
+  return static_cast<int>((s / layout.strides[m]) % static_cast<std::size_t>(layout.sizes[m]));
+}
+
+// Returns sum_i x_i log(x_i + 1e-16) over the positive entries of `x`.
+double NegativeEntropy(const double* x, std::size_t n) {
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (x[i] > 0.0) total += x[i] * std::log(x[i] + kLogEpsilon);
+  }
+  return total;
+}
+
+// Contracts axis m of the C-order tensor `in` of shape `dims` with a_m (num_obs x dims[m]) into
+// `out` (shape dims with dims[m] replaced by num_obs), dense or sparse by a_m's density.
+void ContractAxis(const ComponentLayout& layout, std::size_t m, const std::vector<int>& dims,
+                  const Eigen::VectorXd& in, Eigen::VectorXd& out) {
+  Eigen::Index pre = 1;
+  for (std::size_t j = 0; j < m; ++j) pre *= dims[j];
+  Eigen::Index post = 1;
+  for (std::size_t j = m + 1; j < dims.size(); ++j) post *= dims[j];
+  const Eigen::Index c = dims[m];
+  const SparseMatrix& sparse = layout.likelihood[m];
+  const Eigen::Index n = sparse.rows();
+  out.setZero(pre * n * post);
+  // a dense product pays n per input entry, the sparse loop about 3 per nonzero
+  const bool dense = 3 * layout.max_nonzeros[m] >= n;
+  if (dense) {
+    const Eigen::MatrixXd& a = layout.dense_likelihood[m];
+    if (post == 1) {
+      Eigen::Map<const Eigen::MatrixXd> x(in.data(), c, pre);
+      Eigen::Map<Eigen::MatrixXd> y(out.data(), n, pre);
+      y.noalias() = a * x;
+      return;
+    }
+    for (Eigen::Index p = 0; p < pre; ++p) {
+      Eigen::Map<const Eigen::MatrixXd> x(in.data() + p * c * post, post, c);
+      Eigen::Map<Eigen::MatrixXd> y(out.data() + p * n * post, post, n);
+      y.noalias() = x * a.transpose();
+    }
+    return;
+  }
+  for (Eigen::Index p = 0; p < pre; ++p) {
+    for (Eigen::Index k = 0; k < c; ++k) {
+      const double* x = in.data() + (p * c + k) * post;
+      for (SparseMatrix::InnerIterator it(sparse, k); it; ++it) {
+        double* y = out.data() + (p * n + it.row()) * post;
+        const double v = it.value();
+        for (Eigen::Index r = 0; r < post; ++r) y[r] += v * x[r];
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void ValidateLayout(const GenerativeModel& model, const ComponentLayout& layout) {
+  const std::size_t num_modalities = model.num_obs.size();
+  if (layout.sizes.size() != num_modalities) {
+    Fail("layout: has " + std::to_string(layout.sizes.size()) + " components, expected " +
+         std::to_string(num_modalities) + " (one per modality)");
+  }
+  std::size_t product = 1;
+  for (std::size_t m = 0; m < num_modalities; ++m) {
+    if (layout.sizes[m] < 1) {
+      Fail("layout: component " + std::to_string(m) + " has size " +
+           std::to_string(layout.sizes[m]) + ", expected >= 1");
+    }
+    product *= static_cast<std::size_t>(layout.sizes[m]);
+    if (product > NumJointStates(model.num_states)) break;
+  }
+  if (product != NumJointStates(model.num_states)) {
+    Fail("layout: the components' sizes multiply to " + std::to_string(product) +
+         ", expected the " + std::to_string(NumJointStates(model.num_states)) + " joint states");
+  }
+  if (layout.likelihood.size() != num_modalities ||
+      layout.dense_likelihood.size() != num_modalities || layout.strides.size() != num_modalities ||
+      layout.max_nonzeros.size() != num_modalities ||
+      static_cast<std::size_t>(layout.expected_log_likelihood.size()) != product) {
+    Fail("layout: its tables do not match its components (make it with MakeComponentLayout)");
+  }
+  for (std::size_t m = 0; m < num_modalities; ++m) {
+    if (layout.likelihood[m].rows() != model.num_obs[m] ||
+        layout.likelihood[m].cols() != layout.sizes[m]) {
+      Fail("layout: likelihood[" + std::to_string(m) + "] is " +
+           std::to_string(layout.likelihood[m].rows()) + " x " +
+           std::to_string(layout.likelihood[m].cols()) + ", expected " +
+           std::to_string(model.num_obs[m]) + " x " + std::to_string(layout.sizes[m]));
+    }
+  }
+}
+
+std::shared_ptr<const ComponentLayout> MakeComponentLayout(const GenerativeModel& model,
+                                                           const std::vector<int>& sizes) {
+  const std::size_t num_modalities = model.num_obs.size();
+  if (model.A.size() != num_modalities) {
+    Fail("layout: the model has " + std::to_string(model.A.size()) + " A matrices for " +
+         std::to_string(num_modalities) + " modalities");
+  }
+  auto layout = std::make_shared<ComponentLayout>();
+  layout->sizes = sizes;
+  layout->strides.assign(sizes.size(), 1);
+  for (std::size_t m = sizes.size(); m-- > 1;) {
+    layout->strides[m - 1] = layout->strides[m] * static_cast<std::size_t>(std::max(sizes[m], 1));
+  }
+  const std::size_t num_states = NumJointStates(model.num_states);
+  // the shape checks of ValidateLayout, before any table is read
+  layout->likelihood.resize(num_modalities);
+  layout->dense_likelihood.resize(num_modalities);
+  layout->max_nonzeros.assign(num_modalities, 0);
+  layout->expected_log_likelihood.resize(static_cast<Eigen::Index>(num_states));
+  for (std::size_t m = 0; m < num_modalities && m < sizes.size(); ++m) {
+    layout->likelihood[m].resize(model.num_obs[m], std::max(sizes[m], 1));
+  }
+  ValidateLayout(model, *layout);
+
+  for (std::size_t m = 0; m < num_modalities; ++m) {
+    const SparseMatrix& a = model.A[m];
+    if (a.rows() != model.num_obs[m] || static_cast<std::size_t>(a.cols()) != num_states) {
+      Fail("layout: A[" + std::to_string(m) + "] is not num_obs x joint states");
+    }
+    // a_m from the states whose other components are all 0
+    std::vector<Eigen::Triplet<double>> triplets;
+    for (int k = 0; k < sizes[m]; ++k) {
+      const auto col = static_cast<Eigen::Index>(static_cast<std::size_t>(k) * layout->strides[m]);
+      for (SparseMatrix::InnerIterator it(a, col); it; ++it) {
+        if (it.value() != 0.0) triplets.emplace_back(static_cast<int>(it.row()), k, it.value());
+      }
+    }
+    SparseMatrix compact(model.num_obs[m], sizes[m]);
+    compact.setFromTriplets(triplets.begin(), triplets.end());
+    compact.makeCompressed();
+    for (std::size_t s = 0; s < num_states; ++s) {
+      const int k = ComponentValue(*layout, m, s);
+      if (!SameColumn(a, static_cast<Eigen::Index>(s), compact, k)) {
+        Fail("layout: A[" + std::to_string(m) + "] column " + std::to_string(s) +
+             " differs from the column of its component value " + std::to_string(k) + " (state " +
+             std::to_string(static_cast<std::size_t>(k) * layout->strides[m]) + "), so modality " +
+             std::to_string(m) + " does not read component " + std::to_string(m) + " only");
+      }
+    }
+    for (int k = 0; k < sizes[m]; ++k) {
+      layout->max_nonzeros[m] =
+          std::max(layout->max_nonzeros[m], static_cast<int>(compact.col(k).nonZeros()));
+    }
+    layout->dense_likelihood[m] = Eigen::MatrixXd(compact);
+    layout->likelihood[m] = std::move(compact);
+  }
+
+  // the per-state term depends only on the multiset of each modality's column values, so
+  // columns with equal sorted values share one class and each class tuple is expanded once
+  std::vector<std::vector<std::vector<double>>> class_values(num_modalities);
+  std::vector<std::vector<std::size_t>> class_of(num_modalities);
+  for (std::size_t m = 0; m < num_modalities; ++m) {
+    std::map<std::vector<double>, std::size_t> classes;
+    for (int k = 0; k < sizes[m]; ++k) {
+      std::vector<double> values = SortedColumnValues(layout->likelihood[m], k);
+      auto [it, added] = classes.emplace(values, class_values[m].size());
+      if (added) class_values[m].push_back(std::move(values));
+      class_of[m].push_back(it->second);
+    }
+  }
+  std::unordered_map<std::uint64_t, double> by_tuple;
+  std::vector<const std::vector<double>*> lists(num_modalities);
+  for (std::size_t s = 0; s < num_states; ++s) {
+    std::uint64_t key = 0;
+    for (std::size_t m = 0; m < num_modalities; ++m) {
+      const std::size_t cls = class_of[m][static_cast<std::size_t>(ComponentValue(*layout, m, s))];
+      key = key * class_values[m].size() + cls;
+      lists[m] = &class_values[m][cls];
+    }
+    auto it = by_tuple.find(key);
+    if (it == by_tuple.end()) it = by_tuple.emplace(key, NegativeOutcomeEntropy(lists)).first;
+    layout->expected_log_likelihood[static_cast<Eigen::Index>(s)] = it->second;
+  }
+  return layout;
+}
+
+std::vector<Eigen::VectorXd> LayoutPredictObservations(const ComponentLayout& layout,
+                                                       const JointSupport& joint) {
+  const std::size_t num_modalities = layout.sizes.size();
+  std::vector<Eigen::VectorXd> marginals;
+  for (int size : layout.sizes) marginals.push_back(Eigen::VectorXd::Zero(size));
+  for (const auto& [s, q] : joint) {
+    for (std::size_t m = 0; m < num_modalities; ++m) {
+      marginals[m][ComponentValue(layout, m, static_cast<std::size_t>(s))] += q;
+    }
+  }
+  std::vector<Eigen::VectorXd> qo;
+  qo.reserve(num_modalities);
+  for (std::size_t m = 0; m < num_modalities; ++m)
+    qo.emplace_back(layout.likelihood[m] * marginals[m]);
+  return qo;
+}
+
+double LayoutStatesInfoGain(const ComponentLayout& layout, const JointSupport& joint) {
+  const double threshold = InfoGainThreshold();
+  const std::size_t num_modalities = layout.sizes.size();
+  const auto num_states = static_cast<std::size_t>(layout.expected_log_likelihood.size());
+
+  double expected_log_likelihood = 0.0;
+  std::size_t support = 0;
+  for (const auto& [s, q] : joint) {
+    if (!(q > threshold)) continue;
+    expected_log_likelihood += q * layout.expected_log_likelihood[s];
+    ++support;
+  }
+  if (support == 0) return 0.0;
+
+  // the cost of expanding each state's outcomes against that of contracting a dense tensor
+  double per_state = 1.0;
+  for (int nonzeros : layout.max_nonzeros) per_state *= static_cast<double>(nonzeros);
+  const double direct = static_cast<double>(support) * (per_state + 1.0) *
+                        std::log2(static_cast<double>(support) * per_state + 2.0);
+  std::vector<int> dims = layout.sizes;
+  double contract = static_cast<double>(num_states);
+  for (std::size_t m = 0; m < num_modalities; ++m) {
+    double size = 1.0;
+    for (int d : dims) size *= static_cast<double>(d);
+    contract += size * std::min<double>(layout.max_nonzeros[m] * 3.0, layout.likelihood[m].rows());
+    dims[m] = static_cast<int>(layout.likelihood[m].rows());
+  }
+
+  double outcome_negative_entropy = 0.0;
+  if (direct <= contract) {
+    // every state's joint outcomes as (C-order index over modalities, probability)
+    std::vector<std::pair<std::size_t, double>> predicted;
+    std::vector<std::pair<std::size_t, double>> outcomes;
+    std::vector<std::pair<std::size_t, double>> next;
+    for (const auto& [s, q] : joint) {
+      if (!(q > threshold)) continue;
+      outcomes.assign(1, {0, q});
+      for (std::size_t m = 0; m < num_modalities; ++m) {
+        const SparseMatrix& a = layout.likelihood[m];
+        const int k = ComponentValue(layout, m, static_cast<std::size_t>(s));
+        next.clear();
+        for (const auto& [index, p] : outcomes) {
+          for (SparseMatrix::InnerIterator it(a, k); it; ++it) {
+            next.emplace_back(
+                index * static_cast<std::size_t>(a.rows()) + static_cast<std::size_t>(it.row()),
+                p * it.value());
+          }
+        }
+        outcomes.swap(next);
+      }
+      predicted.insert(predicted.end(), outcomes.begin(), outcomes.end());
+    }
+    std::sort(predicted.begin(), predicted.end(),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (std::size_t i = 0; i < predicted.size();) {
+      double total = 0.0;
+      const std::size_t index = predicted[i].first;
+      for (; i < predicted.size() && predicted[i].first == index; ++i) total += predicted[i].second;
+      if (total > 0.0) outcome_negative_entropy += total * std::log(total + kLogEpsilon);
+    }
+  } else {
+    // the belief above the threshold as a dense tensor, contracted with a_m along axis m
+    Eigen::VectorXd tensor = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(num_states));
+    for (const auto& [s, q] : joint) {
+      if (q > threshold) tensor[s] = q;
+    }
+    Eigen::VectorXd next;
+    dims = layout.sizes;
+    for (std::size_t m = 0; m < num_modalities; ++m) {
+      ContractAxis(layout, m, dims, tensor, next);
+      dims[m] = static_cast<int>(layout.likelihood[m].rows());
+      tensor.swap(next);
+    }
+    outcome_negative_entropy =
+        NegativeEntropy(tensor.data(), static_cast<std::size_t>(tensor.size()));
+  }
+  return expected_log_likelihood - outcome_negative_entropy;
+}
+
+}  // namespace ecaif::core

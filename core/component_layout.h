@@ -1,0 +1,67 @@
+#pragma once
+
+// The optional product structure of a model's joint state, and the exact fast path of the
+// expected free energy it allows.
+//
+// A component layout says that the flat joint state (over all factors, C order) is itself the
+// C-order product of M components of sizes sizes[0..M-1] (the first slowest), one per modality,
+// and that modality m reads component m only: A[m](o, s) = a_m(o, k_m(s)), with k_m(s) the value
+// of component m in joint state s. The EC-AIF models of scenarios/model_builder.h have this
+// shape (one component per `what`, identity or noisy-identity A).
+//
+// With it, the predicted joint outcome distribution of a belief is the belief contracted with
+// each a_m one axis at a time (about S x sum_m num_obs[m] operations instead of S x
+// prod_m num_obs[m]), and the per-state term sum_o p(o|s) log(p(o|s) + exp(-16)) of pymdp's
+// spm_MDP_G, which depends on A only, is computed once when the layout is made.
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "core/expected_free_energy.h"
+#include "core/generative_model.h"
+
+namespace ecaif::core {
+
+struct ComponentLayout {
+  // Component sizes, one per modality, the first slowest; their product is the number of flat
+  // joint states.
+  std::vector<int> sizes;
+  // strides[m]: the flat-index step of component m (product of the later components' sizes).
+  std::vector<std::size_t> strides;
+  // likelihood[m]: num_obs[m] x sizes[m], column k = p(o_m | component m has value k).
+  std::vector<SparseMatrix> likelihood;
+  // The same matrices dense, for the contraction of dense beliefs.
+  std::vector<Eigen::MatrixXd> dense_likelihood;
+  // max_nonzeros[m]: the largest number of nonzero entries in a column of likelihood[m].
+  std::vector<int> max_nonzeros;
+  // Per flat joint state s: sum over joint outcomes o (all modalities) with p(o|s) > 0 of
+  // p(o|s) log(p(o|s) + exp(-16)), where p(o|s) = prod_m a_m(o_m, k_m(s)). At most 0.
+  Eigen::VectorXd expected_log_likelihood;
+};
+
+// Returns the layout of `model` with component sizes `sizes` (one per modality, product equal
+// to the number of flat joint states), reading a_m off A[m] and checking that every column of
+// A[m] equals the column of its state's component value exactly. Throws std::invalid_argument
+// naming the modality and the first column that does not fit. The result is immutable and may
+// be shared by copies of the model; A must not change afterwards (make a new layout if it does).
+std::shared_ptr<const ComponentLayout> MakeComponentLayout(const GenerativeModel& model,
+                                                           const std::vector<int>& sizes);
+
+// Throws std::invalid_argument unless `layout` has one component per modality of `model`,
+// sizes whose product is the number of flat joint states, and matrices of matching shapes.
+void ValidateLayout(const GenerativeModel& model, const ComponentLayout& layout);
+
+// Returns qo[m] = A[m] q for a sparse joint belief through the layout: the marginal of
+// component m times a_m. Equal to the general PredictObservations up to rounding.
+std::vector<Eigen::VectorXd> LayoutPredictObservations(const ComponentLayout& layout,
+                                                       const JointSupport& joint);
+
+// Returns StatesInfoGain (pymdp spm_MDP_G, see expected_free_energy.h) of a sparse joint belief
+// through the layout: the states with q(s) > exp(-16) enter both terms, as in pymdp; the
+// expected log-likelihood is their q-weighted precomputed per-state term, and the predicted
+// joint outcome is either expanded per state or contracted axis by axis, whichever is cheaper.
+// Equal to the general path within rounding (about 1e-15 relative).
+double LayoutStatesInfoGain(const ComponentLayout& layout, const JointSupport& joint);
+
+}  // namespace ecaif::core

@@ -1,0 +1,246 @@
+// The component layout's fast path against the general path on seeded random structured models:
+// predicted observations, state information gain (both the per-state expansion and the axis
+// contraction, with beliefs straddling pymdp's exp(-16) support threshold) and whole policy
+// posteriors with both planners; and the layout's checks of A.
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/component_layout.h"
+#include "core/expected_free_energy.h"
+#include "core/inference.h"
+#include "core/maths.h"
+#include "core/planner.h"
+
+namespace ecaif::core {
+namespace {
+
+// Kinds of per-component likelihood a_m.
+enum class Likelihood { kDense, kNoisyIdentity, kOneHot, kSparse };
+
+// Returns a column-stochastic n x c matrix of the given kind.
+Eigen::MatrixXd RandomLikelihood(int n, int c, Likelihood kind, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> uniform(0.01, 1.0);
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, c);
+  for (int k = 0; k < c; ++k) {
+    switch (kind) {
+      case Likelihood::kDense:
+        for (int o = 0; o < n; ++o) a(o, k) = uniform(rng);
+        break;
+      case Likelihood::kNoisyIdentity:
+        for (int o = 0; o < n; ++o) a(o, k) = o == k % n ? 0.95 : 0.05 / std::max(n - 1, 1);
+        break;
+      case Likelihood::kOneHot:
+        a(pick(rng), k) = 1.0;
+        break;
+      case Likelihood::kSparse:
+        a(pick(rng), k) += uniform(rng);
+        a(pick(rng), k) += uniform(rng);
+        break;
+    }
+    a.col(k) /= a.col(k).sum();
+  }
+  return a;
+}
+
+// A random model whose joint state is the product of `sizes`, modality m reading component m
+// through a_m. With `factors_are_components` every component is its own hidden-state factor,
+// otherwise the model has one factor over the whole product.
+GenerativeModel StructuredModel(const std::vector<int>& sizes, const std::vector<int>& num_obs,
+                                const std::vector<Likelihood>& kinds, bool factors_are_components,
+                                std::mt19937_64& rng) {
+  GenerativeModel model;
+  model.num_states =
+      factors_are_components ? sizes : std::vector<int>{static_cast<int>(NumJointStates(sizes))};
+  model.num_obs = num_obs;
+  const std::size_t joint = NumJointStates(sizes);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (std::size_t m = 0; m < sizes.size(); ++m) {
+    const Eigen::MatrixXd a = RandomLikelihood(num_obs[m], sizes[m], kinds[m], rng);
+    Eigen::MatrixXd full(num_obs[m], static_cast<Eigen::Index>(joint));
+    for (std::size_t s = 0; s < joint; ++s) {
+      full.col(static_cast<Eigen::Index>(s)) = a.col(StateTuple(sizes, s)[m]);
+    }
+    model.A.push_back(ToSparse(full));
+    Eigen::VectorXd c(num_obs[m]);
+    for (int i = 0; i < num_obs[m]; ++i) c[i] = normal(rng);
+    model.C.push_back(c);
+  }
+  std::uniform_int_distribution<int> controls(1, 3);
+  for (int n : model.num_states) {
+    std::vector<SparseMatrix> b;
+    const int count = controls(rng);
+    for (int u = 0; u < count; ++u) {
+      // deterministic moves, the builders' kind of B
+      b.push_back(ToSparse(RandomLikelihood(n, n, Likelihood::kOneHot, rng)));
+    }
+    model.B.push_back(std::move(b));
+    model.D.push_back(Eigen::VectorXd::Constant(n, 1.0 / n));
+  }
+  ValidateModel(model);
+  return model;
+}
+
+// Returns a random sparse joint belief over `joint` states of one of several shapes: dense,
+// a few states, or entries placed just above and below exp(-16).
+JointSupport RandomJoint(std::size_t joint, int shape, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::vector<double> q(joint, 0.0);
+  const double threshold = InfoGainThreshold();
+  if (shape == 0) {
+    for (double& x : q) x = uniform(rng);
+  } else if (shape == 1) {
+    for (int i = 0; i < 3; ++i)
+      q[std::uniform_int_distribution<std::size_t>(0, joint - 1)(rng)] = 1;
+  } else {
+    q[0] = 1.0;
+    for (std::size_t s = 1; s < joint; ++s) {
+      q[s] = threshold * (s % 2 == 0 ? 1.0 + 1e-9 : 1.0 - 1e-9) * (s % 3 == 0 ? 1.0 : 0.0);
+    }
+  }
+  double total = 0.0;
+  for (double x : q) total += x;
+  JointSupport support;
+  for (std::size_t s = 0; s < joint; ++s) {
+    // the tail keeps its position relative to the threshold after normalising
+    const double value = shape == 2 && s > 0 ? q[s] : q[s] / total;
+    if (value != 0.0) support.emplace_back(static_cast<Eigen::Index>(s), value);
+  }
+  return support;
+}
+
+struct Spec {
+  std::vector<int> sizes, num_obs;
+  std::vector<Likelihood> kinds;
+};
+
+const std::vector<Spec>& Specs() {
+  static const std::vector<Spec> specs = {
+      {{3, 4, 2}, {3, 4, 2}, {Likelihood::kDense, Likelihood::kNoisyIdentity, Likelihood::kOneHot}},
+      {{5, 5}, {5, 5}, {Likelihood::kNoisyIdentity, Likelihood::kNoisyIdentity}},
+      {{2, 3, 2, 3},
+       {4, 2, 3, 3},
+       {Likelihood::kSparse, Likelihood::kDense, Likelihood::kOneHot, Likelihood::kSparse}},
+      {{6, 4}, {2, 7}, {Likelihood::kOneHot, Likelihood::kDense}},
+      {{7}, {7}, {Likelihood::kNoisyIdentity}},
+  };
+  return specs;
+}
+
+TEST(ComponentLayoutTest, FastPathEqualsGeneralPath) {
+  std::mt19937_64 rng(77);
+  double largest = 0.0;
+  int checks = 0;
+  for (const Spec& spec : Specs()) {
+    for (const bool factors : {false, true}) {
+      GenerativeModel general = StructuredModel(spec.sizes, spec.num_obs, spec.kinds, factors, rng);
+      GenerativeModel fast = general;
+      fast.layout = MakeComponentLayout(fast, spec.sizes);
+      ValidateModel(fast);
+      const std::size_t joint = NumJointStates(spec.sizes);
+      for (int trial = 0; trial < 9; ++trial) {
+        const JointSupport q = RandomJoint(joint, trial % 3, rng);
+        const double expected = StatesInfoGain(general, q);
+        const double actual = StatesInfoGain(fast, q);
+        EXPECT_NEAR(actual, expected, 1e-12 * std::max(1.0, std::abs(expected)));
+        largest = std::max(largest, std::abs(actual - expected));
+        const auto qo_general = PredictObservations(general, q);
+        const auto qo_fast = PredictObservations(fast, q);
+        for (std::size_t m = 0; m < qo_general.size(); ++m) {
+          EXPECT_LT((qo_general[m] - qo_fast[m]).cwiseAbs().maxCoeff(), 1e-14);
+        }
+        ++checks;
+      }
+    }
+  }
+  EXPECT_EQ(checks, 90);
+  RecordProperty("largest_difference", std::to_string(largest));
+}
+
+TEST(ComponentLayoutTest, ThresholdIsPymdps) {
+  // one state holds the mass, the others sit just above or below exp(-16): only those above
+  // may enter, on both paths, so the gain differs from that of the one state alone
+  std::mt19937_64 rng(3);
+  const Spec& spec = Specs()[1];
+  GenerativeModel general = StructuredModel(spec.sizes, spec.num_obs, spec.kinds, false, rng);
+  GenerativeModel fast = general;
+  fast.layout = MakeComponentLayout(fast, spec.sizes);
+  const double threshold = InfoGainThreshold();
+  const JointSupport above = {
+      {0, 1.0 - 2 * threshold}, {7, threshold * (1 + 1e-6)}, {13, threshold * (1 + 1e-6)}};
+  const JointSupport below = {{0, 1.0 - 2 * threshold}, {7, threshold}, {13, threshold}};
+  EXPECT_NEAR(StatesInfoGain(fast, above), StatesInfoGain(general, above), 1e-15);
+  EXPECT_NEAR(StatesInfoGain(fast, below), StatesInfoGain(general, below), 1e-15);
+  EXPECT_NE(StatesInfoGain(fast, above), StatesInfoGain(fast, below));
+  // a state at exactly the threshold is left out, so `below` is the one-state gain
+  EXPECT_EQ(StatesInfoGain(fast, below),
+            StatesInfoGain(fast, JointSupport{{0, 1.0 - 2 * threshold}}));
+}
+
+TEST(ComponentLayoutTest, PoliciesEqualWithBothPlanners) {
+  std::mt19937_64 rng(11);
+  double largest_g = 0.0;
+  double largest_q = 0.0;
+  for (const Spec& spec : Specs()) {
+    for (const bool factors : {false, true}) {
+      GenerativeModel general = StructuredModel(spec.sizes, spec.num_obs, spec.kinds, factors, rng);
+      GenerativeModel fast = general;
+      fast.layout = MakeComponentLayout(fast, spec.sizes);
+      Observation obs;
+      for (int o : spec.num_obs) obs.push_back(std::uniform_int_distribution<int>(0, o - 1)(rng));
+      const Belief qs = InferStates(general, obs, general.D);
+      for (int horizon = 1; horizon <= 3; ++horizon) {
+        PlannerOptions options;
+        options.policy_len = horizon;
+        options.kind = PlannerKind::kEnumerate;
+        const PolicyPosterior reference = InferPolicies(general, qs, options);
+        for (const PlannerKind kind : {PlannerKind::kEnumerate, PlannerKind::kTree}) {
+          options.kind = kind;
+          const PolicyPosterior posterior = InferPolicies(fast, qs, options);
+          ASSERT_EQ(posterior.G.size(), reference.G.size());
+          const double dg = (posterior.G - reference.G).cwiseAbs().maxCoeff();
+          const double dq = (posterior.q_pi - reference.q_pi).cwiseAbs().maxCoeff();
+          EXPECT_LT(dg, 1e-9);
+          EXPECT_LT(dq, 1e-9);
+          largest_g = std::max(largest_g, dg);
+          largest_q = std::max(largest_q, dq);
+        }
+      }
+    }
+  }
+  RecordProperty("largest_G_difference", std::to_string(largest_g));
+  RecordProperty("largest_q_pi_difference", std::to_string(largest_q));
+}
+
+TEST(ComponentLayoutTest, RejectsLayoutsThatADoesNotHave) {
+  std::mt19937_64 rng(5);
+  const Spec& spec = Specs()[0];
+  GenerativeModel model = StructuredModel(spec.sizes, spec.num_obs, spec.kinds, false, rng);
+  EXPECT_NO_THROW(MakeComponentLayout(model, spec.sizes));
+  // wrong count and wrong product
+  EXPECT_THROW(MakeComponentLayout(model, {3, 8}), std::invalid_argument);
+  EXPECT_THROW(MakeComponentLayout(model, {3, 4, 3}), std::invalid_argument);
+  // modality 0 made to depend on another component in one column: state 5 = (0, 2, 1)
+  Eigen::MatrixXd a0 = Eigen::MatrixXd(model.A[0]);
+  a0.col(5) = Eigen::VectorXd::Constant(3, 1.0 / 3);
+  model.A[0] = ToSparse(a0);
+  try {
+    MakeComponentLayout(model, spec.sizes);
+    ADD_FAILURE() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("A[0] column 5 "), std::string::npos) << e.what();
+  }
+  // a layout left from before A changed shape is caught by ValidateModel
+  GenerativeModel other = StructuredModel(spec.sizes, spec.num_obs, spec.kinds, false, rng);
+  other.layout = MakeComponentLayout(other, spec.sizes);
+  other.num_obs[1] += 1;
+  other.A[1] = ToSparse(Eigen::MatrixXd::Constant(other.num_obs[1], 24, 1.0 / other.num_obs[1]));
+  other.C[1] = Eigen::VectorXd::Zero(other.num_obs[1]);
+  EXPECT_THROW(ValidateModel(other), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ecaif::core
