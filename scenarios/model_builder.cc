@@ -8,6 +8,7 @@
 #include <Eigen/SparseCore>
 
 #include "core/check.h"
+#include "core/component_layout.h"
 
 namespace ecaif::scenarios {
 namespace {
@@ -138,6 +139,7 @@ void Assemble(const Scenario& s, const Case& c, ControllerModel* cm) {
     model.A.push_back(std::move(A));
     model.modality_names.push_back(ComponentName(s, comp));
   }
+  model.layout = core::MakeComponentLayout(model, sizes);
 
   // B: rules 1-5 per control (eq. 3: Move/Stop per controller)
   model.B.assign(1, {});
