@@ -63,18 +63,22 @@ double NegativeOutcomeEntropy(const std::vector<const std::vector<double>*>& lis
   return total;
 }
 
-// Returns the component value of flat joint state `s` in component m.
+// Returns the component value of flat joint state `s` in component m, from the strides.
 int ComponentValue(const ComponentLayout& layout, std::size_t m, std::size_t s) {
   return static_cast<int>((s / layout.strides[m]) % static_cast<std::size_t>(layout.sizes[m]));
 }
 
-// Returns sum_i x_i log(x_i + 1e-16) over the positive entries of `x`.
-double NegativeEntropy(const double* x, std::size_t n) {
-  double total = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (x[i] > 0.0) total += x[i] * std::log(x[i] + kLogEpsilon);
-  }
-  return total;
+// Returns sum_i x_i log(x_i + 1e-16) over all of `x` (zeros add exactly 0), vectorised.
+double NegativeEntropyDense(const Eigen::VectorXd& x) {
+  return (x.array() * (x.array() + kLogEpsilon).log()).sum();
+}
+
+// Returns a per-thread buffer of `size` doubles, all zero.
+Eigen::VectorXd& ZeroScratch(int which, Eigen::Index size) {
+  thread_local Eigen::VectorXd buffers[3];
+  Eigen::VectorXd& buffer = buffers[which];
+  buffer.setZero(size);
+  return buffer;
 }
 
 // Contracts axis m of the C-order tensor `in` of shape `dims` with a_m (num_obs x dims[m]) into
@@ -118,31 +122,40 @@ void ContractAxis(const ComponentLayout& layout, std::size_t m, const std::vecto
   }
 }
 
-}  // namespace
-
-void ValidateLayout(const GenerativeModel& model, const ComponentLayout& layout) {
+// Throws std::invalid_argument unless `sizes` has one entry >= 1 per modality of `model` and
+// their product is the number of flat joint states; returns that product.
+std::size_t CheckSizes(const GenerativeModel& model, const std::vector<int>& sizes) {
   const std::size_t num_modalities = model.num_obs.size();
-  if (layout.sizes.size() != num_modalities) {
-    Fail("layout: has " + std::to_string(layout.sizes.size()) + " components, expected " +
+  if (sizes.size() != num_modalities) {
+    Fail("layout: has " + std::to_string(sizes.size()) + " components, expected " +
          std::to_string(num_modalities) + " (one per modality)");
   }
   std::size_t product = 1;
   for (std::size_t m = 0; m < num_modalities; ++m) {
-    if (layout.sizes[m] < 1) {
-      Fail("layout: component " + std::to_string(m) + " has size " +
-           std::to_string(layout.sizes[m]) + ", expected >= 1");
+    if (sizes[m] < 1) {
+      Fail("layout: component " + std::to_string(m) + " has size " + std::to_string(sizes[m]) +
+           ", expected >= 1");
     }
-    product *= static_cast<std::size_t>(layout.sizes[m]);
+    product *= static_cast<std::size_t>(sizes[m]);
     if (product > NumJointStates(model.num_states)) break;
   }
   if (product != NumJointStates(model.num_states)) {
     Fail("layout: the components' sizes multiply to " + std::to_string(product) +
          ", expected the " + std::to_string(NumJointStates(model.num_states)) + " joint states");
   }
+  return product;
+}
+
+}  // namespace
+
+void ValidateLayout(const GenerativeModel& model, const ComponentLayout& layout) {
+  const std::size_t num_modalities = model.num_obs.size();
+  const std::size_t product = CheckSizes(model, layout.sizes);
   if (layout.likelihood.size() != num_modalities ||
       layout.dense_likelihood.size() != num_modalities || layout.strides.size() != num_modalities ||
       layout.max_nonzeros.size() != num_modalities ||
-      static_cast<std::size_t>(layout.expected_log_likelihood.size()) != product) {
+      static_cast<std::size_t>(layout.expected_log_likelihood.size()) != product ||
+      layout.values.size() != product * num_modalities) {
     Fail("layout: its tables do not match its components (make it with MakeComponentLayout)");
   }
   for (std::size_t m = 0; m < num_modalities; ++m) {
@@ -163,22 +176,23 @@ std::shared_ptr<const ComponentLayout> MakeComponentLayout(const GenerativeModel
     Fail("layout: the model has " + std::to_string(model.A.size()) + " A matrices for " +
          std::to_string(num_modalities) + " modalities");
   }
+  const std::size_t num_states = CheckSizes(model, sizes);
   auto layout = std::make_shared<ComponentLayout>();
   layout->sizes = sizes;
   layout->strides.assign(sizes.size(), 1);
   for (std::size_t m = sizes.size(); m-- > 1;) {
-    layout->strides[m - 1] = layout->strides[m] * static_cast<std::size_t>(std::max(sizes[m], 1));
+    layout->strides[m - 1] = layout->strides[m] * static_cast<std::size_t>(sizes[m]);
   }
-  const std::size_t num_states = NumJointStates(model.num_states);
-  // the shape checks of ValidateLayout, before any table is read
   layout->likelihood.resize(num_modalities);
   layout->dense_likelihood.resize(num_modalities);
   layout->max_nonzeros.assign(num_modalities, 0);
   layout->expected_log_likelihood.resize(static_cast<Eigen::Index>(num_states));
-  for (std::size_t m = 0; m < num_modalities && m < sizes.size(); ++m) {
-    layout->likelihood[m].resize(model.num_obs[m], std::max(sizes[m], 1));
+  layout->values.resize(num_states * num_modalities);
+  for (std::size_t s = 0; s < num_states; ++s) {
+    for (std::size_t m = 0; m < num_modalities; ++m) {
+      layout->values[s * num_modalities + m] = ComponentValue(*layout, m, s);
+    }
   }
-  ValidateLayout(model, *layout);
 
   for (std::size_t m = 0; m < num_modalities; ++m) {
     const SparseMatrix& a = model.A[m];
@@ -239,6 +253,7 @@ std::shared_ptr<const ComponentLayout> MakeComponentLayout(const GenerativeModel
     if (it == by_tuple.end()) it = by_tuple.emplace(key, NegativeOutcomeEntropy(lists)).first;
     layout->expected_log_likelihood[static_cast<Eigen::Index>(s)] = it->second;
   }
+  ValidateLayout(model, *layout);
   return layout;
 }
 
@@ -248,9 +263,8 @@ std::vector<Eigen::VectorXd> LayoutPredictObservations(const ComponentLayout& la
   std::vector<Eigen::VectorXd> marginals;
   for (int size : layout.sizes) marginals.push_back(Eigen::VectorXd::Zero(size));
   for (const auto& [s, q] : joint) {
-    for (std::size_t m = 0; m < num_modalities; ++m) {
-      marginals[m][ComponentValue(layout, m, static_cast<std::size_t>(s))] += q;
-    }
+    const int* values = layout.values.data() + static_cast<std::size_t>(s) * num_modalities;
+    for (std::size_t m = 0; m < num_modalities; ++m) marginals[m][values[m]] += q;
   }
   std::vector<Eigen::VectorXd> qo;
   qo.reserve(num_modalities);
@@ -298,7 +312,7 @@ double LayoutStatesInfoGain(const ComponentLayout& layout, const JointSupport& j
       outcomes.assign(1, {0, q});
       for (std::size_t m = 0; m < num_modalities; ++m) {
         const SparseMatrix& a = layout.likelihood[m];
-        const int k = ComponentValue(layout, m, static_cast<std::size_t>(s));
+        const int k = layout.values[static_cast<std::size_t>(s) * num_modalities + m];
         next.clear();
         for (const auto& [index, p] : outcomes) {
           for (SparseMatrix::InnerIterator it(a, k); it; ++it) {
@@ -321,19 +335,18 @@ double LayoutStatesInfoGain(const ComponentLayout& layout, const JointSupport& j
     }
   } else {
     // the belief above the threshold as a dense tensor, contracted with a_m along axis m
-    Eigen::VectorXd tensor = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(num_states));
+    Eigen::VectorXd* tensor = &ZeroScratch(0, static_cast<Eigen::Index>(num_states));
     for (const auto& [s, q] : joint) {
-      if (q > threshold) tensor[s] = q;
+      if (q > threshold) (*tensor)[s] = q;
     }
-    Eigen::VectorXd next;
+    Eigen::VectorXd* next = &ZeroScratch(1, 0);
     dims = layout.sizes;
     for (std::size_t m = 0; m < num_modalities; ++m) {
-      ContractAxis(layout, m, dims, tensor, next);
+      ContractAxis(layout, m, dims, *tensor, *next);
       dims[m] = static_cast<int>(layout.likelihood[m].rows());
-      tensor.swap(next);
+      std::swap(tensor, next);
     }
-    outcome_negative_entropy =
-        NegativeEntropy(tensor.data(), static_cast<std::size_t>(tensor.size()));
+    outcome_negative_entropy = NegativeEntropyDense(*tensor);
   }
   return expected_log_likelihood - outcome_negative_entropy;
 }

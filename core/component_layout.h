@@ -35,6 +35,8 @@ struct ComponentLayout {
   std::vector<Eigen::MatrixXd> dense_likelihood;
   // max_nonzeros[m]: the largest number of nonzero entries in a column of likelihood[m].
   std::vector<int> max_nonzeros;
+  // values[s * M + m]: the value of component m in flat joint state s (M = sizes.size()).
+  std::vector<int> values;
   // Per flat joint state s: sum over joint outcomes o (all modalities) with p(o|s) > 0 of
   // p(o|s) log(p(o|s) + exp(-16)), where p(o|s) = prod_m a_m(o_m, k_m(s)). At most 0.
   Eigen::VectorXd expected_log_likelihood;

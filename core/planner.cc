@@ -1,5 +1,6 @@
 #include "core/planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -25,8 +26,33 @@ PolicyPosterior InferPolicies(const GenerativeModel& model, const Belief& qs,
     throw std::invalid_argument("policy_len is " + std::to_string(options.policy_len) +
                                 ", expected >= 1");
   }
+  if (!(options.prune_mass >= 0.0 && options.prune_mass < 1.0)) {
+    throw std::invalid_argument("prune_mass is " + std::to_string(options.prune_mass) +
+                                ", expected a value in [0, 1)");
+  }
   if (options.kind == PlannerKind::kEnumerate) return InferPoliciesEnumerate(model, qs, options);
   return InferPoliciesTree(model, qs, options);
+}
+
+std::vector<std::pair<int, double>> PruneToMass(std::vector<std::pair<int, double>> entries,
+                                                double prune_mass) {
+  if (prune_mass == 0.0 || entries.size() <= 1) return entries;
+  double total = 0.0;
+  for (const auto& entry : entries) total += entry.second;
+  std::vector<std::pair<int, double>> order = entries;
+  std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) {
+    return x.second != y.second ? x.second > y.second : x.first < y.first;
+  });
+  const double keep = (1.0 - prune_mass) * total;
+  double kept = 0.0;
+  std::size_t count = 0;
+  while (count < order.size() && kept < keep) kept += order[count++].second;
+  if (count == order.size()) return entries;
+  order.resize(count);
+  std::sort(order.begin(), order.end());
+  const double scale = total / kept;
+  for (auto& entry : order) entry.second *= scale;
+  return order;
 }
 
 namespace planners {

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/generative_model.h"
@@ -50,6 +51,13 @@ struct PlannerOptions {
   // predicted beliefs, as long as the dropped mass stays below memo_tolerance; their effect on
   // G is below 40 * that mass per step.
   double belief_floor = 1e-14;
+  // Approximate mode, off at 0 (the default), in [0, 1): every belief the planner scores (the
+  // current posterior and each predicted belief) is first cut, factor by factor, to the
+  // smallest set of states holding at least 1 - prune_mass of the factor's mass (largest
+  // entries first, lower state first on ties) and rescaled to that mass, so dense beliefs cost
+  // what their few likely states cost. G and q_pi then differ from the exact planner's; both
+  // planners cut the same way. The scenario setting is agent.prune_mass.
+  double prune_mass = 0.0;
 };
 
 // The result of policy inference for one decision.
@@ -74,11 +82,19 @@ struct PolicyPosterior {
 };
 
 // Infers the policy posterior from the current belief `qs` with the planner options.kind.
-// Throws std::invalid_argument on inconsistent sizes (E of the wrong length, policy_len < 1)
+// Throws std::invalid_argument on inconsistent sizes (E of the wrong length, policy_len < 1,
+// prune_mass outside [0, 1))
 // and when kEnumerate would exceed 10 million policies. A non-uniform E requires kEnumerate
 // or a materialisable tree (the tree planner then falls back to enumeration).
 PolicyPosterior InferPolicies(const GenerativeModel& model, const Belief& qs,
                               const PlannerOptions& options);
+
+// Returns `entries` ((state, probability) pairs of one factor, in increasing state order) cut to
+// the smallest set holding at least 1 - prune_mass of their total (largest first, lower state
+// first on ties), rescaled to that total, in increasing state order; unchanged when prune_mass
+// is 0. Precondition: 0 <= prune_mass < 1, probabilities >= 0.
+std::vector<std::pair<int, double>> PruneToMass(std::vector<std::pair<int, double>> entries,
+                                                double prune_mass);
 
 // Reference implementation (pymdp update_posterior_policies + action marginals).
 PolicyPosterior InferPoliciesEnumerate(const GenerativeModel& model, const Belief& qs,

@@ -6,6 +6,24 @@
 #include "core/planners/common.h"
 
 namespace ecaif::core {
+namespace {
+
+// Returns `qs` with every factor cut by PruneToMass (`qs` itself when prune_mass is 0).
+Belief Pruned(const Belief& qs, double prune_mass) {
+  if (prune_mass == 0.0) return qs;
+  Belief pruned(qs.size());
+  for (std::size_t f = 0; f < qs.size(); ++f) {
+    std::vector<std::pair<int, double>> entries;
+    for (Eigen::Index s = 0; s < qs[f].size(); ++s) {
+      if (qs[f][s] != 0.0) entries.emplace_back(static_cast<int>(s), qs[f][s]);
+    }
+    pruned[f] = Eigen::VectorXd::Zero(qs[f].size());
+    for (const auto& [s, q] : PruneToMass(std::move(entries), prune_mass)) pruned[f][s] = q;
+  }
+  return pruned;
+}
+
+}  // namespace
 
 PolicyPosterior InferPoliciesEnumerate(const GenerativeModel& model, const Belief& qs,
                                        const PlannerOptions& options) {
@@ -23,13 +41,13 @@ PolicyPosterior InferPoliciesEnumerate(const GenerativeModel& model, const Belie
   for (Eigen::Index p = 0; p < n; ++p) {
     const Policy& policy = posterior.policies[static_cast<std::size_t>(p)];
     // roll the belief forward through the policy, scoring every future step
-    Belief predicted = qs;
+    Belief predicted = Pruned(qs, options.prune_mass);
     double utility = 0.0;
     double info_gain = 0.0;
     for (int t = 0; t < policy.horizon; ++t) {
       for (int f = 0; f < policy.num_factors; ++f)
         step[static_cast<std::size_t>(f)] = policy.at(t, f);
-      predicted = PredictStates(model, predicted, step);
+      predicted = Pruned(PredictStates(model, predicted, step), options.prune_mass);
       if (options.use_utility) {
         utility += ExpectedUtility(PredictObservations(model, predicted), log_preferences);
       }

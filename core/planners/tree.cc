@@ -183,8 +183,10 @@ class PolicyTree {
   std::size_t memo_hits() const { return memo_hits_; }
 
  private:
-  // Drops the entries below belief_floor when their total mass stays below memo_tolerance.
+  // Cuts the entries by prune_mass (approximate mode), then drops those below belief_floor
+  // when their total mass stays below memo_tolerance.
   std::vector<std::pair<int, double>> Compress(std::vector<std::pair<int, double>> entries) const {
+    entries = PruneToMass(std::move(entries), options_.prune_mass);
     double tail = 0.0;
     for (const auto& entry : entries) {
       if (entry.second < belief_floor_) tail += entry.second;
@@ -211,12 +213,20 @@ class PolicyTree {
           dense[it.row()] += q * it.value();
         }
       }
-      std::sort(touched_.begin(), touched_.end());
       std::vector<std::pair<int, double>> entries;
       entries.reserve(touched_.size());
-      for (int s : touched_) {
-        if (dense[s] != 0.0) entries.emplace_back(s, dense[s]);
-        dense[s] = 0.0;
+      if (touched_.size() * 8 > static_cast<std::size_t>(dense.size())) {
+        // a dense result: one ordered pass beats sorting the touched states
+        for (Eigen::Index s = 0; s < dense.size(); ++s) {
+          if (dense[s] != 0.0) entries.emplace_back(static_cast<int>(s), dense[s]);
+          dense[s] = 0.0;
+        }
+      } else {
+        std::sort(touched_.begin(), touched_.end());
+        for (int s : touched_) {
+          if (dense[s] != 0.0) entries.emplace_back(s, dense[s]);
+          dense[s] = 0.0;
+        }
       }
       next.factors.push_back(Compress(std::move(entries)));
     }
