@@ -11,14 +11,20 @@
 //    with every observation dropped when dropped = 1; counters: the slowest decision.
 //  - BM_FailedMove/L: the model at rest given the same observation five times while it chooses a
 //    move each time (each prior predicts a move the observation then contradicts); per decision.
-//  - BM_TwoObjectCell/L: an S1b episode in the paper's cell with a second object (15^4 states).
-//  - BM_Grid60FirstDecision/L: two robots and one object on a 60-point grid (216,000 states).
+//  - BM_TwoObjectCell/L: an S1b episode in the paper's cell with a second object at P12
+//    (15^4 states).
+//  - BM_Grid60FirstDecision/L/tail_e10: two robots and one object on a 60-point grid (216,000
+//    states), PlannerOptions::tail_tolerance = tail_e10 * 1e-10.
+//  - BM_ApproxAgreement/L/prune: the approximate mode (prune_mass 10^-prune) against the exact
+//    planner on every decision of an S1b episode with a_noise 0.05.
 
 #include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -62,10 +68,9 @@ sc::Scenario Paper(double a_noise, int policy_len, std::vector<std::string> extr
   return sc::LoadScenario(PaperPath(), overrides);
 }
 
-// Returns the YAML of a cell like the paper's, with `extra_objects` more objects (starting at
-// P12, P13, ...) or, with `columns` > 5, a grid of `columns` x 3 points whose reach sets are
-// its left and right halves (overlapping on the middle column).
-std::string BiggerCell(int extra_objects, int columns) {
+// Returns the YAML of a grid of `columns` x 3 points, 0.1 m apart, with two robots whose reach
+// sets are its left and right halves (overlapping on the middle column) and one object.
+std::string WideCell(int columns) {
   std::ostringstream y;
   y << "format: ecaif-scenario/1\nname: bigger\ngrid:\n  tolerance: 0.03\n  points:\n";
   const int n = columns * 3;
@@ -84,13 +89,12 @@ std::string BiggerCell(int extra_objects, int columns) {
   };
   const int middle = columns / 2;
   y << "robots:\n"
-    << "  - {name: A, home: P1, reach: " << reach(0, middle) << "}\n"
-    << "  - {name: B, home: P" << columns << ", reach: " << reach(middle, columns - 1) << "}\n";
+    << "  - {name: A, home: P1, postures: [{name: rest}], reach: " << reach(0, middle) << "}\n"
+    << "  - {name: B, home: P" << columns
+    << ", postures: [{name: rest}], reach: " << reach(middle, columns - 1) << "}\n";
   y << "objects:\n  - {name: object, start: P" << (columns + 2) << "}\n";
-  for (int k = 0; k < extra_objects; ++k) {
-    y << "  - {name: box" << k << ", start: P" << (2 * columns + 2 + k) << "}\n";
-  }
-  y << "agent: {policy_len: 4}\ncases:\n  - {name: far, target: P" << columns << ", T: 10}\n";
+  y << "agent: {policy_len: 4}\ncases:\n  - {name: far, target: P" << columns
+    << ", T: 10, success_tolerance: 0.02}\n";
   return y.str();
 }
 
@@ -218,24 +222,93 @@ void BM_FailedMove(benchmark::State& state) {
 }
 
 void BM_TwoObjectCell(benchmark::State& state) {
+  // the paper's cell and cases with a second object at P12
+  std::ifstream in(PaperPath());
+  std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string object = "  - {name: object, start: P7}\n";
+  yaml.replace(yaml.find(object), object.size(), object + "  - {name: box, start: P12}\n");
   const sc::Scenario scenario =
-      sc::ParseScenario(BiggerCell(1, 5), "two_objects", ECAIF_SOURCE_DIR,
+      sc::ParseScenario(yaml, "two_objects", std::string(ECAIF_SOURCE_DIR) + "/scenarios/data",
                         {"agent.policy_len=" + std::to_string(state.range(0))});
-  Episodes(state, scenario, "far", Planner(0, 0), false);
+  Episodes(state, scenario, "S1b", Planner(0, 0), false);
 }
 
 void BM_Grid60FirstDecision(benchmark::State& state) {
   const sc::Scenario scenario =
-      sc::ParseScenario(BiggerCell(0, 20), "grid60", ECAIF_SOURCE_DIR,
+      sc::ParseScenario(WideCell(20), "grid60", ECAIF_SOURCE_DIR,
                         {"agent.policy_len=" + std::to_string(state.range(0))});
-  FirstDecision(state, scenario, scenario.cases.front(), Planner(0, 0));
+  core::PlannerOptions planner = Planner(0, 0);
+  planner.tail_tolerance = 1e-10 * static_cast<double>(state.range(1));
+  FirstDecision(state, scenario, scenario.cases.front(), planner);
 }
 
+// The approximate mode against the exact planner on every decision of an S1b episode with
+// a_noise 0.05 (the exact planner's episode; both planners see the same beliefs): the share of
+// decisions where both choose the same action, and the largest difference of a first-action
+// probability (and, when policies are materialised, of q_pi and G).
+void BM_ApproxAgreement(benchmark::State& state) {
+  const sc::Scenario scenario = Paper(0.05, static_cast<int>(state.range(0)), {"cases.S1b.T=10"});
+  const sc::Case& c = sc::FindCase(scenario, "S1b");
+  const sc::CaseModels models = sc::BuildCaseModels(scenario, c, sc::AgentKind::kEcaif);
+  const core::AgentOptions exact = sc::MakeAgentOptions(scenario.agent);
+  core::AgentOptions approx = exact;
+  approx.planner.prune_mass = std::pow(10.0, -static_cast<double>(state.range(1)));
+  sc::SymbolicWorld world(scenario);
+  double q_error = 0.0;
+  double q_pi_error = 0.0;
+  double g_error = 0.0;
+  int same = 0;
+  int decisions = 0;
+  for (auto _ : state) {
+    world.Reset(c, scenario.seed);
+    std::vector<core::AgentBeliefs> beliefs(models.controllers.size());
+    core::Rng rng(scenario.seed);
+    bool success = false;
+    for (int tau = 0; tau < c.T && !success; ++tau) {
+      const sc::WorldObservation seen = world.Observe();
+      for (std::size_t i = 0; i < models.controllers.size(); ++i) {
+        const sc::ControllerModel& cm = models.controllers[i];
+        const core::Observation obs = sc::ToModelObservation(cm, seen);
+        const core::Decision d = core::Decide(cm.model, exact, beliefs[i], obs, rng);
+        const core::Decision a = core::Decide(cm.model, approx, beliefs[i], obs, rng);
+        ++decisions;
+        same += d.action == a.action ? 1 : 0;
+        q_error = std::max(q_error, (d.policies.first_action_log_q.array().exp() -
+                                     a.policies.first_action_log_q.array().exp())
+                                        .abs()
+                                        .maxCoeff());
+        if (d.policies.q_pi.size() > 0) {
+          q_pi_error =
+              std::max(q_pi_error, (d.policies.q_pi - a.policies.q_pi).cwiseAbs().maxCoeff());
+          g_error = std::max(g_error, (d.policies.G - a.policies.G).cwiseAbs().maxCoeff());
+        }
+        beliefs[i] = core::Remember(d, d.action);
+        const sc::RobotAction action = cm.controls[static_cast<std::size_t>(d.action[0])];
+        if (action.robot == cm.controller && !action.is_stop()) {
+          world.Apply(action);
+          break;
+        }
+      }
+      success = world.IsSuccess(c.target);
+    }
+  }
+  state.counters["decisions"] = decisions;
+  state.counters["same_action_share"] =
+      decisions == 0 ? 0.0 : static_cast<double>(same) / decisions;
+  state.counters["max_first_action_q_error"] = q_error;
+  state.counters["max_q_pi_error"] = q_pi_error;
+  state.counters["max_G_error"] = g_error;
+}
+
+// Exact tree at every horizon (policy_len 8 only without noise: with it the distinct beliefs
+// number in the millions), enumeration at 1 and 2, the approximate mode at 4.
 void PaperArguments(benchmark::internal::Benchmark* b) {
   for (int noise = 0; noise < 4; ++noise) {
-    for (int len : {1, 2, 4, 8}) b->Args({noise, len, 0, 0});
+    for (int len : {1, 2, 4}) b->Args({noise, len, 0, 0});
+    if (noise == 0) b->Args({noise, 8, 0, 0});
     for (int len : {1, 2}) b->Args({noise, len, 1, 0});
-    for (int len : {4, 8}) b->Args({noise, len, 0, 6});
+    b->Args({noise, 4, 0, 6});
+    if (noise == 0) b->Args({noise, 8, 0, 6});
   }
 }
 
@@ -255,9 +328,19 @@ BENCHMARK(BM_PaperEpisode)
     ->Iterations(1);
 BENCHMARK(BM_FailedMove)->Arg(4)->Arg(8)->ArgName("L")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TwoObjectCell)->Arg(4)->ArgName("L")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_ApproxAgreement)
+    ->Args({1, 6})
+    ->Args({2, 6})
+    ->Args({2, 3})
+    ->Args({4, 6})
+    ->Args({4, 3})
+    ->ArgNames({"L", "prune"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK(BM_Grid60FirstDecision)
-    ->Arg(4)
-    ->ArgName("L")
+    ->Args({4, 10})
+    ->Args({4, 30})
+    ->ArgNames({"L", "tail_e10"})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 

@@ -81,6 +81,19 @@ Eigen::VectorXd& ZeroScratch(int which, Eigen::Index size) {
   return buffer;
 }
 
+// Returns true when contracting along axis m is cheaper through the split of a_m into a
+// row-constant part and a sparse remainder than as a dense product.
+bool UseSplit(const ComponentLayout& layout, std::size_t m) {
+  return 2 * (2 + layout.max_remainder_nonzeros[m]) < layout.likelihood[m].rows() ||
+         layout.max_remainder_nonzeros[m] == 0;
+}
+
+// Returns the operations per input entry of contracting along axis m.
+double AxisCost(const ComponentLayout& layout, std::size_t m) {
+  return UseSplit(layout, m) ? 2.0 + layout.max_remainder_nonzeros[m]
+                             : static_cast<double>(layout.likelihood[m].rows());
+}
+
 // Contracts axis m of the C-order tensor `in` of shape `dims` with a_m (num_obs x dims[m]) into
 // `out` (shape dims with dims[m] replaced by num_obs), dense or sparse by a_m's density.
 void ContractAxis(const ComponentLayout& layout, std::size_t m, const std::vector<int>& dims,
@@ -90,12 +103,9 @@ void ContractAxis(const ComponentLayout& layout, std::size_t m, const std::vecto
   Eigen::Index post = 1;
   for (std::size_t j = m + 1; j < dims.size(); ++j) post *= dims[j];
   const Eigen::Index c = dims[m];
-  const SparseMatrix& sparse = layout.likelihood[m];
-  const Eigen::Index n = sparse.rows();
+  const Eigen::Index n = layout.likelihood[m].rows();
   out.setZero(pre * n * post);
-  // a dense product pays n per input entry, the sparse loop about 3 per nonzero
-  const bool dense = 3 * layout.max_nonzeros[m] >= n;
-  if (dense) {
+  if (!UseSplit(layout, m)) {
     const Eigen::MatrixXd& a = layout.dense_likelihood[m];
     if (post == 1) {
       Eigen::Map<const Eigen::MatrixXd> x(in.data(), c, pre);
@@ -110,11 +120,27 @@ void ContractAxis(const ComponentLayout& layout, std::size_t m, const std::vecto
     }
     return;
   }
+  // a_m = row_constant 1^T + remainder: the constant part needs the sum over the axis only
+  const Eigen::VectorXd& constant = layout.row_constant[m];
+  const bool has_constant = constant.cwiseAbs().maxCoeff() > 0.0;
+  const SparseMatrix& remainder = layout.remainder[m];
+  Eigen::VectorXd sum(post);
   for (Eigen::Index p = 0; p < pre; ++p) {
+    const double* x_block = in.data() + p * c * post;
+    double* y_block = out.data() + p * n * post;
+    if (has_constant) {
+      Eigen::Map<const Eigen::MatrixXd> x(x_block, post, c);
+      sum.noalias() = x.rowwise().sum();
+      for (Eigen::Index o = 0; o < n; ++o) {
+        if (constant[o] != 0.0) {
+          Eigen::Map<Eigen::VectorXd>(y_block + o * post, post) = constant[o] * sum;
+        }
+      }
+    }
     for (Eigen::Index k = 0; k < c; ++k) {
-      const double* x = in.data() + (p * c + k) * post;
-      for (SparseMatrix::InnerIterator it(sparse, k); it; ++it) {
-        double* y = out.data() + (p * n + it.row()) * post;
+      const double* x = x_block + k * post;
+      for (SparseMatrix::InnerIterator it(remainder, k); it; ++it) {
+        double* y = y_block + it.row() * post;
         const double v = it.value();
         for (Eigen::Index r = 0; r < post; ++r) y[r] += v * x[r];
       }
@@ -154,6 +180,8 @@ void ValidateLayout(const GenerativeModel& model, const ComponentLayout& layout)
   if (layout.likelihood.size() != num_modalities ||
       layout.dense_likelihood.size() != num_modalities || layout.strides.size() != num_modalities ||
       layout.max_nonzeros.size() != num_modalities ||
+      layout.row_constant.size() != num_modalities || layout.remainder.size() != num_modalities ||
+      layout.max_remainder_nonzeros.size() != num_modalities ||
       static_cast<std::size_t>(layout.expected_log_likelihood.size()) != product ||
       layout.values.size() != product * num_modalities) {
     Fail("layout: its tables do not match its components (make it with MakeComponentLayout)");
@@ -186,6 +214,9 @@ std::shared_ptr<const ComponentLayout> MakeComponentLayout(const GenerativeModel
   layout->likelihood.resize(num_modalities);
   layout->dense_likelihood.resize(num_modalities);
   layout->max_nonzeros.assign(num_modalities, 0);
+  layout->row_constant.resize(num_modalities);
+  layout->remainder.resize(num_modalities);
+  layout->max_remainder_nonzeros.assign(num_modalities, 0);
   layout->expected_log_likelihood.resize(static_cast<Eigen::Index>(num_states));
   layout->values.resize(num_states * num_modalities);
   for (std::size_t s = 0; s < num_states; ++s) {
@@ -224,6 +255,26 @@ std::shared_ptr<const ComponentLayout> MakeComponentLayout(const GenerativeModel
           std::max(layout->max_nonzeros[m], static_cast<int>(compact.col(k).nonZeros()));
     }
     layout->dense_likelihood[m] = Eigen::MatrixXd(compact);
+    const Eigen::MatrixXd& dense = layout->dense_likelihood[m];
+    Eigen::VectorXd constant = Eigen::VectorXd::Zero(dense.rows());
+    for (Eigen::Index o = 0; o < dense.rows(); ++o) {
+      std::map<double, int> counts;
+      for (Eigen::Index k = 0; k < dense.cols(); ++k) ++counts[dense(o, k)];
+      int best = counts.count(0.0) ? counts[0.0] : 0;
+      for (const auto& [value, count] : counts) {
+        if (count > best) {
+          best = count;
+          constant[o] = value;
+        }
+      }
+    }
+    layout->remainder[m] = ToSparse(dense - constant * Eigen::RowVectorXd::Ones(dense.cols()));
+    for (int k = 0; k < sizes[m]; ++k) {
+      layout->max_remainder_nonzeros[m] =
+          std::max(layout->max_remainder_nonzeros[m],
+                   static_cast<int>(layout->remainder[m].col(k).nonZeros()));
+    }
+    layout->row_constant[m] = std::move(constant);
     layout->likelihood[m] = std::move(compact);
   }
 
@@ -297,7 +348,7 @@ double LayoutStatesInfoGain(const ComponentLayout& layout, const JointSupport& j
   for (std::size_t m = 0; m < num_modalities; ++m) {
     double size = 1.0;
     for (int d : dims) size *= static_cast<double>(d);
-    contract += size * std::min<double>(layout.max_nonzeros[m] * 3.0, layout.likelihood[m].rows());
+    contract += size * AxisCost(layout, m);
     dims[m] = static_cast<int>(layout.likelihood[m].rows());
   }
 

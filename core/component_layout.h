@@ -37,6 +37,15 @@ struct ComponentLayout {
   std::vector<int> max_nonzeros;
   // values[s * M + m]: the value of component m in flat joint state s (M = sizes.size()).
   std::vector<int> values;
+  // likelihood[m] split as row_constant[m] 1^T + remainder[m]: row_constant[m][o] is the most
+  // frequent value of row o (0 on ties with 0), remainder[m] the sparse rest. A noisy identity
+  // has one remainder entry per column, so contracting with it costs a few passes over the
+  // tensor instead of num_obs[m].
+  std::vector<Eigen::VectorXd> row_constant;
+  std::vector<SparseMatrix> remainder;
+  // max_remainder_nonzeros[m]: the largest number of nonzero entries in a column of
+  // remainder[m].
+  std::vector<int> max_remainder_nonzeros;
   // Per flat joint state s: sum over joint outcomes o (all modalities) with p(o|s) > 0 of
   // p(o|s) log(p(o|s) + exp(-16)), where p(o|s) = prod_m a_m(o_m, k_m(s)). At most 0.
   Eigen::VectorXd expected_log_likelihood;

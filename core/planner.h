@@ -47,10 +47,14 @@ struct PlannerOptions {
   // most this share one memoised subtree. Their values then agree to this order, far inside
   // 1e-9.
   double memo_tolerance = 1e-12;
-  // Tree planner, above exact_tree_policies: belief entries below this are dropped from
-  // predicted beliefs, as long as the dropped mass stays below memo_tolerance; their effect on
-  // G is below 40 * that mass per step.
+  // Tree planner, above exact_tree_policies: belief entries below this (far below pymdp's
+  // exp(-16) information-gain support, so they enter only the expected utility, linearly) are
+  // dropped from the current and predicted beliefs as long as the dropped mass m keeps
+  // policy_len * m * sum_m max_o |log preference| below tail_tolerance (or m below
+  // memo_tolerance): the bound on what the dropped tail can change in any G. A posterior's
+  // 1e-16 tail over a large joint state then costs nothing, whatever its total.
   double belief_floor = 1e-14;
+  double tail_tolerance = 1e-9;
   // Approximate mode, off at 0 (the default), in [0, 1): every belief the planner scores (the
   // current posterior and each predicted belief) is first cut, factor by factor, to the
   // smallest set of states holding at least 1 - prune_mass of the factor's mass (largest

@@ -1,15 +1,21 @@
 // The tree planner. The expected free energy of a policy is a sum of one term per future step,
 // and each term depends only on the predicted belief at that step. So the policy tree is
-// evaluated once per node instead of once per leaf, and nodes whose predicted beliefs coincide
-// (within PlannerOptions::memo_tolerance) share one evaluation: their step term, their
-// children, and the log-sum-exp of gamma * G over each remaining depth. In the paper's
-// near-deterministic world a handful of distinct beliefs stand for millions of leaves.
+// evaluated once per node instead of once per leaf, and nodes whose predicted beliefs are equal
+// share one evaluation: their step term, their children, and the log-sum-exp of gamma * G over
+// each remaining depth. In the paper's near-deterministic world a handful of distinct beliefs
+// stand for millions of leaves.
+//
+// Beliefs are told apart by a 128-bit hash of the whole vector, dense or sparse: of every
+// entry's bits when the planner is exact (only bitwise-equal beliefs merge), or of every entry
+// rounded to a multiple of memo_tolerance above exact_tree_policies (beliefs whose entries
+// agree to that grid merge). No belief is stored: the depth-first walk carries the belief of the
+// node it expands, so memory grows with the number of distinct nodes, not with their density.
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
-#include <optional>
 #include <stdexcept>
 #include <unordered_map>
 #include <utility>
@@ -38,42 +44,53 @@ struct StepValue {
 
 // What the planner knows about one distinct predicted belief.
 struct Node {
-  SparseBelief belief;
-  std::optional<StepValue> value;
+  StepValue value;
   std::vector<int> children;       // node id per joint action; empty until expanded
+  int expanded_to = 0;             // the memos below are filled for depths 1..expanded_to
   std::vector<double> log_weight;  // [depth]: log sum over continuations of exp(gamma G)
   std::vector<double> best_G;      // [depth]: max over continuations of G
 };
 
-// Returns true when the two factor lists agree entry by entry within `tolerance` (a missing
-// entry counts as 0).
-bool Coincide(const std::vector<std::pair<int, double>>& x,
-              const std::vector<std::pair<int, double>>& y, double tolerance) {
-  std::size_t i = 0;
-  std::size_t j = 0;
-  while (i < x.size() || j < y.size()) {
-    double difference = 0.0;
-    if (j == y.size() || (i < x.size() && x[i].first < y[j].first)) {
-      difference = x[i++].second;
-    } else if (i == x.size() || y[j].first < x[i].first) {
-      difference = y[j++].second;
-    } else {
-      difference = x[i++].second - y[j++].second;
-    }
-    if (std::abs(difference) > tolerance) return false;
-  }
-  return true;
+// A 128-bit belief key: two independent 64-bit hashes.
+struct Key {
+  std::uint64_t a = 0;
+  std::uint64_t b = 0;
+  bool operator==(const Key& other) const { return a == other.a && b == other.b; }
+};
+
+struct KeyHash {
+  std::size_t operator()(const Key& key) const { return static_cast<std::size_t>(key.a); }
+};
+
+// Returns the splitmix64 finaliser of x.
+std::uint64_t Mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
 }
 
-// The policy tree of one decision with its memo tables.
+// Returns the largest tail mass the tree may drop from a belief (PlannerOptions::belief_floor):
+// tail_tolerance / (policy_len * sum_m max_o |log preference|), at least memo_tolerance.
+double TailBudget(const GenerativeModel& model, const PlannerOptions& options) {
+  double span = 0.0;
+  for (const Eigen::VectorXd& lp : LogPreferences(model)) span += lp.cwiseAbs().maxCoeff();
+  const double budget = options.tail_tolerance / (options.policy_len * std::max(span, 1e-300));
+  return std::max(budget, options.memo_tolerance);
+}
+
+// The policy tree of one decision with its memo table.
 class PolicyTree {
  public:
-  // With `exact`, no belief entry is dropped and only identical beliefs are merged.
+  // With `exact` (or memo_tolerance 0), only bitwise-equal beliefs are merged; with `exact`, no
+  // belief entry is dropped.
   PolicyTree(const GenerativeModel& model, const PlannerOptions& options, bool exact)
       : model_(model),
         options_(options),
+        exact_(exact || !(options.memo_tolerance > 0.0)),
         memo_tolerance_(exact ? 0.0 : options.memo_tolerance),
         belief_floor_(exact ? 0.0 : options.belief_floor),
+        tail_budget_(exact ? 0.0 : TailBudget(model, options)),
         num_controls_(NumControls(model)),
         num_joint_actions_(NumJointActions(num_controls_)),
         log_preferences_(LogPreferences(model)) {
@@ -81,10 +98,11 @@ class PolicyTree {
     for (std::size_t a = 0; a < num_joint_actions_; ++a) {
       joint_actions_.push_back(JointAction(num_controls_, a));
     }
+    levels_.resize(static_cast<std::size_t>(options.policy_len) + 1);
   }
 
-  // Adds the root belief (the current posterior) and returns its node id.
-  int AddRoot(const Belief& qs) {
+  // Returns the root belief (the current posterior, pruned and compressed as every node is).
+  SparseBelief Root(const Belief& qs) const {
     SparseBelief root;
     for (std::size_t f = 0; f < qs.size(); ++f) {
       std::vector<std::pair<int, double>> entries;
@@ -93,105 +111,99 @@ class PolicyTree {
       }
       root.factors.push_back(Compress(std::move(entries)));
     }
-    return Intern(std::move(root));
+    return root;
   }
 
-  // Returns the child node ids of `id`, one per joint action, expanding it on first use.
-  const std::vector<int>& Children(int id) {
-    if (nodes_[static_cast<std::size_t>(id)].children.empty()) {
-      std::vector<int> children(num_joint_actions_);
-      for (std::size_t a = 0; a < num_joint_actions_; ++a) {
-        children[a] =
-            Intern(Predict(nodes_[static_cast<std::size_t>(id)].belief, joint_actions_[a]));
+  // Expands `belief` (node `id`, or -1 for the root) to `depth` remaining steps and returns the
+  // node ids of its children, one per joint action. Every node below is scored once and its
+  // log_weight and best_G memos for the depths it is reached at are filled.
+  std::vector<int> Expand(int id, const SparseBelief& belief, int depth) {
+    if (id >= 0 && nodes_[static_cast<std::size_t>(id)].expanded_to >= depth) {
+      return nodes_[static_cast<std::size_t>(id)].children;
+    }
+    std::vector<int> children(num_joint_actions_);
+    SparseBelief& child = levels_[static_cast<std::size_t>(depth)];
+    for (std::size_t a = 0; a < num_joint_actions_; ++a) {
+      Predict(belief, joint_actions_[a], child);
+      children[a] = Intern(child);
+      if (depth > 1) Expand(children[a], child, depth - 1);
+    }
+    if (id >= 0) {
+      // every depth up to this one at once, so that a later visit at any of them is a memo hit
+      Node& node = nodes_[static_cast<std::size_t>(id)];
+      node.children = children;
+      Eigen::VectorXd weights(static_cast<Eigen::Index>(num_joint_actions_));
+      for (int d = std::max(node.expanded_to, 0) + 1; d <= depth; ++d) {
+        double best = -std::numeric_limits<double>::infinity();
+        for (std::size_t a = 0; a < num_joint_actions_; ++a) {
+          const double g = StepG(children[a]);
+          weights[static_cast<Eigen::Index>(a)] =
+              options_.gamma * g + Memo(children[a], d - 1, /*best=*/false);
+          best = std::max(best, g + Memo(children[a], d - 1, /*best=*/true));
+        }
+        node.log_weight[static_cast<std::size_t>(d)] = LogSumExp(weights);
+        node.best_G[static_cast<std::size_t>(d)] = best;
       }
-      nodes_[static_cast<std::size_t>(id)].children = std::move(children);
+      node.expanded_to = depth;
     }
-    return nodes_[static_cast<std::size_t>(id)].children;
-  }
-
-  // Returns the step term of node `id` (computed once).
-  StepValue Value(int id) {
-    Node& node = nodes_[static_cast<std::size_t>(id)];
-    if (!node.value) {
-      node.value = Evaluate(node.belief);
-      ++nodes_evaluated_;
-    }
-    return *node.value;
+    return children;
   }
 
   // Returns the step term that enters G under the options' switches.
-  double StepG(int id) {
-    const StepValue value = Value(id);
+  double StepG(int id) const {
+    const StepValue& value = nodes_[static_cast<std::size_t>(id)].value;
     return (options_.use_utility ? value.utility : 0.0) +
            (options_.use_states_info_gain ? value.info_gain : 0.0);
   }
 
-  // Returns log sum over all continuations of `depth` steps from node `id` of exp(gamma G).
-  double LogWeight(int id, int depth) {
+  // Returns the memo of node `id` at `depth` (0 at depth 0): log-sum-exp or best G.
+  double Memo(int id, int depth, bool best) const {
     if (depth == 0) return 0.0;
-    if (double memo = Memo(id, depth, /*best=*/false); !std::isnan(memo)) return memo;
-    const std::vector<int> children = Children(id);
-    Eigen::VectorXd weights(static_cast<Eigen::Index>(children.size()));
-    for (std::size_t a = 0; a < children.size(); ++a) {
-      weights[static_cast<Eigen::Index>(a)] =
-          options_.gamma * StepG(children[a]) + LogWeight(children[a], depth - 1);
-    }
-    const double result = LogSumExp(weights);
-    Store(id, depth, /*best=*/false, result);
-    return result;
+    const Node& node = nodes_[static_cast<std::size_t>(id)];
+    return (best ? node.best_G : node.log_weight)[static_cast<std::size_t>(depth)];
   }
 
-  // Returns the largest G over all continuations of `depth` steps from node `id`.
-  double BestG(int id, int depth) {
-    if (depth == 0) return 0.0;
-    if (double memo = Memo(id, depth, /*best=*/true); !std::isnan(memo)) return memo;
-    const std::vector<int> children = Children(id);
-    double best = -std::numeric_limits<double>::infinity();
-    for (int child : children) best = std::max(best, StepG(child) + BestG(child, depth - 1));
-    Store(id, depth, /*best=*/true, best);
-    return best;
-  }
-
-  // Appends every policy below node `id` in construct order, with its G terms.
-  void Materialize(int id, int depth, double utility, double info_gain, std::vector<int>& prefix,
-                   PolicyPosterior& posterior) {
-    if (depth == options_.policy_len) {
-      Policy policy;
-      policy.horizon = options_.policy_len;
-      policy.num_factors = static_cast<int>(num_controls_.size());
-      policy.actions = prefix;
-      posterior.policies.push_back(std::move(policy));
-      utilities_.push_back(utility);
-      info_gains_.push_back(info_gain);
-      return;
-    }
-    const std::vector<int> children = Children(id);
+  // Appends every policy below the nodes `children` (expanded to `depth` steps) in construct
+  // order, with its G terms.
+  void Materialize(const std::vector<int>& children, int depth, double utility, double info_gain,
+                   std::vector<int>& prefix, PolicyPosterior& posterior) {
     for (std::size_t a = 0; a < children.size(); ++a) {
-      const StepValue value = Value(children[a]);
+      const StepValue& value = nodes_[static_cast<std::size_t>(children[a])].value;
+      const double u = utility + (options_.use_utility ? value.utility : 0.0);
+      const double ig = info_gain + (options_.use_states_info_gain ? value.info_gain : 0.0);
       const std::vector<int>& action = joint_actions_[a];
       prefix.insert(prefix.end(), action.begin(), action.end());
-      Materialize(children[a], depth + 1, utility + (options_.use_utility ? value.utility : 0.0),
-                  info_gain + (options_.use_states_info_gain ? value.info_gain : 0.0), prefix,
-                  posterior);
+      if (depth == 1) {
+        Policy policy;
+        policy.horizon = options_.policy_len;
+        policy.num_factors = static_cast<int>(num_controls_.size());
+        policy.actions = prefix;
+        posterior.policies.push_back(std::move(policy));
+        utilities_.push_back(u);
+        info_gains_.push_back(ig);
+      } else {
+        const std::vector<int> below = nodes_[static_cast<std::size_t>(children[a])].children;
+        Materialize(below, depth - 1, u, ig, prefix, posterior);
+      }
       prefix.resize(prefix.size() - action.size());
     }
   }
 
   const std::vector<double>& utilities() const { return utilities_; }
   const std::vector<double>& info_gains() const { return info_gains_; }
-  std::size_t nodes_evaluated() const { return nodes_evaluated_; }
+  std::size_t nodes_evaluated() const { return nodes_.size(); }
   std::size_t memo_hits() const { return memo_hits_; }
 
  private:
   // Cuts the entries by prune_mass (approximate mode), then drops those below belief_floor
-  // when their total mass stays below memo_tolerance.
+  // when their total mass stays below the tail budget.
   std::vector<std::pair<int, double>> Compress(std::vector<std::pair<int, double>> entries) const {
     entries = PruneToMass(std::move(entries), options_.prune_mass);
     double tail = 0.0;
     for (const auto& entry : entries) {
       if (entry.second < belief_floor_) tail += entry.second;
     }
-    if (tail == 0.0 || tail >= memo_tolerance_) return entries;
+    if (tail == 0.0 || tail >= tail_budget_) return entries;
     std::vector<std::pair<int, double>> kept;
     for (const auto& entry : entries) {
       if (entry.second >= belief_floor_) kept.push_back(entry);
@@ -199,10 +211,9 @@ class PolicyTree {
     return kept;
   }
 
-  // Returns the belief one step ahead under a joint action: B[f][u_f] applied per factor.
-  SparseBelief Predict(const SparseBelief& belief, const std::vector<int>& action) {
-    SparseBelief next;
-    next.factors.reserve(belief.factors.size());
+  // Writes into `next` the belief one step ahead under a joint action: B[f][u_f] per factor.
+  void Predict(const SparseBelief& belief, const std::vector<int>& action, SparseBelief& next) {
+    next.factors.resize(belief.factors.size());
     for (std::size_t f = 0; f < belief.factors.size(); ++f) {
       const SparseMatrix& b = model_.B[f][static_cast<std::size_t>(action[f])];
       Eigen::VectorXd& dense = scratch_[f];
@@ -213,8 +224,8 @@ class PolicyTree {
           dense[it.row()] += q * it.value();
         }
       }
-      std::vector<std::pair<int, double>> entries;
-      entries.reserve(touched_.size());
+      std::vector<std::pair<int, double>>& entries = next.factors[f];
+      entries.clear();
       if (touched_.size() * 8 > static_cast<std::size_t>(dense.size())) {
         // a dense result: one ordered pass beats sorting the touched states
         for (Eigen::Index s = 0; s < dense.size(); ++s) {
@@ -228,24 +239,23 @@ class PolicyTree {
           dense[s] = 0.0;
         }
       }
-      next.factors.push_back(Compress(std::move(entries)));
+      if (options_.prune_mass > 0.0 || belief_floor_ > 0.0) entries = Compress(std::move(entries));
     }
-    return next;
   }
 
   // Returns the step term (utility, information gain) of a sparse belief.
-  StepValue Evaluate(const SparseBelief& belief) const {
-    JointSupport joint;
-    joint.emplace_back(0, 1.0);
+  StepValue Evaluate(const SparseBelief& belief) {
+    JointSupport& joint = joint_;
+    joint.assign(1, {0, 1.0});
     for (std::size_t f = 0; f < belief.factors.size(); ++f) {
-      JointSupport next;
-      next.reserve(joint.size() * belief.factors[f].size());
+      joint_next_.clear();
+      joint_next_.reserve(joint.size() * belief.factors[f].size());
       for (const auto& [index, q] : joint) {
         for (const auto& [s, p] : belief.factors[f]) {
-          next.emplace_back(index * model_.num_states[f] + s, q * p);
+          joint_next_.emplace_back(index * model_.num_states[f] + s, q * p);
         }
       }
-      joint.swap(next);
+      joint.swap(joint_next_);
     }
     StepValue value;
     if (options_.use_utility) {
@@ -255,74 +265,72 @@ class PolicyTree {
     return value;
   }
 
-  // Returns the hash of a belief's large entries (>= 1e-6, quantised to 1e-6), so that beliefs
-  // which coincide within 1e-12 almost always share a bucket.
-  static std::uint64_t Hash(const SparseBelief& belief) {
-    std::uint64_t h = 1469598103934665603ULL;
-    const auto mix = [&h](std::uint64_t x) {
-      h ^= x + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-    };
+  // Returns the key of a belief: every entry's bits (exact), or every entry rounded to the
+  // memo_tolerance grid, entries that round to 0 left out (so tails below it do not count).
+  Key Hash(const SparseBelief& belief) const {
+    // one multiply per word and lane, a full mix at the end
+    std::uint64_t a = 0x243f6a8885a308d3ULL;
+    std::uint64_t b = 0x13198a2e03707344ULL;
+    const double inverse = exact_ ? 0.0 : 1.0 / memo_tolerance_;
     for (std::size_t f = 0; f < belief.factors.size(); ++f) {
-      mix(0xfffff000ULL + f);
+      a = (a ^ (0xfffff000ULL + f)) * 0x9e3779b97f4a7c15ULL;
       for (const auto& [s, q] : belief.factors[f]) {
-        if (q < 1e-6) continue;
-        mix(static_cast<std::uint64_t>(s));
-        mix(static_cast<std::uint64_t>(std::llround(q * 1e6)));
+        std::uint64_t bits = 0;
+        if (exact_) {
+          std::memcpy(&bits, &q, sizeof bits);
+        } else {
+          // q >= 0: rounding half up is llround
+          const auto grid = static_cast<std::uint64_t>(q * inverse + 0.5);
+          if (grid == 0) continue;
+          bits = grid;
+        }
+        const std::uint64_t word = bits ^ (static_cast<std::uint64_t>(s) * 0xc2b2ae3d27d4eb4fULL);
+        a = (a ^ word) * 0x9e3779b97f4a7c15ULL;
+        a ^= a >> 32;
+        b = (b + word) * 0xff51afd7ed558ccdULL;
+        b ^= b >> 29;
       }
     }
-    return h;
+    return Key{Mix(a), Mix(b ^ a)};
   }
 
-  // Returns the id of a node whose belief coincides with `belief`, adding one if none does.
-  int Intern(SparseBelief belief) {
-    const std::uint64_t h = Hash(belief);
-    auto [first, last] = by_hash_.equal_range(h);
-    for (auto it = first; it != last; ++it) {
-      const SparseBelief& known = nodes_[static_cast<std::size_t>(it->second)].belief;
-      bool same = true;
-      for (std::size_t f = 0; f < belief.factors.size() && same; ++f) {
-        same = Coincide(known.factors[f], belief.factors[f], memo_tolerance_);
-      }
-      if (same) {
-        ++memo_hits_;
-        return it->second;
-      }
+  // Returns the id of the node of `belief`, adding (and scoring) one if it is new.
+  int Intern(const SparseBelief& belief) {
+    const Key key = Hash(belief);
+    const auto found = by_key_.find(key);
+    if (found != by_key_.end()) {
+      ++memo_hits_;
+      return found->second;
     }
     const int id = static_cast<int>(nodes_.size());
     Node node;
-    node.belief = std::move(belief);
+    node.value = Evaluate(belief);
     node.log_weight.assign(static_cast<std::size_t>(options_.policy_len) + 1, kNotComputed);
     node.best_G.assign(static_cast<std::size_t>(options_.policy_len) + 1, kNotComputed);
     nodes_.push_back(std::move(node));
-    by_hash_.emplace(h, id);
+    by_key_.emplace(key, id);
     return id;
-  }
-
-  double Memo(int id, int depth, bool best) const {
-    const Node& node = nodes_[static_cast<std::size_t>(id)];
-    return (best ? node.best_G : node.log_weight)[static_cast<std::size_t>(depth)];
-  }
-
-  void Store(int id, int depth, bool best, double value) {
-    Node& node = nodes_[static_cast<std::size_t>(id)];
-    (best ? node.best_G : node.log_weight)[static_cast<std::size_t>(depth)] = value;
   }
 
   const GenerativeModel& model_;
   const PlannerOptions& options_;
+  const bool exact_;
   const double memo_tolerance_;
   const double belief_floor_;
+  const double tail_budget_;  // the largest tail mass Compress may drop
   const std::vector<int> num_controls_;
   const std::size_t num_joint_actions_;
   const std::vector<Eigen::VectorXd> log_preferences_;
   std::vector<std::vector<int>> joint_actions_;
   std::vector<Node> nodes_;
-  std::unordered_multimap<std::uint64_t, int> by_hash_;
+  std::unordered_map<Key, int, KeyHash> by_key_;
   std::vector<Eigen::VectorXd> scratch_;  // per factor, all zero between uses
   std::vector<int> touched_;
+  std::vector<SparseBelief> levels_;  // [remaining depth]: the child being expanded there
+  JointSupport joint_;
+  JointSupport joint_next_;
   std::vector<double> utilities_;
   std::vector<double> info_gains_;
-  std::size_t nodes_evaluated_ = 0;
   std::size_t memo_hits_ = 0;
 };
 
@@ -342,14 +350,13 @@ PolicyPosterior InferPoliciesTree(const GenerativeModel& model, const Belief& qs
   }
 
   PolicyTree tree(model, options, posterior.num_policies <= options.exact_tree_policies);
-  const int root = tree.AddRoot(qs);
-  const std::vector<int> children = tree.Children(root);
+  const std::vector<int> children = tree.Expand(-1, tree.Root(qs), options.policy_len);
   const auto num_first = static_cast<Eigen::Index>(children.size());
 
   if (materialize) {
     // every policy's G from the tree's shared prefixes, then q_pi and marginals as pymdp
     std::vector<int> prefix;
-    tree.Materialize(root, 0, 0.0, 0.0, prefix, posterior);
+    tree.Materialize(children, options.policy_len, 0.0, 0.0, prefix, posterior);
     const auto n = static_cast<Eigen::Index>(posterior.policies.size());
     posterior.utility = Eigen::Map<const Eigen::VectorXd>(tree.utilities().data(), n);
     posterior.info_gain = Eigen::Map<const Eigen::VectorXd>(tree.info_gains().data(), n);
@@ -361,10 +368,10 @@ PolicyPosterior InferPoliciesTree(const GenerativeModel& model, const Belief& qs
     posterior.first_action_best_G.resize(num_first);
     for (Eigen::Index a = 0; a < num_first; ++a) {
       const int child = children[static_cast<std::size_t>(a)];
-      log_weights[a] =
-          options.gamma * tree.StepG(child) + tree.LogWeight(child, options.policy_len - 1);
+      log_weights[a] = options.gamma * tree.StepG(child) +
+                       tree.Memo(child, options.policy_len - 1, /*best=*/false);
       posterior.first_action_best_G[a] =
-          tree.StepG(child) + tree.BestG(child, options.policy_len - 1);
+          tree.StepG(child) + tree.Memo(child, options.policy_len - 1, /*best=*/true);
     }
     posterior.first_action_log_q = log_weights.array() - LogSumExp(log_weights);
     posterior.action_marginals =
