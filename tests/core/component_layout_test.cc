@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -112,6 +114,13 @@ JointSupport RandomJoint(std::size_t joint, int shape, std::mt19937_64& rng) {
   return support;
 }
 
+// Returns x in scientific notation (for the recorded properties).
+std::string Scientific(double x) {
+  std::ostringstream out;
+  out << std::scientific << x;
+  return out.str();
+}
+
 struct Spec {
   std::vector<int> sizes, num_obs;
   std::vector<Likelihood> kinds;
@@ -157,7 +166,7 @@ TEST(ComponentLayoutTest, FastPathEqualsGeneralPath) {
     }
   }
   EXPECT_EQ(checks, 90);
-  RecordProperty("largest_difference", std::to_string(largest));
+  RecordProperty("largest_difference", Scientific(largest));
 }
 
 TEST(ComponentLayoutTest, ThresholdIsPymdps) {
@@ -208,11 +217,26 @@ TEST(ComponentLayoutTest, PoliciesEqualWithBothPlanners) {
           largest_g = std::max(largest_g, dg);
           largest_q = std::max(largest_q, dq);
         }
+        // the tree by log-sum-exp alone, exact and with the hash grid of deep horizons
+        options.kind = PlannerKind::kTree;
+        options.max_materialized_policies = 0;
+        for (const std::size_t exact_limit : {std::size_t{10'000}, std::size_t{0}}) {
+          options.exact_tree_policies = exact_limit;
+          const PolicyPosterior deep = InferPolicies(fast, qs, options);
+          EXPECT_LT(
+              (deep.first_action_best_G - reference.first_action_best_G).cwiseAbs().maxCoeff(),
+              1e-9);
+          for (std::size_t f = 0; f < reference.action_marginals.size(); ++f) {
+            EXPECT_LT(
+                (deep.action_marginals[f] - reference.action_marginals[f]).cwiseAbs().maxCoeff(),
+                1e-9);
+          }
+        }
       }
     }
   }
-  RecordProperty("largest_G_difference", std::to_string(largest_g));
-  RecordProperty("largest_q_pi_difference", std::to_string(largest_q));
+  RecordProperty("largest_G_difference", Scientific(largest_g));
+  RecordProperty("largest_q_pi_difference", Scientific(largest_q));
 }
 
 TEST(ComponentLayoutTest, RejectsLayoutsThatADoesNotHave) {

@@ -1,6 +1,7 @@
 // Property tests of policy inference, and a randomised cross-check of the tree planner against
 // enumeration on seeded random models (several factors, horizons 1 to 4).
 
+#include <algorithm>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -137,6 +138,90 @@ TEST(PlannerPropertiesTest, NormalisedFiniteAndNonNegativeInformationGain) {
   }
 }
 
+TEST(PruneToMassTest, KeepsTheSmallestSupportHoldingTheMass) {
+  const std::vector<std::pair<int, double>> entries = {
+      {0, 0.05}, {2, 0.5}, {3, 0.3}, {5, 0.1}, {7, 0.05}};
+  EXPECT_EQ(PruneToMass(entries, 0.0), entries);
+  // 0.5 + 0.3 + 0.1 = 0.9 holds 1 - 0.1; the two 0.05 entries go, the rest is rescaled
+  const auto kept = PruneToMass(entries, 0.1);
+  ASSERT_EQ(kept.size(), 3u);
+  EXPECT_EQ(kept[0].first, 2);
+  EXPECT_EQ(kept[1].first, 3);
+  EXPECT_EQ(kept[2].first, 5);
+  EXPECT_NEAR(kept[0].second, 0.5 / 0.9, 1e-15);
+  EXPECT_NEAR(kept[0].second + kept[1].second + kept[2].second, 1.0, 1e-15);
+  // ties go to the lower state: one of the two 0.05 entries is needed for 1 - 0.06
+  const auto tie = PruneToMass(entries, 0.06);
+  ASSERT_EQ(tie.size(), 4u);
+  EXPECT_EQ(tie[0].first, 0);
+}
+
+TEST(PruneToMassTest, BothPlannersCutAlike) {
+  std::mt19937_64 rng(31);
+  double largest_change = 0.0;
+  for (int trial = 0; trial < 4; ++trial) {
+    const GenerativeModel model = RandomModel({6, 3}, {4, 3}, {3, 2}, trial % 2 == 0, rng);
+    const Belief qs = InferStates(model, {trial % 4, trial % 3}, model.D);
+    for (const double mass : {1e-3, 0.05, 0.3}) {
+      PlannerOptions options;
+      options.policy_len = 2;
+      options.prune_mass = mass;
+      options.kind = PlannerKind::kEnumerate;
+      const PolicyPosterior reference = InferPolicies(model, qs, options);
+      options.kind = PlannerKind::kTree;
+      const PolicyPosterior tree = InferPolicies(model, qs, options);
+      EXPECT_LT((tree.G - reference.G).cwiseAbs().maxCoeff(), 1e-9);
+      EXPECT_LT((tree.q_pi - reference.q_pi).cwiseAbs().maxCoeff(), 1e-9);
+      options.prune_mass = 0.0;
+      const PolicyPosterior exact = InferPolicies(model, qs, options);
+      largest_change = std::max(largest_change, (exact.G - tree.G).cwiseAbs().maxCoeff());
+    }
+  }
+  // the cut changes the answer somewhere, so it is not a no-op
+  EXPECT_GT(largest_change, 1e-4);
+}
+
+TEST(TreePlannerTest, DenseTailsAndDeepTreesMatchEnumeration) {
+  // a permutation world over 400 states observed through one identity modality of 400 values:
+  // the posterior of a uniform prior keeps a 1e-16 tail on every other state
+  std::mt19937_64 rng(8);
+  const int n = 400;
+  GenerativeModel model;
+  model.num_states = {n};
+  model.num_obs = {n};
+  model.A = {ToSparse(Eigen::MatrixXd::Identity(n, n))};
+  model.C = {Eigen::VectorXd::LinSpaced(n, -1.0, 1.0)};
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  std::vector<SparseMatrix> b;
+  for (int u = 0; u < 3; ++u) {
+    std::shuffle(order.begin(), order.end(), rng);
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n);
+    for (int s = 0; s < n; ++s) m(order[s], s) = 1.0;
+    b.push_back(ToSparse(m));
+  }
+  model.B = {b};
+  model.D = {Eigen::VectorXd::Constant(n, 1.0 / n)};
+  ValidateModel(model);
+  const Belief qs = InferStates(model, {17}, model.D);
+  for (int horizon = 1; horizon <= 4; ++horizon) {
+    PlannerOptions options;
+    options.policy_len = horizon;
+    options.kind = PlannerKind::kEnumerate;
+    const PolicyPosterior reference = InferPolicies(model, qs, options);
+    options.kind = PlannerKind::kTree;
+    for (const std::size_t exact_limit : {std::size_t{10'000}, std::size_t{0}}) {
+      options.exact_tree_policies = exact_limit;
+      options.max_materialized_policies = 0;
+      const PolicyPosterior deep = InferPolicies(model, qs, options);
+      EXPECT_LT((deep.first_action_best_G - reference.first_action_best_G).cwiseAbs().maxCoeff(),
+                1e-9);
+      EXPECT_LT((deep.action_marginals[0] - reference.action_marginals[0]).cwiseAbs().maxCoeff(),
+                1e-9);
+    }
+  }
+}
+
 TEST(PlannerPropertiesTest, RejectsBadOptions) {
   std::mt19937_64 rng(5);
   GenerativeModel model = RandomModel({3}, {3}, {2}, false, rng);
@@ -146,6 +231,11 @@ TEST(PlannerPropertiesTest, RejectsBadOptions) {
   options.policy_len = 2;
   model.E = Eigen::VectorXd::Constant(3, 1.0 / 3);  // 4 policies, 3 entries
   options.kind = PlannerKind::kEnumerate;
+  EXPECT_THROW(InferPolicies(model, model.D, options), std::invalid_argument);
+  model.E.resize(0);
+  options.prune_mass = 1.0;
+  EXPECT_THROW(InferPolicies(model, model.D, options), std::invalid_argument);
+  options.prune_mass = -0.1;
   EXPECT_THROW(InferPolicies(model, model.D, options), std::invalid_argument);
 }
 
