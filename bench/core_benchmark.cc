@@ -108,6 +108,7 @@ void FirstDecision(benchmark::State& state, const sc::Scenario& scenario, const 
   core::AgentOptions options = sc::MakeAgentOptions(scenario.agent);
   options.planner.kind = planner.kind;
   options.planner.prune_mass = planner.prune_mass;
+  options.planner.tail_tolerance = planner.tail_tolerance;
   core::Rng rng(0);
   std::size_t nodes = 0;
   for (auto _ : state) {
@@ -244,8 +245,10 @@ void BM_Grid60FirstDecision(benchmark::State& state) {
 
 // The approximate mode against the exact planner on every decision of an S1b episode with
 // a_noise 0.05 (the exact planner's episode; both planners see the same beliefs): the share of
-// decisions where both choose the same action, and the largest difference of a first-action
-// probability (and, when policies are materialised, of q_pi and G).
+// decisions where both choose the same action, the largest amount by which the approximate
+// choice's exact action marginal falls short of the exact maximum (0 when the two choices are
+// exact ties, which deterministic argmax breaks by the last bits), and the largest difference of
+// a first-action probability (and, when policies are materialised, of q_pi and G).
 void BM_ApproxAgreement(benchmark::State& state) {
   const sc::Scenario scenario = Paper(0.05, static_cast<int>(state.range(0)), {"cases.S1b.T=10"});
   const sc::Case& c = sc::FindCase(scenario, "S1b");
@@ -257,6 +260,7 @@ void BM_ApproxAgreement(benchmark::State& state) {
   double q_error = 0.0;
   double q_pi_error = 0.0;
   double g_error = 0.0;
+  double choice_gap = 0.0;
   int same = 0;
   int decisions = 0;
   for (auto _ : state) {
@@ -273,6 +277,11 @@ void BM_ApproxAgreement(benchmark::State& state) {
         const core::Decision a = core::Decide(cm.model, approx, beliefs[i], obs, rng);
         ++decisions;
         same += d.action == a.action ? 1 : 0;
+        // how much worse the approximate choice is under the exact marginals (0 on exact ties)
+        for (std::size_t f = 0; f < d.action.size(); ++f) {
+          const Eigen::VectorXd& m = d.policies.action_marginals[f];
+          choice_gap = std::max(choice_gap, m.maxCoeff() - m[a.action[f]]);
+        }
         q_error = std::max(q_error, (d.policies.first_action_log_q.array().exp() -
                                      a.policies.first_action_log_q.array().exp())
                                         .abs()
@@ -298,6 +307,7 @@ void BM_ApproxAgreement(benchmark::State& state) {
   state.counters["max_first_action_q_error"] = q_error;
   state.counters["max_q_pi_error"] = q_pi_error;
   state.counters["max_G_error"] = g_error;
+  state.counters["max_choice_gap"] = choice_gap;
 }
 
 // Exact tree at every horizon (policy_len 8 only without noise: with it the distinct beliefs
@@ -339,7 +349,7 @@ BENCHMARK(BM_ApproxAgreement)
     ->Iterations(1);
 BENCHMARK(BM_Grid60FirstDecision)
     ->Args({4, 10})
-    ->Args({4, 30})
+    ->Args({4, 100})
     ->ArgNames({"L", "tail_e10"})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);

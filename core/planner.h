@@ -54,7 +54,7 @@ struct PlannerOptions {
   // memo_tolerance): the bound on what the dropped tail can change in any G. A posterior's
   // 1e-16 tail over a large joint state then costs nothing, whatever its total.
   double belief_floor = 1e-14;
-  double tail_tolerance = 1e-9;
+  double tail_tolerance = 1e-8;
   // Approximate mode, off at 0 (the default), in [0, 1): every belief the planner scores (the
   // current posterior and each predicted belief) is first cut, factor by factor, to the
   // smallest set of states holding at least 1 - prune_mass of the factor's mass (largest

@@ -95,6 +95,25 @@ class PolicyTree {
         num_joint_actions_(NumJointActions(num_controls_)),
         log_preferences_(LogPreferences(model)) {
     for (int n : model.num_states) scratch_.emplace_back(Eigen::VectorXd::Zero(n));
+    // deterministic transitions (every column one-hot with 1) as a target per state
+    for (const auto& controls : model.B) {
+      std::vector<std::vector<int>> targets;
+      for (const SparseMatrix& b : controls) {
+        std::vector<int> target(static_cast<std::size_t>(b.cols()), -1);
+        bool deterministic = true;
+        for (Eigen::Index col = 0; col < b.outerSize() && deterministic; ++col) {
+          int count = 0;
+          for (SparseMatrix::InnerIterator it(b, col); it; ++it) {
+            if (it.value() == 0.0) continue;
+            deterministic = deterministic && it.value() == 1.0 && ++count == 1;
+            target[static_cast<std::size_t>(col)] = static_cast<int>(it.row());
+          }
+          deterministic = deterministic && count == 1;
+        }
+        targets.push_back(deterministic ? std::move(target) : std::vector<int>{});
+      }
+      targets_.push_back(std::move(targets));
+    }
     for (std::size_t a = 0; a < num_joint_actions_; ++a) {
       joint_actions_.push_back(JointAction(num_controls_, a));
     }
@@ -218,10 +237,19 @@ class PolicyTree {
       const SparseMatrix& b = model_.B[f][static_cast<std::size_t>(action[f])];
       Eigen::VectorXd& dense = scratch_[f];
       touched_.clear();
-      for (const auto& [s, q] : belief.factors[f]) {
-        for (SparseMatrix::InnerIterator it(b, s); it; ++it) {
-          if (dense[it.row()] == 0.0) touched_.push_back(static_cast<int>(it.row()));
-          dense[it.row()] += q * it.value();
+      const std::vector<int>& target = targets_[f][static_cast<std::size_t>(action[f])];
+      if (!target.empty()) {
+        for (const auto& [s, q] : belief.factors[f]) {
+          const int row = target[static_cast<std::size_t>(s)];
+          if (dense[row] == 0.0) touched_.push_back(row);
+          dense[row] += q;
+        }
+      } else {
+        for (const auto& [s, q] : belief.factors[f]) {
+          for (SparseMatrix::InnerIterator it(b, s); it; ++it) {
+            if (dense[it.row()] == 0.0) touched_.push_back(static_cast<int>(it.row()));
+            dense[it.row()] += q * it.value();
+          }
         }
       }
       std::vector<std::pair<int, double>>& entries = next.factors[f];
@@ -324,7 +352,8 @@ class PolicyTree {
   std::vector<std::vector<int>> joint_actions_;
   std::vector<Node> nodes_;
   std::unordered_map<Key, int, KeyHash> by_key_;
-  std::vector<Eigen::VectorXd> scratch_;  // per factor, all zero between uses
+  std::vector<Eigen::VectorXd> scratch_;                // per factor, all zero between uses
+  std::vector<std::vector<std::vector<int>>> targets_;  // [f][u][s]: next state, if deterministic
   std::vector<int> touched_;
   std::vector<SparseBelief> levels_;  // [remaining depth]: the child being expanded there
   JointSupport joint_;
