@@ -124,6 +124,23 @@ void ContractAxis(const ComponentLayout& layout, std::size_t m, const std::vecto
   const Eigen::VectorXd& constant = layout.row_constant[m];
   const bool has_constant = constant.cwiseAbs().maxCoeff() > 0.0;
   const SparseMatrix& remainder = layout.remainder[m];
+  if (post == 1) {
+    // the last axis: plain loops over each run of c entries
+    for (Eigen::Index p = 0; p < pre; ++p) {
+      const double* x = in.data() + p * c;
+      double* y = out.data() + p * n;
+      if (has_constant) {
+        double total = 0.0;
+        for (Eigen::Index k = 0; k < c; ++k) total += x[k];
+        for (Eigen::Index o = 0; o < n; ++o) y[o] = constant[o] * total;
+      }
+      for (Eigen::Index k = 0; k < c; ++k) {
+        for (SparseMatrix::InnerIterator it(remainder, k); it; ++it)
+          y[it.row()] += it.value() * x[k];
+      }
+    }
+    return;
+  }
   Eigen::VectorXd sum(post);
   for (Eigen::Index p = 0; p < pre; ++p) {
     const double* x_block = in.data() + p * c * post;
