@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/generative_model.h"
@@ -46,10 +47,21 @@ struct PlannerOptions {
   // most this share one memoised subtree. Their values then agree to this order, far inside
   // 1e-9.
   double memo_tolerance = 1e-12;
-  // Tree planner, above exact_tree_policies: belief entries below this are dropped from
-  // predicted beliefs, as long as the dropped mass stays below memo_tolerance; their effect on
-  // G is below 40 * that mass per step.
+  // Tree planner, above exact_tree_policies: belief entries below this (far below pymdp's
+  // exp(-16) information-gain support, so they enter only the expected utility, linearly) are
+  // dropped from the current and predicted beliefs as long as the dropped mass m keeps
+  // policy_len * m * sum_m max_o |log preference| below tail_tolerance (or m below
+  // memo_tolerance): the bound on what the dropped tail can change in any G. A posterior's
+  // 1e-16 tail over a large joint state then costs nothing, whatever its total.
   double belief_floor = 1e-14;
+  double tail_tolerance = 1e-8;
+  // Approximate mode, off at 0 (the default), in [0, 1): every belief the planner scores (the
+  // current posterior and each predicted belief) is first cut, factor by factor, to the
+  // smallest set of states holding at least 1 - prune_mass of the factor's mass (largest
+  // entries first, lower state first on ties) and rescaled to that mass, so dense beliefs cost
+  // what their few likely states cost. G and q_pi then differ from the exact planner's; both
+  // planners cut the same way. The scenario setting is agent.prune_mass.
+  double prune_mass = 0.0;
 };
 
 // The result of policy inference for one decision.
@@ -74,11 +86,19 @@ struct PolicyPosterior {
 };
 
 // Infers the policy posterior from the current belief `qs` with the planner options.kind.
-// Throws std::invalid_argument on inconsistent sizes (E of the wrong length, policy_len < 1)
+// Throws std::invalid_argument on inconsistent sizes (E of the wrong length, policy_len < 1,
+// prune_mass outside [0, 1))
 // and when kEnumerate would exceed 10 million policies. A non-uniform E requires kEnumerate
 // or a materialisable tree (the tree planner then falls back to enumeration).
 PolicyPosterior InferPolicies(const GenerativeModel& model, const Belief& qs,
                               const PlannerOptions& options);
+
+// Returns `entries` ((state, probability) pairs of one factor, in increasing state order) cut to
+// the smallest set holding at least 1 - prune_mass of their total (largest first, lower state
+// first on ties), rescaled to that total, in increasing state order; unchanged when prune_mass
+// is 0. Precondition: 0 <= prune_mass < 1, probabilities >= 0.
+std::vector<std::pair<int, double>> PruneToMass(std::vector<std::pair<int, double>> entries,
+                                                double prune_mass);
 
 // Reference implementation (pymdp update_posterior_policies + action marginals).
 PolicyPosterior InferPoliciesEnumerate(const GenerativeModel& model, const Belief& qs,

@@ -1,8 +1,10 @@
 # Google Benchmark micro-benchmarks of every layer (docs/performance.md).
 
-# one decision on the paper's EC-AIF joint model at horizons 1..8, with peak memory
+# decisions of the models the builders make from paper.yaml (dense beliefs, bigger cells), with
+# peak memory
 add_executable(ecaif_core_benchmark core_benchmark.cc)
-target_link_libraries(ecaif_core_benchmark PRIVATE ecaif_io ecaif_options benchmark::benchmark)
+target_link_libraries(ecaif_core_benchmark PRIVATE ecaif_scenarios ecaif_io ecaif_options
+                      benchmark::benchmark)
 # one EC-AIF decision at horizons 1..8 and the symbolic episode rate
 add_executable(ecaif_scenario_benchmark scenario_benchmark.cc)
 target_link_libraries(ecaif_scenario_benchmark

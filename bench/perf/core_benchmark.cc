@@ -1,22 +1,48 @@
-// One agent decision (state inference + policy inference + selection) on the paper's EC-AIF
-// joint model (3375 states, 20 controls), built from the fixture world_ecaif_P5_L1, at
-// planning horizons 1 to 8 with the tree planner, and at 1 to 2 with enumeration (pymdp's
-// algorithm) for the ratio. Peak resident memory is reported as a counter.
+// Decisions of the EC-AIF agent (state inference + policy inference + selection) on the paper's
+// cell and on bigger ones, with the tree planner and, where it finishes, enumeration (pymdp's
+// algorithm). Every model is built by the scenario builder (scenarios/model_builder.h), so it
+// carries its component layout. Peak resident memory of the process is reported as a counter
+// (run one benchmark per process, --benchmark_filter, for a per-benchmark figure).
+//
+//  - BM_PaperFirstDecision/noise/L/planner/prune: the first decision of an S1b episode with
+//    agent.a_noise = {0, 0.01, 0.05, 0.2}[noise] at policy_len L; planner 0 tree, 1 enumerate;
+//    prune 0 exact, k > 0 PlannerOptions::prune_mass = 10^-k.
+//  - BM_PaperEpisode/L/noise/dropped/prune: a whole S1b episode (T = 10) on the symbolic world,
+//    with every observation dropped when dropped = 1; counters: the slowest decision.
+//  - BM_FailedMove/L: the model at rest given the same observation five times while it chooses a
+//    move each time (each prior predicts a move the observation then contradicts); per decision.
+//  - BM_TwoObjectCell/L: an S1b episode in the paper's cell with a second object at P12
+//    (15^4 states).
+//  - BM_Grid60FirstDecision/L/tail_e10: two robots and one object on a 60-point grid (216,000
+//    states), PlannerOptions::tail_tolerance = tail_e10 * 1e-10.
+//  - BM_ApproxAgreement/L/prune: the approximate mode (prune_mass 10^-prune) against the exact
+//    planner on every decision of an S1b episode with a_noise 0.05.
 
 #include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include "core/agent.h"
-#include "io/model_file.h"
+#include "scenarios/episode_runner.h"
+#include "scenarios/model_builder.h"
+#include "scenarios/scenario.h"
+#include "scenarios/symbolic_world.h"
 
 namespace {
 
-const ecaif::io::ModelFile& PaperModel() {
-  static const ecaif::io::ModelFile file = ecaif::io::LoadModelFile(
-      std::string(ECAIF_SOURCE_DIR) + "/tests/testdata/pymdp/world_ecaif_P5_L1.json");
-  return file;
-}
+namespace core = ecaif::core;
+namespace sc = ecaif::scenarios;
+
+constexpr double kNoise[] = {0.0, 0.01, 0.05, 0.2};
 
 double PeakResidentMegabytes() {
   rusage usage{};
@@ -24,34 +50,308 @@ double PeakResidentMegabytes() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
-void Decision(benchmark::State& state, ecaif::core::PlannerKind kind) {
-  const ecaif::io::ModelFile& file = PaperModel();
-  ecaif::core::AgentOptions options = file.options;
-  options.planner.kind = kind;
-  options.planner.policy_len = static_cast<int>(state.range(0));
-  ecaif::core::Rng rng(0);
-  const ecaif::core::AgentBeliefs start;
+std::string PaperPath() { return std::string(ECAIF_SOURCE_DIR) + "/scenarios/data/paper.yaml"; }
+
+// Returns a number as a YAML/override value with all its digits.
+std::string Text(double x) {
+  std::ostringstream out;
+  out.precision(17);
+  out << x;
+  return out.str();
+}
+
+// Returns the paper's scenario with the given agent settings.
+sc::Scenario Paper(double a_noise, int policy_len, std::vector<std::string> extra = {}) {
+  std::vector<std::string> overrides = {"agent.a_noise=" + Text(a_noise),
+                                        "agent.policy_len=" + std::to_string(policy_len)};
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
+  return sc::LoadScenario(PaperPath(), overrides);
+}
+
+// Returns the YAML of a grid of `columns` x 3 points, 0.1 m apart, with two robots whose reach
+// sets are its left and right halves (overlapping on the middle column) and one object.
+std::string WideCell(int columns) {
+  std::ostringstream y;
+  y << "format: ecaif-scenario/1\nname: bigger\ngrid:\n  tolerance: 0.03\n  points:\n";
+  const int n = columns * 3;
+  for (int i = 0; i < n; ++i) {
+    y << "    - {name: P" << (i + 1) << ", xy: [" << 0.1 * (i % columns) << ", "
+      << 0.1 * (i / columns) << "]}\n";
+  }
+  const auto reach = [&](int first, int last) {
+    std::string r = "[";
+    for (int row = 0; row < 3; ++row) {
+      for (int c = first; c <= last; ++c) {
+        r += (r.size() > 1 ? ", P" : "P") + std::to_string(row * columns + c + 1);
+      }
+    }
+    return r + "]";
+  };
+  const int middle = columns / 2;
+  y << "robots:\n"
+    << "  - {name: A, home: P1, postures: [{name: rest}], reach: " << reach(0, middle) << "}\n"
+    << "  - {name: B, home: P" << columns
+    << ", postures: [{name: rest}], reach: " << reach(middle, columns - 1) << "}\n";
+  y << "objects:\n  - {name: object, start: P" << (columns + 2) << "}\n";
+  y << "agent: {policy_len: 4}\ncases:\n  - {name: far, target: P" << columns
+    << ", T: 10, success_tolerance: 0.02}\n";
+  return y.str();
+}
+
+// The first decision of case `c` of `scenario` by controller 0, timed per iteration.
+void FirstDecision(benchmark::State& state, const sc::Scenario& scenario, const sc::Case& c,
+                   const core::PlannerOptions& planner) {
+  const sc::ControllerModel model = sc::BuildEcaifModel(scenario, c, 0);
+  sc::SymbolicWorld world(scenario);
+  world.Reset(c, scenario.seed);
+  const core::Observation obs = sc::ToModelObservation(model, world.Observe());
+  core::AgentOptions options = sc::MakeAgentOptions(scenario.agent);
+  options.planner.kind = planner.kind;
+  options.planner.prune_mass = planner.prune_mass;
+  options.planner.tail_tolerance = planner.tail_tolerance;
+  core::Rng rng(0);
   std::size_t nodes = 0;
   for (auto _ : state) {
-    const ecaif::core::Decision decision =
-        ecaif::core::Decide(file.model, options, start, file.steps.front().obs, rng);
+    const core::Decision decision = core::Decide(model.model, options, {}, obs, rng);
     nodes = decision.policies.nodes_evaluated;
     benchmark::DoNotOptimize(decision.action);
   }
-  state.counters["policies"] = static_cast<double>(
-      ecaif::core::NumPolicies(ecaif::core::NumControls(file.model), options.planner.policy_len));
+  state.counters["states"] = static_cast<double>(model.model.num_states[0]);
   state.counters["nodes"] = static_cast<double>(nodes);
   state.counters["peak_MB"] = PeakResidentMegabytes();
 }
 
-void BM_DecisionTree(benchmark::State& state) { Decision(state, ecaif::core::PlannerKind::kTree); }
-void BM_DecisionEnumerate(benchmark::State& state) {
-  Decision(state, ecaif::core::PlannerKind::kEnumerate);
+core::PlannerOptions Planner(int kind, int prune) {
+  core::PlannerOptions planner;
+  planner.kind = kind == 0 ? core::PlannerKind::kTree : core::PlannerKind::kEnumerate;
+  planner.prune_mass = prune == 0 ? 0.0 : std::pow(10.0, -prune);
+  return planner;
+}
+
+void BM_PaperFirstDecision(benchmark::State& state) {
+  const sc::Scenario scenario = Paper(kNoise[state.range(0)], static_cast<int>(state.range(1)));
+  FirstDecision(state, scenario, sc::FindCase(scenario, "S1b"),
+                Planner(static_cast<int>(state.range(2)), static_cast<int>(state.range(3))));
+}
+
+// Runs whole episodes of case `case_name` (no events) on the symbolic world with the planner
+// options `planner` (kind, prune_mass), the paper's Algorithm 1 as scenarios::RunEpisode runs
+// it; with `dropped` every hand and object value reaches the agents missing. Reports the
+// slowest, the first and the mean decision.
+void Episodes(benchmark::State& state, const sc::Scenario& scenario, const std::string& case_name,
+              const core::PlannerOptions& planner, bool dropped) {
+  const sc::Case& c = sc::FindCase(scenario, case_name);
+  const sc::CaseModels models = sc::BuildCaseModels(scenario, c, sc::AgentKind::kEcaif);
+  core::AgentOptions options = sc::MakeAgentOptions(scenario.agent);
+  options.planner.kind = planner.kind;
+  options.planner.prune_mass = planner.prune_mass;
+  sc::SymbolicWorld world(scenario);
+  double slowest_ms = 0.0;
+  double total_ms = 0.0;
+  double first_ms = -1.0;
+  std::size_t decisions = 0;
+  bool success = false;
+  for (auto _ : state) {
+    world.Reset(c, scenario.seed);
+    std::vector<core::AgentBeliefs> beliefs(models.controllers.size());
+    core::Rng rng(scenario.seed);
+    success = world.IsSuccess(c.target);
+    for (int tau = 0; tau < c.T && !success; ++tau) {
+      sc::WorldObservation seen = world.Observe();
+      if (dropped) {
+        for (auto& h : seen.hands) h.reset();
+        for (auto& o : seen.objects) o.reset();
+      }
+      for (std::size_t i = 0; i < models.controllers.size(); ++i) {
+        const sc::ControllerModel& cm = models.controllers[i];
+        const auto t0 = std::chrono::steady_clock::now();
+        const core::Decision d =
+            core::Decide(cm.model, options, beliefs[i], sc::ToModelObservation(cm, seen), rng);
+        const double ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count();
+        if (first_ms < 0) first_ms = ms;
+        slowest_ms = std::max(slowest_ms, ms);
+        total_ms += ms;
+        ++decisions;
+        beliefs[i] = core::Remember(d, d.action);
+        const sc::RobotAction action = cm.controls[static_cast<std::size_t>(d.action[0])];
+        if (action.robot == cm.controller && !action.is_stop()) {
+          world.Apply(action);
+          break;
+        }
+      }
+      success = world.IsSuccess(c.target);
+    }
+  }
+  state.counters["slowest_decision_ms"] = slowest_ms;
+  state.counters["first_decision_ms"] = first_ms;
+  state.counters["mean_decision_ms"] = decisions == 0 ? 0.0 : total_ms / decisions;
+  state.counters["decisions"] = static_cast<double>(decisions);
+  state.counters["success"] = success ? 1.0 : 0.0;
+  state.counters["peak_MB"] = PeakResidentMegabytes();
+}
+
+void BM_PaperEpisode(benchmark::State& state) {
+  const sc::Scenario scenario =
+      Paper(kNoise[state.range(1)], static_cast<int>(state.range(0)), {"cases.S1b.T=10"});
+  Episodes(state, scenario, "S1b", Planner(0, static_cast<int>(state.range(3))),
+           state.range(2) == 1);
+}
+
+void BM_FailedMove(benchmark::State& state) {
+  const sc::Scenario scenario = Paper(0.0, static_cast<int>(state.range(0)));
+  const sc::Case& c = sc::FindCase(scenario, "S1b");
+  const sc::ControllerModel model = sc::BuildEcaifModel(scenario, c, 0);
+  sc::SymbolicWorld world(scenario);
+  world.Reset(c, scenario.seed);
+  const core::Observation obs = sc::ToModelObservation(model, world.Observe());
+  const core::AgentOptions options = sc::MakeAgentOptions(scenario.agent);
+  core::Rng rng(0);
+  for (auto _ : state) {
+    core::AgentBeliefs beliefs;
+    for (int k = 0; k < 5; ++k) {
+      const core::Decision decision = core::Decide(model.model, options, beliefs, obs, rng);
+      beliefs = core::Remember(decision, decision.action);
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * 5);  // decisions
+  state.counters["ms_per_decision"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 5,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["peak_MB"] = PeakResidentMegabytes();
+}
+
+void BM_TwoObjectCell(benchmark::State& state) {
+  // the paper's cell and cases with a second object at P12
+  std::ifstream in(PaperPath());
+  std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string object = "  - {name: object, start: P7}\n";
+  yaml.replace(yaml.find(object), object.size(), object + "  - {name: box, start: P12}\n");
+  const sc::Scenario scenario =
+      sc::ParseScenario(yaml, "two_objects", std::string(ECAIF_SOURCE_DIR) + "/scenarios/data",
+                        {"agent.policy_len=" + std::to_string(state.range(0))});
+  Episodes(state, scenario, "S1b", Planner(0, 0), false);
+}
+
+void BM_Grid60FirstDecision(benchmark::State& state) {
+  const sc::Scenario scenario =
+      sc::ParseScenario(WideCell(20), "grid60", ECAIF_SOURCE_DIR,
+                        {"agent.policy_len=" + std::to_string(state.range(0))});
+  core::PlannerOptions planner = Planner(0, 0);
+  planner.tail_tolerance = 1e-10 * static_cast<double>(state.range(1));
+  FirstDecision(state, scenario, scenario.cases.front(), planner);
+}
+
+// The approximate mode against the exact planner on every decision of an S1b episode with
+// a_noise 0.05 (the exact planner's episode; both planners see the same beliefs): the share of
+// decisions where both choose the same action, the largest amount by which the approximate
+// choice's exact action marginal falls short of the exact maximum (0 when the two choices are
+// exact ties, which deterministic argmax breaks by the last bits), and the largest difference of
+// a first-action probability (and, when policies are materialised, of q_pi and G).
+void BM_ApproxAgreement(benchmark::State& state) {
+  const sc::Scenario scenario = Paper(0.05, static_cast<int>(state.range(0)), {"cases.S1b.T=10"});
+  const sc::Case& c = sc::FindCase(scenario, "S1b");
+  const sc::CaseModels models = sc::BuildCaseModels(scenario, c, sc::AgentKind::kEcaif);
+  const core::AgentOptions exact = sc::MakeAgentOptions(scenario.agent);
+  core::AgentOptions approx = exact;
+  approx.planner.prune_mass = std::pow(10.0, -static_cast<double>(state.range(1)));
+  sc::SymbolicWorld world(scenario);
+  double q_error = 0.0;
+  double q_pi_error = 0.0;
+  double g_error = 0.0;
+  double choice_gap = 0.0;
+  int same = 0;
+  int decisions = 0;
+  for (auto _ : state) {
+    world.Reset(c, scenario.seed);
+    std::vector<core::AgentBeliefs> beliefs(models.controllers.size());
+    core::Rng rng(scenario.seed);
+    bool success = false;
+    for (int tau = 0; tau < c.T && !success; ++tau) {
+      const sc::WorldObservation seen = world.Observe();
+      for (std::size_t i = 0; i < models.controllers.size(); ++i) {
+        const sc::ControllerModel& cm = models.controllers[i];
+        const core::Observation obs = sc::ToModelObservation(cm, seen);
+        const core::Decision d = core::Decide(cm.model, exact, beliefs[i], obs, rng);
+        const core::Decision a = core::Decide(cm.model, approx, beliefs[i], obs, rng);
+        ++decisions;
+        same += d.action == a.action ? 1 : 0;
+        // how much worse the approximate choice is under the exact marginals (0 on exact ties)
+        for (std::size_t f = 0; f < d.action.size(); ++f) {
+          const Eigen::VectorXd& m = d.policies.action_marginals[f];
+          choice_gap = std::max(choice_gap, m.maxCoeff() - m[a.action[f]]);
+        }
+        q_error = std::max(q_error, (d.policies.first_action_log_q.array().exp() -
+                                     a.policies.first_action_log_q.array().exp())
+                                        .abs()
+                                        .maxCoeff());
+        if (d.policies.q_pi.size() > 0) {
+          q_pi_error =
+              std::max(q_pi_error, (d.policies.q_pi - a.policies.q_pi).cwiseAbs().maxCoeff());
+          g_error = std::max(g_error, (d.policies.G - a.policies.G).cwiseAbs().maxCoeff());
+        }
+        beliefs[i] = core::Remember(d, d.action);
+        const sc::RobotAction action = cm.controls[static_cast<std::size_t>(d.action[0])];
+        if (action.robot == cm.controller && !action.is_stop()) {
+          world.Apply(action);
+          break;
+        }
+      }
+      success = world.IsSuccess(c.target);
+    }
+  }
+  state.counters["decisions"] = decisions;
+  state.counters["same_action_share"] =
+      decisions == 0 ? 0.0 : static_cast<double>(same) / decisions;
+  state.counters["max_first_action_q_error"] = q_error;
+  state.counters["max_q_pi_error"] = q_pi_error;
+  state.counters["max_G_error"] = g_error;
+  state.counters["max_choice_gap"] = choice_gap;
+}
+
+// Exact tree at every horizon (policy_len 8 only without noise: with it the distinct beliefs
+// number in the millions), enumeration at 1 and 2, the approximate mode at 4.
+void PaperArguments(benchmark::internal::Benchmark* b) {
+  for (int noise = 0; noise < 4; ++noise) {
+    for (int len : {1, 2, 4}) b->Args({noise, len, 0, 0});
+    if (noise == 0) b->Args({noise, 8, 0, 0});
+    for (int len : {1, 2}) b->Args({noise, len, 1, 0});
+    b->Args({noise, 4, 0, 6});
+    if (noise == 0) b->Args({noise, 8, 0, 6});
+  }
 }
 
 }  // namespace
 
-BENCHMARK(BM_DecisionTree)->DenseRange(1, 8)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_DecisionEnumerate)->DenseRange(1, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperFirstDecision)
+    ->Apply(PaperArguments)
+    ->ArgNames({"noise", "L", "enumerate", "prune"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperEpisode)
+    ->Args({4, 0, 0, 0})
+    ->Args({4, 2, 0, 0})
+    ->Args({4, 0, 1, 0})
+    ->Args({4, 0, 1, 6})
+    ->ArgNames({"L", "noise", "dropped", "prune"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(BM_FailedMove)->Arg(4)->Arg(8)->ArgName("L")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TwoObjectCell)->Arg(4)->ArgName("L")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_ApproxAgreement)
+    ->Args({1, 6})
+    ->Args({2, 6})
+    ->Args({2, 3})
+    ->Args({4, 6})
+    ->Args({4, 3})
+    ->ArgNames({"L", "prune"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(BM_Grid60FirstDecision)
+    ->Args({4, 10})
+    ->Args({4, 100})
+    ->ArgNames({"L", "tail_e10"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 BENCHMARK_MAIN();

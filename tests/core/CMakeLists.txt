@@ -4,4 +4,6 @@ ecaif_add_test(ecaif_core_tests
     generative_model_test.cc
     planner_test.cc
     action_selection_test.cc
+    inference_test.cc
+    component_layout_test.cc
   LIBS ecaif_core ecaif_io)
