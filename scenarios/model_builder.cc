@@ -293,6 +293,7 @@ core::AgentOptions MakeAgentOptions(const AgentSettings& settings) {
   options.planner.gamma = settings.gamma;
   options.planner.use_utility = settings.use_utility;
   options.planner.use_states_info_gain = settings.use_states_info_gain;
+  options.planner.prune_mass = settings.prune_mass;
   options.planner.kind = settings.planner;
   options.selection = settings.selection;
   options.alpha = settings.alpha;

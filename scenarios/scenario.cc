@@ -583,7 +583,7 @@ void ParseObjects(const Context& ctx, const YAML::Node& node, Scenario* s) {
 void ParseAgent(const Context& ctx, const YAML::Node& node, AgentSettings* a) {
   CheckMap(ctx, node, "agent",
            {"policy_len", "gamma", "alpha", "selection", "planner", "use_utility",
-            "use_states_info_gain", "a_noise", "c_value"});
+            "use_states_info_gain", "a_noise", "c_value", "prune_mass"});
   if (YAML::Node v = node["policy_len"]; v.IsDefined())
     a->policy_len = ReadInt(ctx, v, "agent.policy_len", 1, 64);
   if (YAML::Node v = node["gamma"]; v.IsDefined()) {
@@ -619,6 +619,9 @@ void ParseAgent(const Context& ctx, const YAML::Node& node, AgentSettings* a) {
   }
   if (YAML::Node v = node["c_value"]; v.IsDefined())
     a->c_value = ReadDouble(ctx, v, "agent.c_value");
+  if (YAML::Node v = node["prune_mass"]; v.IsDefined()) {
+    a->prune_mass = ReadDoubleIn(ctx, v, "agent.prune_mass", 0.0, false, 1.0, true);
+  }
 }
 
 // --- cases ------------------------------------------------------------------
@@ -1170,6 +1173,8 @@ std::string SaveScenario(const Scenario& s) {
   out << YAML::Key << "use_states_info_gain" << YAML::Value << a.use_states_info_gain;
   out << YAML::Key << "a_noise" << YAML::Value << FormatDouble(a.a_noise);
   out << YAML::Key << "c_value" << YAML::Value << FormatDouble(a.c_value);
+  // the approximate mode only when on, so that an exact run writes what it wrote before it
+  if (a.prune_mass > 0) out << YAML::Key << "prune_mass" << YAML::Value << FormatDouble(a.prune_mass);
   out << YAML::EndMap;
 
   // faults, only when some setting is not the default

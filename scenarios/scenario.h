@@ -205,6 +205,9 @@ struct AgentSettings {
   double a_noise = 0.0;
   // Log-preference on the target point of the object modality (0 elsewhere), finite.
   double c_value = 1.0;
+  // The planners' approximate mode (core::PlannerOptions::prune_mass): each belief cut to the
+  // smallest support holding 1 - prune_mass of its mass; 0 (the default) is exact. In [0, 1).
+  double prune_mass = 0.0;
 };
 
 // A grasp slip fault (MuJoCo backend only; the symbolic world ignores it): during a carry (a
