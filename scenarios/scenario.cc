@@ -8,6 +8,7 @@
 #include <initializer_list>
 #include <set>
 #include <sstream>
+#include <system_error>
 #include <utility>
 
 #include <yaml-cpp/yaml.h>
@@ -1021,6 +1022,15 @@ void ParseText(const std::string& yaml, const std::string& label, const std::str
   if (YAML::Node extends = root["extends"]; extends.IsDefined()) {
     const std::string path = ResolvePath(ctx, ReadString(ctx, extends, "extends"));
     if (depth >= 8) Fail(ctx, extends, "expected at most 8 files extending each other, found more");
+    // a regular file of a scenario's size (not a device, a folder or a pipe)
+    std::error_code error;
+    const bool regular = fs::is_regular_file(path, error);
+    if (!regular || fs::file_size(path, error) > (16u << 20) || error) {
+      Fail(ctx, extends,
+           "expected a scenario file (a regular file of at most 16 MiB) to extend, found none "
+           "at " +
+               path);
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in)
       Fail(ctx, extends, "expected a readable scenario file to extend, found none at " + path);
@@ -1174,7 +1184,8 @@ std::string SaveScenario(const Scenario& s) {
   out << YAML::Key << "a_noise" << YAML::Value << FormatDouble(a.a_noise);
   out << YAML::Key << "c_value" << YAML::Value << FormatDouble(a.c_value);
   // the approximate mode only when on, so that an exact run writes what it wrote before it
-  if (a.prune_mass > 0) out << YAML::Key << "prune_mass" << YAML::Value << FormatDouble(a.prune_mass);
+  if (a.prune_mass > 0)
+    out << YAML::Key << "prune_mass" << YAML::Value << FormatDouble(a.prune_mass);
   out << YAML::EndMap;
 
   // faults, only when some setting is not the default

@@ -182,6 +182,15 @@ TEST(ScenarioTest, AFileThatExtendsAnotherPatchesItAndReplacesItsCases) {
   const Scenario again = ParseScenario(SaveScenario(moved), "saved.yaml", "/");
   EXPECT_EQ(SaveScenario(again), SaveScenario(moved));
   EXPECT_TRUE(again.robots[FindRobot(again, "COBOTTA")].reach_auto);
+  // only a regular file is extended
+  try {
+    ParseScenario("format: ecaif-scenario/1\nextends: /dev/zero\n", "x.yaml", "/");
+    FAIL() << "expected ScenarioError";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "x.yaml:2:10: expected a scenario file (a regular file of at most 16 MiB) to extend, "
+              "found none at /dev/zero");
+  }
 }
 
 TEST(ScenarioTest, ObjectsCarryTheirBoxAndCasesTheirStarts) {
