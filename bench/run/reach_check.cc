@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/output/build_info.h"
 #include "bench/output/sha256.h"
 #include "bench/run/batch.h"
 #include "scenarios/mujoco_world.h"
@@ -104,6 +105,8 @@ void WriteCache(const fs::path& file, const scenarios::ReachTable& table) {
 std::string ReachKey(const scenarios::Scenario& scenario) {
   std::ostringstream text;
   text.precision(17);
+  // the code that computes the table is part of the key: the commit the binary was built from
+  text << "ecaif " << ECAIF_VERSION << " " << BuildGitCommit() << "\n";
   text << sim::AssembleCellXml(scenarios::CellSpecOf(scenario));
   for (const scenarios::Robot& robot : scenario.robots) {
     text << "\nrobot " << robot.name << " posture " << robot.posture;
@@ -126,7 +129,9 @@ scenarios::ReachTable CachedReach(const scenarios::Scenario& scenario) {
     const std::lock_guard<std::mutex> lock(mutex);
     if (const auto it = memory.find(key); it != memory.end()) return it->second;
   }
-  const fs::path folder = CacheFolder();
+  // a binary built from a changed tree keeps its tables in memory only (its code is not the
+  // commit's)
+  const fs::path folder = BuildGitDirty() ? fs::path() : CacheFolder();
   const fs::path file = folder.empty() ? fs::path() : folder / (key + ".json");
   std::optional<scenarios::ReachTable> table;
   if (!file.empty()) table = ReadCache(file, scenario);

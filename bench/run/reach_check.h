@@ -4,7 +4,8 @@
 // keep-outs disagree with the physics of its MuJoCo cell is refused before any episode, and
 // `reach: auto` / `keep_out: auto` are filled from physics. The table is computed once per
 // cell: cached in memory, and on disk under $ECAIF_CACHE_DIR (else $XDG_CACHE_HOME/ecaif, else
-// ~/.cache/ecaif) as reach/<SHA-256 of the cell>.json, written atomically.
+// ~/.cache/ecaif) as reach/<SHA-256 of the cell>.json, written atomically; a binary built from a
+// tree with uncommitted changes keeps its tables in memory only.
 
 #include <string>
 
@@ -13,8 +14,9 @@
 
 namespace ecaif::bench {
 
-// The key of a scenario's reach table: the SHA-256 (hex) of its assembled cell and of every
-// robot's postures (q) and safety zone, which together decide every pick of the table.
+// The key of a scenario's reach table: the SHA-256 (hex) of the version and commit of the binary,
+// the scenario's assembled cell and every robot's postures (q) and safety zone, which together
+// decide every pick of the table.
 std::string ReachKey(const scenarios::Scenario& scenario);
 
 // The reach table of the scenario's cell (scenarios::ComputeReach with the defaults), from the
