@@ -1,6 +1,7 @@
 # ecaif_bench: the `ecaif` command line (cli/), the batch runner (run/) and the run folder's
 # files and reporters (output/); the micro-benchmarks are in perf/.
 add_library(ecaif_bench
+  cli/bench_command.cc
   cli/check_command.cc
   cli/compare_command.cc
   cli/doctor_command.cc
@@ -9,6 +10,7 @@ add_library(ecaif_bench
   cli/reach_command.cc
   cli/report_command.cc
   cli/run_command.cc
+  cli/run_options.cc
   output/build_info.cc
   output/console_reporter.cc
   output/csv.cc
@@ -25,12 +27,14 @@ add_library(ecaif_bench
   output/process_info.cc
   output/sha256.cc
   output/statistics.cc
+  output/suite_outputs.cc
   output/video.cc
   run/batch.cc
   run/episode_video.cc
   run/merge.cc
   run/reach_check.cc
   run/shard.cc
+  run/suite.cc
   run/sweep.cc
 )
 add_library(ecaif::bench ALIAS ecaif_bench)

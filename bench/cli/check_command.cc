@@ -10,6 +10,8 @@
 #include <set>
 #include <sstream>
 
+#include "bench/output/manifest.h"
+#include "bench/output/suite_outputs.h"
 #include "scenarios/model_builder.h"
 #include "scenarios/yaml_error.h"
 
@@ -46,6 +48,45 @@ int IntegerCell(const CsvTable& table, std::size_t row, std::size_t column) {
 
 }  // namespace
 
+namespace {
+
+// Appends the bands of a mapping from case name to {agent: [min, max]} (`cases`) for
+// `scenario` ("" in a `cases:` file); messages name the place as SCENARIO.CASE.AGENT.
+void ReadCaseBands(const std::string& source, const YAML::Node& cases, const std::string& scenario,
+                   std::vector<SuccessBand>& bands) {
+  const std::string prefix = scenario.empty() ? "" : scenario + ".";
+  if (!cases.IsMap() || cases.size() == 0) {
+    Fail(source, cases.Mark(),
+         (scenario.empty() ? std::string("cases") : scenario) +
+             ": expected a mapping from case name to bands");
+  }
+  for (const auto& c : cases) {
+    const std::string case_name = c.first.as<std::string>();
+    const std::string where_case = prefix + case_name;
+    if (!c.second.IsMap() || c.second.size() == 0)
+      Fail(source, c.second.Mark(), where_case + ": expected {ecaif: [min, max], aif: [min, max]}");
+    for (const auto& a : c.second) {
+      const std::string agent = a.first.as<std::string>();
+      try {
+        scenarios::ParseAgentKind(agent);
+      } catch (const std::invalid_argument&) {
+        Fail(source, a.first.Mark(),
+             where_case + ": unknown agent '" + agent + "', expected ecaif or aif");
+      }
+      const std::string where = where_case + "." + agent;
+      if (!a.second.IsSequence() || a.second.size() != 2) {
+        Fail(source, a.second.Mark(), where + ": expected a band [min, max]");
+      }
+      SuccessBand band{case_name, agent, Share(source, a.second[0], where),
+                       Share(source, a.second[1], where), scenario};
+      if (band.min > band.max) Fail(source, a.second.Mark(), where + ": expected min <= max");
+      bands.push_back(band);
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<SuccessBand> LoadExpectations(const std::filesystem::path& path) {
   const std::string source = path.string();
   YAML::Node root;
@@ -56,11 +97,14 @@ std::vector<SuccessBand> LoadExpectations(const std::filesystem::path& path) {
   } catch (const YAML::ParserException& e) {
     Fail(source, e.mark, "not valid YAML (" + e.msg + ")");
   }
-  if (!root.IsMap()) Fail(source, root.Mark(), "expected a mapping with keys format and cases");
+  if (!root.IsMap()) {
+    Fail(source, root.Mark(), "expected a mapping with keys format and cases (or scenarios)");
+  }
   for (const auto& entry : root) {
     const std::string key = entry.first.as<std::string>();
-    if (key != "format" && key != "cases") {
-      Fail(source, entry.first.Mark(), "unknown key '" + key + "', expected format or cases");
+    if (key != "format" && key != "cases" && key != "scenarios") {
+      Fail(source, entry.first.Mark(),
+           "unknown key '" + key + "', expected format, cases or scenarios");
     }
   }
   if (!root["format"] || root["format"].as<std::string>("") != "ecaif-expect/1") {
@@ -68,32 +112,26 @@ std::vector<SuccessBand> LoadExpectations(const std::filesystem::path& path) {
          "expected format: ecaif-expect/1");
   }
   const YAML::Node cases = root["cases"];
-  if (!cases || !cases.IsMap() || cases.size() == 0) {
-    Fail(source, cases ? cases.Mark() : root.Mark(),
-         "expected cases: a mapping from case name to bands");
+  const YAML::Node per_scenario = root["scenarios"];
+  if (cases && per_scenario) {
+    Fail(source, per_scenario.Mark(),
+         "expected cases (one run folder) or scenarios (a suite), found both");
   }
   std::vector<SuccessBand> bands;
-  for (const auto& c : cases) {
-    const std::string case_name = c.first.as<std::string>();
-    if (!c.second.IsMap())
-      Fail(source, c.second.Mark(), case_name + ": expected {ecaif: [min, max], aif: [min, max]}");
-    for (const auto& a : c.second) {
-      const std::string agent = a.first.as<std::string>();
-      try {
-        scenarios::ParseAgentKind(agent);
-      } catch (const std::invalid_argument&) {
-        Fail(source, a.first.Mark(),
-             case_name + ": unknown agent '" + agent + "', expected ecaif or aif");
-      }
-      const std::string where = case_name + "." + agent;
-      if (!a.second.IsSequence() || a.second.size() != 2) {
-        Fail(source, a.second.Mark(), where + ": expected a band [min, max]");
-      }
-      SuccessBand band{case_name, agent, Share(source, a.second[0], where),
-                       Share(source, a.second[1], where)};
-      if (band.min > band.max) Fail(source, a.second.Mark(), where + ": expected min <= max");
-      bands.push_back(band);
+  if (!per_scenario) {
+    if (!cases) {
+      Fail(source, root.Mark(),
+           "expected cases: a mapping from case name to bands (or scenarios: one per scenario)");
     }
+    ReadCaseBands(source, cases, "", bands);
+    return bands;
+  }
+  if (!per_scenario.IsMap() || per_scenario.size() == 0) {
+    Fail(source, per_scenario.Mark(),
+         "scenarios: expected a mapping from scenario name to its cases' bands");
+  }
+  for (const auto& entry : per_scenario) {
+    ReadCaseBands(source, entry.second, entry.first.as<std::string>(), bands);
   }
   return bands;
 }
@@ -133,24 +171,114 @@ std::vector<CheckLine> CheckSuccessRates(const CsvTable& summary,
   return lines;
 }
 
+namespace {
+
+// the bands of scenario `name`
+std::vector<SuccessBand> BandsOf(const std::vector<SuccessBand>& bands, const std::string& name) {
+  std::vector<SuccessBand> of;
+  for (const SuccessBand& band : bands) {
+    if (band.scenario == name) of.push_back(band);
+  }
+  return of;
+}
+
+// the lines of one scenario's run folder `dir` against its bands: a NO BANDS line without any
+void CheckScenario(const std::filesystem::path& dir, const std::string& name,
+                   const std::vector<SuccessBand>& bands, const std::string& condition,
+                   std::vector<CheckLine>& lines) {
+  const std::vector<SuccessBand> of = BandsOf(bands, name);
+  if (of.empty()) {
+    CheckLine line;
+    line.band.case_name = "-";
+    line.band.agent = "-";
+    line.band.scenario = name;
+    line.verdict = Verdict::kNoBands;
+    lines.push_back(line);
+    return;
+  }
+  for (const CheckLine& line : CheckSuccessRates(ReadCsvFile(dir / "summary.csv"), of, condition)) {
+    lines.push_back(line);
+  }
+}
+
+// true when some band names a scenario (a per-scenario file)
+bool PerScenario(const std::vector<SuccessBand>& bands) {
+  return std::any_of(bands.begin(), bands.end(),
+                     [](const SuccessBand& band) { return !band.scenario.empty(); });
+}
+
+}  // namespace
+
+std::vector<CheckLine> CheckFolder(const std::filesystem::path& dir,
+                                   const std::vector<SuccessBand>& bands,
+                                   const std::string& source, const std::string& condition) {
+  if (!IsSuiteFolder(dir)) {
+    if (!PerScenario(bands)) return CheckSuccessRates(ReadCsvFile(dir / "summary.csv"), bands, condition);
+    std::vector<CheckLine> lines;
+    CheckScenario(dir, ReadRunManifest(dir).scenario_name, bands, condition, lines);
+    return lines;
+  }
+  if (!PerScenario(bands)) {
+    throw ExpectationError(source + ": expected scenarios: (bands per scenario) for the suite "
+                                    "folder " + dir.string() +
+                           ", found cases: (bands of one run folder)");
+  }
+  const SuiteRecord suite = ReadSuiteRecord(dir);
+  std::vector<CheckLine> lines;
+  std::set<std::string> names;
+  for (const SuiteMember& member : suite.members) {
+    names.insert(member.name);
+    CheckScenario(dir / member.folder, member.name, bands, condition, lines);
+  }
+  // entries of the file that the folder has no scenario for
+  std::set<std::string> reported;
+  for (const SuccessBand& band : bands) {
+    if (names.count(band.scenario) > 0 || !reported.insert(band.scenario).second) continue;
+    CheckLine line;
+    line.band = band;
+    line.band.case_name = "-";
+    line.band.agent = "-";
+    line.verdict = Verdict::kNoRun;
+    lines.push_back(line);
+  }
+  return lines;
+}
+
 std::string FormatCheck(const std::vector<CheckLine>& lines) {
   std::ostringstream out;
+  std::size_t scenario_width = 0;
+  for (const CheckLine& line : lines) {
+    scenario_width = std::max(scenario_width, line.band.scenario.size());
+  }
+  // the scenario column, only when some line names a scenario
+  const auto scenario = [&](const std::string& name) {
+    if (scenario_width == 0) return std::string();
+    const std::size_t width = std::max<std::size_t>(scenario_width, 8);
+    return name + std::string(width - std::min(width, name.size()) + 1, ' ');
+  };
   char buffer[160];
   std::snprintf(buffer, sizeof buffer, "%-8s %-6s %5s %7s  %-15s  %-13s  %s\n", "case", "agent",
                 "runs", "rate", "95% interval", "band", "verdict");
-  out << buffer;
+  out << scenario("scenario") << buffer;
   int inside = 0;
   for (const CheckLine& line : lines) {
+    inside += line.verdict == Verdict::kInside;
+    if (line.verdict == Verdict::kNoBands || line.verdict == Verdict::kNoRun) {
+      out << scenario(line.band.scenario)
+          << (line.verdict == Verdict::kNoBands
+                  ? "NO BANDS: the folder has this scenario, the expectation file no entry\n"
+                  : "NO RUN: the expectation file has this scenario, the folder no run\n");
+      continue;
+    }
     const char* verdict = line.verdict == Verdict::kInside    ? "ok"
                           : line.verdict == Verdict::kOutside ? "OUTSIDE"
                                                               : "MISSING";
-    inside += line.verdict == Verdict::kInside;
     std::snprintf(buffer, sizeof buffer,
                   "%-8s %-6s %5d %6.1f%%  [%5.1f%%, %5.1f%%]  [%4.0f%%, %4.0f%%]  %s\n",
                   line.band.case_name.c_str(), line.band.agent.c_str(), line.runs,
                   100 * line.rate.rate, 100 * line.rate.low, 100 * line.rate.high,
                   100 * line.band.min, 100 * line.band.max, verdict);
-    out << buffer;
+    out << scenario(line.band.scenario) << buffer;
   }
   // the plain closing line of test runners: bands kept, bands left or missing
   out << "check: " << inside << " passed, " << lines.size() - static_cast<std::size_t>(inside)
@@ -165,7 +293,9 @@ void AddCheckCommand(CLI::App& app, int& exit_code) {
   CLI::App* command = app.add_subcommand("check",
                                          "Compare a run's success rates (DIR/summary.csv) with "
                                          "expected bands; exit 1 when one leaves its band");
-  command->add_option("DIR", *dir, "Run folder with summary.csv")->required();
+  command->add_option("DIR", *dir,
+                      "Run folder with summary.csv, or suite folder (`ecaif bench`) with suite.json")
+      ->required();
   command->add_option("--expect", *expect, "Expected bands (YAML, e.g. bench/expected.yaml)")
       ->required();
   command->add_option("--condition", *condition,
@@ -174,8 +304,7 @@ void AddCheckCommand(CLI::App& app, int& exit_code) {
   command->callback([dir, expect, condition, &exit_code]() {
     try {
       const std::vector<SuccessBand> bands = LoadExpectations(*expect);
-      const CsvTable summary = ReadCsvFile(std::filesystem::path(*dir) / "summary.csv");
-      const std::vector<CheckLine> lines = CheckSuccessRates(summary, bands, *condition);
+      const std::vector<CheckLine> lines = CheckFolder(*dir, bands, *expect, *condition);
       std::cout << FormatCheck(lines);
       const bool all_inside = std::all_of(lines.begin(), lines.end(), [](const CheckLine& line) {
         return line.verdict == Verdict::kInside;

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench/cli/bench_command.h"
 #include "bench/cli/check_command.h"
 #include "bench/cli/compare_command.h"
 #include "bench/cli/doctor_command.h"

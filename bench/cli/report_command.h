@@ -16,7 +16,9 @@ namespace ecaif::bench {
 // naming what it wrote on `out`. Returns 0 on success and 2 on bad input (a missing or
 // unreadable file, a scenario.yaml that does not load, a CSV that does not parse or does not
 // match the scenario, a folder that cannot be written) with one line "ecaif report: ..." on
-// `err`; nothing is written then.
+// `err`; nothing is written then. A suite folder (suite.json, bench/output/suite_outputs.h) is
+// rebuilt scenario by scenario, then its summary.csv and figures/success.png (a scenario
+// whose input is bad stops it there, after the scenarios before it were rebuilt).
 int RebuildReport(const std::string& dir, std::ostream& out, std::ostream& err);
 
 // Registers the `report` subcommand on `app`; its exit code (RebuildReport) is left in

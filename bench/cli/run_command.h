@@ -1,6 +1,6 @@
 #pragma once
 
-// `ecaif run SCENARIO` and `ecaif bench`: batches of scenario cases with EC-AIF and/or the
+// `ecaif run SCENARIO` (and each scenario of `ecaif bench`, bench/cli/bench_command.h): batches of scenario cases with EC-AIF and/or the
 // agent-centric baseline (bench/run/batch.h), the traces on the console
 // (bench/output/console_reporter.h) and, with --out, the run folder (episodes.csv, decisions.csv,
 // placements.csv, summary.csv, scenario.yaml, manifest.json, figures/).
@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bench/output/console_reporter.h"
+#include "bench/output/partial_run.h"
 #include "bench/run/batch.h"
 
 namespace ecaif::bench {
@@ -34,6 +35,32 @@ struct RunRequest {
   std::optional<int> resume_threads;
 };
 
+// A run whose inputs have been checked (PrepareRun), ready for StartRun.
+struct PreparedRun {
+  // What runs: the request's batch, or for --resume the manifest's batch after the done episodes.
+  BatchRequest batch;
+  // For --resume: the rows the interrupted run left (none for a new run).
+  std::optional<PartialRun> partial;
+  // For --resume of a finished run: nothing to run.
+  bool complete = false;
+};
+
+// Checks the inputs of `request` (the batch, or for --resume the folder and manifest it
+// completes, as RunScenarios describes) without writing anything, into `prepared`. Returns 0, or
+// 2 after one line "ecaif COMMAND: ..." on `err`.
+int PrepareRun(const RunRequest& request, PreparedRun& prepared, std::ostream& err);
+
+// Checks and creates the output folder of a prepared run (nothing without one, or when it is
+// complete): a new run refuses a folder that holds an interrupted run. Returns 0, or 2 after one
+// line "ecaif COMMAND: --out: ..." on `err`.
+int PrepareRunFolder(const RunRequest& request, const PreparedRun& prepared, std::ostream& err);
+
+// Runs a prepared run with the console reporter (request.detail) and, with an output folder, the
+// files reporter. Returns 0, 1 or 2 as RunScenarios; `totals`, when not null, receives the
+// batch's totals when it ran.
+int StartRun(const RunRequest& request, PreparedRun prepared, std::ostream& out,
+             std::ostream& err, std::ostream* progress, BatchTotals* totals = nullptr);
+
 // Runs `request`, printing to `out` and problems to `err`; `progress`, when not null, receives
 // the progress line (bench/run/batch.h). Checks the input, then the output folder, before any
 // episode runs. Returns the exit code: 0 when every episode ran (successful or not), 1 when some
@@ -47,10 +74,5 @@ int RunScenarios(const RunRequest& request, std::ostream& out, std::ostream& err
 
 // Registers the `run` subcommand on `app`; its exit code (RunScenarios) is left in `exit_code`.
 void AddRunCommand(CLI::App& app, int& exit_code);
-
-// Registers the `bench` subcommand on `app`: every case of the paper's scenario
-// (scenarios/data/paper.yaml) x both agents x --seeds seeds on --backend, into --out.
-// Its exit code is left in `exit_code`, as for `run`.
-void AddBenchCommand(CLI::App& app, int& exit_code);
 
 }  // namespace ecaif::bench

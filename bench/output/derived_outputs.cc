@@ -392,7 +392,7 @@ void WriteSuccessCharts(const std::vector<Group>& groups, const FigureNames& nam
       if (g.condition != condition) continue;
       most_runs = std::max(most_runs, g.runs);
       const Proportion p = WilsonInterval(g.successes, g.runs);
-      bars.push_back({g.case_name, AgentTitle(g.agent), p.rate, p.low, p.high});
+      bars.push_back({g.case_name, AgentTitle(g.agent), p.rate, p.low, p.high, ""});
     }
     WriteSuccessChart(names.TitlePrefix(condition) + "Success rate per case, " +
                           std::to_string(most_runs) + " seeds",

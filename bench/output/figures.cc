@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <utility>
 
 #include "bench/output/output_files.h"
 
@@ -229,22 +230,58 @@ void WriteActionTrace(const ActionTraceFigure& figure, const std::filesystem::pa
   canvas.Save(path);
 }
 
+namespace {
+
+// The horizontal layout of a success chart: each group's left edge and the panels' spans.
+struct ChartLayout {
+  std::vector<std::pair<std::string, std::string>> groups;  // (panel, group), first appearance
+  std::vector<double> group_x;                              // left edge of each group, px
+  std::vector<std::size_t> panel_first;                     // first group of each panel
+  double end_x = 0.0;                                       // right edge of the last group
+  bool panels = false;                                      // some bar names a panel
+};
+
+ChartLayout LayOutGroups(const std::vector<RateBar>& bars, double left, double group_width) {
+  ChartLayout layout;
+  for (const RateBar& bar : bars) {
+    const std::pair<std::string, std::string> key{bar.panel, bar.group};
+    if (std::find(layout.groups.begin(), layout.groups.end(), key) == layout.groups.end())
+      layout.groups.push_back(key);
+    layout.panels = layout.panels || !bar.panel.empty();
+  }
+  // a panel gap of half a group between panels
+  double x = left + 12;
+  for (std::size_t g = 0; g < layout.groups.size(); ++g) {
+    const bool new_panel = g == 0 || layout.groups[g].first != layout.groups[g - 1].first;
+    if (layout.panels && new_panel) {
+      if (g > 0) x += group_width / 2;
+      layout.panel_first.push_back(g);
+    }
+    layout.group_x.push_back(x);
+    x += group_width;
+  }
+  layout.end_x = x;
+  return layout;
+}
+
+}  // namespace
+
 void WriteSuccessChart(const std::string& title, const std::vector<RateBar>& bars,
                        const std::filesystem::path& path) {
-  std::vector<std::string> groups, series;
+  std::vector<std::string> series;
   for (const RateBar& bar : bars) {
-    if (std::find(groups.begin(), groups.end(), bar.group) == groups.end())
-      groups.push_back(bar.group);
     if (std::find(series.begin(), series.end(), bar.series) == series.end())
       series.push_back(bar.series);
   }
   const double left = 60.0, top = 60.0, plot_height = 260.0, bar_width = 26.0;
   const double group_width = bar_width * static_cast<double>(series.size()) + 24.0;
-  const int width = std::max(
-      460,
-      static_cast<int>(
-          left + group_width * static_cast<double>(std::max<std::size_t>(groups.size(), 1)) + 40));
-  const int height = static_cast<int>(top + plot_height + 70);
+  const ChartLayout layout = LayOutGroups(bars, left, group_width);
+  const double groups_width =
+      layout.panels ? layout.end_x - left - 12
+                    : group_width * static_cast<double>(std::max<std::size_t>(
+                                        layout.groups.size(), 1));
+  const int width = std::max(460, static_cast<int>(left + groups_width + 40));
+  const int height = static_cast<int>(top + plot_height + 70 + (layout.panels ? 22 : 0));
   Canvas canvas(width, height);
   cairo_t* cr = canvas.cr();
   canvas.SetColour(kInk);
@@ -268,11 +305,13 @@ void WriteSuccessChart(const std::string& title, const std::vector<RateBar>& bar
     legend_x += 110;
   }
   for (const RateBar& bar : bars) {
-    const auto g =
-        static_cast<double>(std::find(groups.begin(), groups.end(), bar.group) - groups.begin());
+    const auto g = static_cast<std::size_t>(
+        std::find(layout.groups.begin(), layout.groups.end(),
+                  std::make_pair(bar.panel, bar.group)) -
+        layout.groups.begin());
     const auto s = static_cast<std::size_t>(std::find(series.begin(), series.end(), bar.series) -
                                             series.begin());
-    const double x = left + 12 + group_width * g + bar_width * static_cast<double>(s);
+    const double x = layout.group_x[g] + bar_width * static_cast<double>(s);
     // a 0% bar keeps a 2 px stub in its series colour, so that it can still be told apart
     const double y = std::min(top + plot_height * (1.0 - bar.rate), top + plot_height - 2.0);
     canvas.SetColour(kSeries[s % 5]);
@@ -292,13 +331,33 @@ void WriteSuccessChart(const std::string& title, const std::vector<RateBar>& bar
     cairo_line_to(cr, cx + 5, y_high);
     cairo_stroke(cr);
   }
-  for (std::size_t g = 0; g < groups.size(); ++g) {
+  for (std::size_t g = 0; g < layout.groups.size(); ++g) {
     canvas.SetColour(kInk);
-    canvas.Text(groups[g],
-                left + 12 + group_width * static_cast<double>(g) +
-                    bar_width * static_cast<double>(series.size()) / 2,
+    canvas.Text(layout.groups[g].second,
+                layout.group_x[g] + bar_width * static_cast<double>(series.size()) / 2,
                 top + plot_height + 16, 12, 0.5, true);
   }
+  // panels: the name under its groups, a separator line before every panel but the first
+  for (std::size_t p = 0; p < layout.panel_first.size(); ++p) {
+    const std::size_t first = layout.panel_first[p];
+    const std::size_t end =
+        p + 1 < layout.panel_first.size() ? layout.panel_first[p + 1] : layout.groups.size();
+    const double x0 = layout.group_x[first];
+    const double x1 = layout.group_x[end - 1] + group_width - 24.0;
+    canvas.SetColour(kInk);
+    cairo_set_line_width(cr, 1.0);
+    cairo_move_to(cr, x0, top + plot_height + 28);
+    cairo_line_to(cr, x1, top + plot_height + 28);
+    cairo_stroke(cr);
+    canvas.Text(layout.groups[first].first, (x0 + x1) / 2, top + plot_height + 40, 12, 0.5);
+    if (p == 0) continue;
+    const double separator = x0 - group_width / 4 - 12;  // mid-gap
+    canvas.SetColour(kGridLine);
+    cairo_move_to(cr, separator, top);
+    cairo_line_to(cr, separator, top + plot_height + 44);
+    cairo_stroke(cr);
+  }
+  canvas.SetColour(kInk);
   canvas.Text("success rate with 95% Wilson interval", width / 2.0, height - 16, 12, 0.5);
   canvas.Save(path);
 }

@@ -49,10 +49,16 @@ struct RateBar {
   double rate = 0.0;   // in [0, 1]
   double low = 0.0;    // interval, in [0, 1]
   double high = 0.0;
+  // The panel the group belongs to, e.g. the scenario of a suite, "paper"; empty (the default)
+  // for a chart without panels.
+  std::string panel;
 };
 
 // Writes a grouped bar chart of success rates with interval whiskers; series are coloured in
-// the order they first appear.
+// the order they first appear. Groups are told apart by panel and name, in order of first
+// appearance; when some bar names a panel, consecutive groups of one panel stand together under
+// the panel's name, with a gap and a separator line between panels (a chart without panels is
+// drawn as before panels existed).
 void WriteSuccessChart(const std::string& title, const std::vector<RateBar>& bars,
                        const std::filesystem::path& path);
 

@@ -49,6 +49,7 @@ void VisitRequestFields(BatchRequest& request, Visitor&& visit) {
   visit("frames", request.frames);
   visit("video", Defaulted<bool>{request.video});
   visit("video_seeds", Defaulted<int>{request.video_seeds});
+  visit("check_reach", Defaulted<bool>{request.check_reach});
 }
 
 // Writes request fields into a JSON object: agents by name, the shard as "K/N".
@@ -157,9 +158,7 @@ std::string ManifestJson(const BatchInfo& info, const BatchTotals* totals,
   m["seeds"] = request.seeds;
   m["shard"] = ShardText(request.shard);
   m["total_episodes"] = info.total_episodes;
-  BatchRequest recorded = RecordedRequest(info);
-  nlohmann::ordered_json& recorded_json = m["request"];
-  VisitRequestFields(recorded, RequestWriter{recorded_json});
+  m["request"] = RequestJson(RecordedRequest(info));
   m["episodes"] = counts.episodes;
   m["failed_episodes"] = counts.failed;
   m["resumed_episodes"] = counts.resumed;
@@ -169,6 +168,23 @@ std::string ManifestJson(const BatchInfo& info, const BatchTotals* totals,
   m["end_time"] = totals != nullptr ? totals->end_time : std::string();
   m["wall_time_s"] = totals != nullptr ? totals->wall_time_s : 0.0;
   return m.dump(2) + "\n";
+}
+
+nlohmann::ordered_json RequestJson(const BatchRequest& request) {
+  BatchRequest copy = request;
+  nlohmann::ordered_json json = nlohmann::ordered_json::object();
+  VisitRequestFields(copy, RequestWriter{json});
+  return json;
+}
+
+BatchRequest RequestFromJson(const nlohmann::json& json, const std::string& where) {
+  BatchRequest request;
+  try {
+    VisitRequestFields(request, RequestReader{json, where});
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(where.substr(0, where.size() - 1) + ": " + e.what());
+  }
+  return request;
 }
 
 RunManifest ReadRunManifest(const std::filesystem::path& dir) {
@@ -183,7 +199,10 @@ RunManifest ReadRunManifest(const std::filesystem::path& dir) {
   const std::string where = path.string() + ": request.";
   try {
     manifest.status = m.at("status").get<std::string>();
-    VisitRequestFields(manifest.request, RequestReader{m.at("request"), where});
+    if (m.contains("scenario") && m["scenario"].contains("name")) {
+      manifest.scenario_name = m["scenario"]["name"].get<std::string>();
+    }
+    manifest.request = RequestFromJson(m.at("request"), where);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(where.substr(0, where.size() - 1) + ": " + e.what());
   }

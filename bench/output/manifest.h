@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "bench/run/batch.h"
 
 namespace ecaif::bench {
@@ -29,6 +31,17 @@ struct ManifestCounts {
 std::string ManifestJson(const BatchInfo& info, const BatchTotals* totals,
                          const ManifestCounts& counts, const std::string& scenario_yaml);
 
+// Returns `request` as a manifest's "request" object records it (scenario path, overrides,
+// cases, agents by name, backend, first seed (0 when unset), seeds, threads, shard "K/N", sweep
+// path, episode time limit, frames, videos, the reach check); out_dir, arguments, resume_done,
+// reuse_worlds and make_world are not recorded.
+nlohmann::ordered_json RequestJson(const BatchRequest& request);
+
+// Reads a "request" object written by RequestJson (or by an older ecaif, which lacked some
+// fields: they keep their defaults). Throws std::runtime_error prefixed with `where` (e.g.
+// "FILE: request.") naming the field that is missing or mistyped.
+BatchRequest RequestFromJson(const nlohmann::json& json, const std::string& where);
+
 // What --resume reads back from a run folder's manifest.json.
 struct RunManifest {
   // The manifest's "request" as a request (out_dir = the folder; arguments and make_world
@@ -36,6 +49,8 @@ struct RunManifest {
   BatchRequest request;
   // The manifest's "status": "running" or "complete" (ManifestCounts::status).
   std::string status;
+  // The scenario's name ("scenario": {"name"}); empty in a manifest without it.
+  std::string scenario_name;
 };
 
 // Reads the manifest.json in `dir`. Throws std::runtime_error naming the file and the field

@@ -1,0 +1,125 @@
+#include "bench/cli/run_options.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <iostream>
+#include <ostream>
+
+#include "bench/output/process_info.h"
+
+namespace ecaif::bench {
+
+// the agents of --agent: a comma-separated list of agent names, `both` (ecaif and aif) or
+// `all` (every agent kind); CLI11 has checked each name
+std::vector<scenarios::AgentKind> AgentsOf(const std::string& agent) {
+  if (agent == "both") return {scenarios::AgentKind::kEcaif, scenarios::AgentKind::kBaseline};
+  if (agent == "all") {
+    return {std::begin(scenarios::kAllAgentKinds), std::end(scenarios::kAllAgentKinds)};
+  }
+  std::vector<scenarios::AgentKind> agents;
+  std::size_t begin = 0;
+  while (begin <= agent.size()) {
+    const std::size_t end = std::min(agent.find(',', begin), agent.size());
+    agents.push_back(scenarios::ParseAgentKind(agent.substr(begin, end - begin)));
+    begin = end + 1;
+  }
+  return agents;
+}
+
+// adds --agent (see AgentsOf) to `command`
+void AddAgentOption(CLI::App* command, std::string& agent) {
+  std::vector<std::string> names;
+  for (scenarios::AgentKind kind : scenarios::kAllAgentKinds) {
+    names.push_back(scenarios::AgentKindName(kind));
+  }
+  std::string list;
+  for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
+  command
+      ->add_option("--agent", agent,
+                   "agents, comma-separated (" + list +
+                       "), both (the default: ecaif,aif) or all; they run in that order")
+      ->check([names](const std::string& value) -> std::string {
+        if (value == "both" || value == "all") return "";
+        std::size_t begin = 0;
+        while (begin <= value.size()) {
+          const std::size_t end = std::min(value.find(',', begin), value.size());
+          const std::string name = value.substr(begin, end - begin);
+          if (std::find(names.begin(), names.end(), name) == names.end()) {
+            return "expected agent names from {" + [&] {
+              std::string all;
+              for (const std::string& n : names) all += (all.empty() ? "" : ",") + n;
+              return all;
+            }() + "}, both or all, found '" + name + "'";
+          }
+          begin = end + 1;
+        }
+        return "";
+      });
+}
+
+// the progress line goes to a terminal stderr, and only when stdout does not share the terminal
+// with per-episode lines
+std::ostream* ProgressStream(ConsoleDetail detail) {
+  if (isatty(STDERR_FILENO) == 0) return nullptr;
+  if (detail != ConsoleDetail::kTotals && isatty(STDOUT_FILENO) != 0) return nullptr;
+  return &std::cerr;
+}
+
+// the flag that turns the reach check of --backend mujoco off (BatchRequest::check_reach)
+void AddSkipReachCheckFlag(CLI::App* command, BatchRequest& batch) {
+  command->add_flag_callback(
+      "--skip-reach-check", [&batch] { batch.check_reach = false; },
+      "With --backend mujoco: run even when the scenario's declared reach or keep-outs disagree "
+      "with the physics of its cell (`ecaif reach SCENARIO` shows where)");
+}
+
+// --video and --video-seeds N (which implies --video)
+void AddVideoOptions(CLI::App* command, BatchRequest& batch) {
+  command->add_flag("--video", batch.video,
+                    "With --backend mujoco: an MP4 video (H.264, " + std::to_string(kVideoFps) +
+                        " frames per second of simulated time) of the first seed of each case x "
+                        "agent, figures/video_<case>_<agent>.mp4");
+  command->add_option_function<int>(
+      "--video-seeds",
+      [&batch](int seeds) {
+        batch.video = true;
+        batch.video_seeds = seeds;
+      },
+      "Record videos of the first N seeds of each case x agent (implies --video), "
+      "figures/video_<case>_<agent>_seed<k>.mp4 when N > 1");
+}
+
+void AddScaleOutOptions(CLI::App* command, RunRequest& request, std::string& shard) {
+  BatchRequest& batch = request.batch;
+  command->add_option("--shard", shard,
+                      "Run only shard K of N of the episode list (K/N, 1 <= K <= N); join the "
+                      "shards' folders with `ecaif merge`");
+  command->add_option("--sweep", batch.sweep_path,
+                      "Sweep file (YAML, format ecaif-sweep/1): every combination of its agent./"
+                      "faults. values is one condition");
+  command->add_option("--episode-timeout", batch.episode_time_limit_s,
+                      "Wall-clock limit per episode, s (default 0: none); a longer episode is a "
+                      "failed row");
+  command->add_option("--resume", request.resume_dir,
+                      "Complete the interrupted run in DIR (its manifest's batch; other options "
+                      "but --threads are ignored)");
+}
+
+// the parts of the request the callbacks complete; false (after a message) on bad input
+bool FinishRequest(RunRequest& request, const std::string& shard, const CLI::Option* threads) {
+  request.batch.arguments = ProcessArguments();
+  if (!request.resume_dir.empty() && threads->count() > 0) {
+    request.resume_threads = request.batch.threads;
+  }
+  if (shard.empty()) return true;
+  try {
+    request.batch.shard = ParseShard(shard);
+  } catch (const BatchInputError& e) {
+    std::cerr << "ecaif " << request.command << ": " << e.what() << "\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace ecaif::bench

@@ -1,0 +1,139 @@
+#include "bench/output/suite_outputs.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/output/csv.h"
+#include "bench/output/csv_table.h"
+#include "bench/output/figures.h"
+#include "bench/output/manifest.h"
+#include "bench/output/output_files.h"
+#include "scenarios/model_builder.h"
+
+namespace ecaif::bench {
+namespace {
+
+// a number of summary.csv, naming the file and record on error
+double SummaryNumber(const CsvTable& table, std::size_t row, const std::string& column) {
+  const std::string& text = table.rows[row][table.Column(column)];
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0') {
+    throw CsvError(table.source + ": record " + std::to_string(row + 2) + ": column '" + column +
+                   "' is '" + text + "', expected a number");
+  }
+  return value;
+}
+
+// the chart's bars of one member's summary: one panel per scenario (and condition of a sweep)
+void AddBars(const std::string& name, const CsvTable& summary, std::vector<RateBar>& bars,
+             int& most_runs) {
+  const std::size_t condition = summary.Column("condition");
+  const std::size_t case_column = summary.Column("case");
+  const std::size_t agent = summary.Column("agent");
+  for (std::size_t r = 0; r < summary.rows.size(); ++r) {
+    const std::vector<std::string>& row = summary.rows[r];
+    std::string title = row[agent];
+    try {
+      title = AgentTitle(scenarios::ParseAgentKind(row[agent]));
+    } catch (const std::invalid_argument&) {
+      throw CsvError(summary.source + ": record " + std::to_string(r + 2) +
+                     ": expected an agent, found '" + row[agent] + "'");
+    }
+    const std::string panel =
+        row[condition] == "default" ? name : name + " [" + row[condition] + "]";
+    bars.push_back({row[case_column], title, SummaryNumber(summary, r, "success_rate"),
+                    SummaryNumber(summary, r, "ci_low"), SummaryNumber(summary, r, "ci_high"),
+                    panel});
+    most_runs = std::max(most_runs, static_cast<int>(SummaryNumber(summary, r, "runs")));
+  }
+}
+
+}  // namespace
+
+bool IsSuiteFolder(const std::filesystem::path& dir) {
+  return std::filesystem::is_regular_file(dir / kSuiteFile);
+}
+
+std::string SuiteJson(const SuiteRecord& record) {
+  nlohmann::ordered_json j;
+  j["status"] = record.status;
+  j["format"] = "ecaif-suite/1";
+  j["arguments"] = record.arguments;
+  nlohmann::ordered_json scenarios = nlohmann::ordered_json::array();
+  for (const SuiteMember& m : record.members) {
+    scenarios.push_back(
+        {{"name", m.name}, {"file", m.file}, {"folder", m.folder}, {"request", RequestJson(m.request)}});
+  }
+  j["scenarios"] = scenarios;
+  j["episodes"] = record.episodes;
+  j["failed_episodes"] = record.failed;
+  j["start_time"] = record.start_time;
+  j["end_time"] = record.end_time;
+  j["wall_time_s"] = record.wall_time_s;
+  return j.dump(2) + "\n";
+}
+
+SuiteRecord ReadSuiteRecord(const std::filesystem::path& dir) {
+  const std::filesystem::path path = dir / kSuiteFile;
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(ReadFileText(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path.string() + ": expected a suite record (JSON), " + e.what());
+  }
+  SuiteRecord record;
+  try {
+    record.status = j.at("status").get<std::string>();
+    record.arguments = j.at("arguments").get<std::vector<std::string>>();
+    for (const nlohmann::json& s : j.at("scenarios")) {
+      SuiteMember m;
+      m.name = s.at("name").get<std::string>();
+      m.file = s.at("file").get<std::string>();
+      m.folder = s.at("folder").get<std::string>();
+      m.request = RequestFromJson(s.at("request"), path.string() + ": " + m.name + ".request.");
+      m.request.out_dir = (dir / m.folder).string();
+      record.members.push_back(std::move(m));
+    }
+    record.start_time = j.at("start_time").get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path.string() + ": " + e.what());
+  }
+  return record;
+}
+
+void WriteSuiteOutputs(const std::filesystem::path& dir, const std::vector<SuiteMember>& members) {
+  // every summary is read and checked before anything is written
+  std::vector<std::string> header;
+  std::string summary;
+  std::vector<RateBar> bars;
+  int most_runs = 0;
+  for (const SuiteMember& m : members) {
+    const CsvTable table = ReadCsvFile(dir / m.folder / "summary.csv");
+    if (header.empty()) {
+      header = table.header;
+      summary = "scenario";
+      for (const std::string& column : header) summary += "," + CsvField(column);
+      summary += "\n";
+    } else if (table.header != header) {
+      throw CsvError(table.source + ": expected the columns of " +
+                     (dir / members.front().folder / "summary.csv").string() +
+                     ", found others");
+    }
+    for (const std::vector<std::string>& row : table.rows) {
+      summary += CsvField(m.name);
+      for (const std::string& field : row) summary += "," + CsvField(field);
+      summary += "\n";
+    }
+    AddBars(m.name, table, bars, most_runs);
+  }
+  WriteFileAtomically(dir / "summary.csv", summary);
+  std::filesystem::create_directories(dir / "figures");
+  WriteSuccessChart("Success rate per scenario and case, " + std::to_string(most_runs) + " seeds",
+                    bars, dir / "figures" / "success.png");
+}
+
+}  // namespace ecaif::bench
