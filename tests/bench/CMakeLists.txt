@@ -14,6 +14,7 @@ ecaif_add_test(ecaif_bench_tests
     resume_test.cc
     run_command_test.cc
     scale_out_test.cc
+    suite_test.cc
     video_test.cc
   LIBS ecaif_bench PkgConfig::CAIRO PkgConfig::LIBAV)
 target_compile_definitions(ecaif_bench_tests PRIVATE ECAIF_BINARY_DIR="${CMAKE_BINARY_DIR}")

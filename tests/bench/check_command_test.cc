@@ -3,8 +3,12 @@
 #include "bench/cli/check_command.h"
 
 #include <fstream>
+#include <set>
 
 #include <gtest/gtest.h>
+
+#include "bench/run/suite.h"
+#include "scenarios/scenario.h"
 
 namespace ecaif::bench {
 namespace {
@@ -23,10 +27,10 @@ const char kSummary[] =
 
 TEST(CheckTest, JudgesOnTheWilsonInterval) {
   const CsvTable summary = ParseCsv(kSummary, "summary.csv");
-  const std::vector<SuccessBand> bands = {{"S1a", "ecaif", 0.95, 1.0},
-                                          {"S1b", "ecaif", 0.95, 1.0},
-                                          {"S1b", "aif", 0.0, 0.05},
-                                          {"S2a", "ecaif", 0.95, 1.0}};
+  const std::vector<SuccessBand> bands = {{"S1a", "ecaif", 0.95, 1.0, ""},
+                                          {"S1b", "ecaif", 0.95, 1.0, ""},
+                                          {"S1b", "aif", 0.0, 0.05, ""},
+                                          {"S2a", "ecaif", 0.95, 1.0, ""}};
   const std::vector<CheckLine> lines = CheckSuccessRates(summary, bands);
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_EQ(lines[0].verdict, Verdict::kInside);   // 8/8: [0.68, 1] meets [0.95, 1]
@@ -40,9 +44,35 @@ TEST(CheckTest, JudgesOnTheWilsonInterval) {
   EXPECT_NE(table.find("check: 2 passed, 2 failed\n"), std::string::npos) << table;
 }
 
-TEST(CheckTest, ReadsTheRepositoryExpectations) {
+TEST(CheckTest, TheRepositoryExpectationsBandEveryCaseOfEveryScenarioFile) {
+  // bands per scenario for every case x {ecaif, aif} of every file the default suite runs
   const std::vector<SuccessBand> bands = LoadExpectations("bench/expected.yaml");
-  EXPECT_EQ(bands.size(), 12u);
+  std::set<std::string> banded, expected;
+  for (const SuccessBand& band : bands) {
+    EXPECT_FALSE(band.scenario.empty()) << band.case_name;
+    banded.insert(band.scenario + "." + band.case_name + "." + band.agent);
+  }
+  for (const std::string& file : SuiteFiles({"scenarios/data"})) {
+    const scenarios::Scenario s = scenarios::LoadScenario(file);
+    for (const scenarios::Case& c : s.cases) {
+      for (const char* agent : {"ecaif", "aif"}) expected.insert(s.name + "." + c.name + "." + agent);
+    }
+  }
+  EXPECT_EQ(banded, expected);
+  EXPECT_EQ(bands.size(), banded.size());
+}
+
+TEST(CheckTest, ReadsBandsPerScenario) {
+  const std::vector<SuccessBand> bands = LoadExpectations(WriteTemp(
+      "per_scenario.yaml",
+      "format: ecaif-expect/1\nscenarios:\n  paper: {S1a: {ecaif: [0.9, 1]}}\n"
+      "  other: {K1: {aif: [0, 0.1], ecaif: [0.95, 1.0]}}\n"));
+  ASSERT_EQ(bands.size(), 3u);
+  EXPECT_EQ(bands[0].scenario, "paper");
+  EXPECT_EQ(bands[2].scenario, "other");
+  EXPECT_EQ(bands[2].case_name, "K1");
+  EXPECT_EQ(bands[2].agent, "ecaif");
+  EXPECT_DOUBLE_EQ(bands[2].min, 0.95);
 }
 
 TEST(CheckTest, BadExpectationFilesNameTheFileLineAndColumn) {
@@ -62,14 +92,20 @@ TEST(CheckTest, BadExpectationFilesNameTheFileLineAndColumn) {
   EXPECT_EQ(message("format: ecaif-expect/1\ncases:\n  S1a: {aif: [0.9, 0.1]}\n"),
             path + ":3:14: S1a.aif: expected min <= max");
   EXPECT_EQ(message("format: ecaif-expect/1\nbands: {}\n"),
-            path + ":2:1: unknown key 'bands', expected format or cases");
+            path + ":2:1: unknown key 'bands', expected format, cases or scenarios");
+  EXPECT_EQ(message("format: ecaif-expect/1\nscenarios:\n  paper: {S1a: {aif: [0.9, 2]}}\n"),
+            path + ":3:28: paper.S1a.aif: expected a success rate in [0, 1], found '2'");
+  EXPECT_EQ(message("format: ecaif-expect/1\nscenarios:\n  paper: [S1a]\n"),
+            path + ":3:10: paper: expected a mapping from case name to bands");
+  EXPECT_EQ(message("format: ecaif-expect/1\nscenarios: {}\ncases: {S1a: {aif: [0, 1]}}\n"),
+            path + ":2:12: expected cases (one run folder) or scenarios (a suite), found both");
   EXPECT_EQ(message("format: [\n"), path + ":2:1: not valid YAML (end of sequence flow not found)");
 }
 
 TEST(CheckTest, MalformedSummaryIsAnError) {
   EXPECT_THROW(ParseCsv("case,agent,runs\nS1a,ecaif\n", "summary.csv"), CsvError);
   const CsvTable bad = ParseCsv("case,agent,runs,successes\nS1a,ecaif,8,nine\n", "summary.csv");
-  EXPECT_THROW(CheckSuccessRates(bad, {{"S1a", "ecaif", 0.9, 1.0}}), CsvError);
+  EXPECT_THROW(CheckSuccessRates(bad, {{"S1a", "ecaif", 0.9, 1.0, ""}}), CsvError);
   EXPECT_THROW(ParseCsv("case,agent\n\"S1a,ecaif\n", "summary.csv"), CsvError);
 }
 

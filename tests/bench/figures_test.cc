@@ -155,12 +155,22 @@ TEST(FiguresTest, HeatmapTraceAndChartAreDrawn) {
   EXPECT_GT(InkShare(dir / "trace.png"), 0.01);
 
   WriteSuccessChart("success",
-                    {{"S1a", "AIF", 1.0, 0.96, 1.0},
-                     {"S1a", "EC-AIF", 1.0, 0.96, 1.0},
-                     {"S1b", "AIF", 0.0, 0.0, 0.04},
-                     {"S1b", "EC-AIF", 0.97, 0.92, 0.99}},
+                    {{"S1a", "AIF", 1.0, 0.96, 1.0, ""},
+                     {"S1a", "EC-AIF", 1.0, 0.96, 1.0, ""},
+                     {"S1b", "AIF", 0.0, 0.0, 0.04, ""},
+                     {"S1b", "EC-AIF", 0.97, 0.92, 0.99, ""}},
                     dir / "success.png");
   EXPECT_GT(InkShare(dir / "success.png"), 0.02);
+
+  // panels (a suite's scenarios): the same groups side by side under each panel, wider
+  WriteSuccessChart("suite",
+                    {{"S1a", "AIF", 1.0, 0.96, 1.0, "paper"},
+                     {"S1a", "EC-AIF", 1.0, 0.96, 1.0, "paper"},
+                     {"S1a", "AIF", 0.0, 0.0, 0.04, "other"},
+                     {"S1a", "EC-AIF", 0.97, 0.92, 0.99, "other"}},
+                    dir / "panels.png");
+  EXPECT_GT(InkShare(dir / "panels.png"), 0.02);
+  EXPECT_NE(ReadFileText(dir / "panels.png"), ReadFileText(dir / "success.png"));
 
   // a mismatched heatmap is refused, not drawn
   heatmap.counts.pop_back();
