@@ -14,6 +14,7 @@
 
 #include "bench/output/csv.h"
 #include "bench/output/output_files.h"
+#include "bench/output/suite_outputs.h"
 
 namespace ecaif::bench {
 
@@ -226,9 +227,32 @@ std::string FormatComparison(const std::vector<ComparisonLine>& lines) {
   return out.str();
 }
 
+namespace {
+
+// a suite folder: every scenario's run folder in turn, each with its compare.csv
+int CompareSuite(const std::filesystem::path& folder, const std::string& agents, std::ostream& out,
+                 std::ostream& err) {
+  std::vector<SuiteMember> members;
+  try {
+    members = ReadSuiteRecord(folder).members;
+  } catch (const std::exception& e) {
+    err << "ecaif compare: " << e.what() << "\n";
+    return 2;
+  }
+  for (const SuiteMember& member : members) {
+    out << "scenario " << member.name << "\n";
+    const int code = CompareRun((folder / member.folder).string(), agents, out, err);
+    if (code != 0) return code;
+  }
+  return 0;
+}
+
+}  // namespace
+
 int CompareRun(const std::string& dir, const std::string& agents, std::ostream& out,
                std::ostream& err) {
   const std::filesystem::path folder(dir);
+  if (IsSuiteFolder(folder)) return CompareSuite(folder, agents, out, err);
   std::string table;
   try {
     // every input is read and checked before anything is written
@@ -255,7 +279,9 @@ void AddCompareCommand(CLI::App& app, int& exit_code) {
       "compare",
       "Compare two agents of a run pairwise on the same seeds (Newcombe interval of the "
       "difference, McNemar exact p); writes DIR/compare.csv");
-  command->add_option("DIR", *dir, "Run folder with episodes.csv")->required();
+  command->add_option("DIR", *dir,
+                      "Run folder with episodes.csv, or suite folder (ecaif bench): each scenario")
+      ->required();
   command->add_option("--agents", *agents,
                       "The two agents A,B, compared as A minus B (default: ecaif,aif)");
   command->callback(

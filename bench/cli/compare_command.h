@@ -72,7 +72,9 @@ std::string FormatComparison(const std::vector<ComparisonLine>& lines);
 // DIR/episodes.csv, prints the table on `out` and writes DIR/compare.csv atomically. Returns 0,
 // or 2 after one line "ecaif compare: ..." on `err` naming the file, line and what was expected
 // when the folder or file is missing, a row is malformed, `agents` is not two different names
-// or an agent has no episode; then nothing is written.
+// or an agent has no episode; then nothing is written. A suite folder (suite.json) is compared
+// scenario by scenario ("scenario NAME" before each table, a compare.csv in each run folder),
+// stopping at the first scenario whose input is bad.
 int CompareRun(const std::string& dir, const std::string& agents, std::ostream& out,
                std::ostream& err);
 

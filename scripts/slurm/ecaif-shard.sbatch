@@ -22,8 +22,9 @@
 #   ECAIF_STRICT=1 fail the task when episodes failed (ecaif exit code 1). By default such a
 #                 shard still counts as done: its failed=1 rows are results, exactly what one
 #                 process would have written, and the merge reports them.
-# K is SLURM_ARRAY_TASK_ID (1-based). A shard folder is complete when its manifest.json says
-# "status": "complete" (ecaif rewrites it so last); "running" means the task was killed. Run
+# K is SLURM_ARRAY_TASK_ID (1-based). A shard folder is complete when its manifest.json (a suite
+# folder of `ecaif bench`: its suite.json) says "status": "complete" (ecaif rewrites it so
+# last); "running" means the task was killed. Run
 # the job from the directory that relative paths in the bench arguments (e.g. --scenario)
 # refer to; sbatch keeps the submission directory.
 #SBATCH --job-name=ecaif-shard
@@ -49,7 +50,12 @@ n="${ECAIF_SHARDS:-${SLURM_ARRAY_TASK_COUNT:-}}"
 out="$ECAIF_RUN/shard-$k"
 # ecaif keeps manifest.json in the folder while it runs ("status": "running") and rewrites it
 # with "status": "complete" last
-status_of() { { grep -Eo '"status" *: *"[a-z]+"' "$1/manifest.json" 2>/dev/null || true; } | head -n 1 | cut -d'"' -f4; }
+# (a suite folder of `ecaif bench`: suite.json, likewise)
+status_of() {
+  local record="$1/manifest.json"
+  [ ! -f "$1/suite.json" ] || record="$1/suite.json"
+  { grep -Eo '"status" *: *"[a-z]+"' "$record" 2>/dev/null || true; } | head -n 1 | cut -d'"' -f4
+}
 status="$(status_of "$out")"
 if [ "${ECAIF_FORCE:-0}" = 1 ] && [ -e "$out" ]; then
   echo "ecaif-shard: ECAIF_FORCE=1: removing $out (status '${status:-none}')"
