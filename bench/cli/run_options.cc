@@ -102,8 +102,9 @@ void AddScaleOutOptions(CLI::App* command, RunRequest& request, std::string& sha
                       "Wall-clock limit per episode, s (default 0: none); a longer episode is a "
                       "failed row");
   command->add_option("--resume", request.resume_dir,
-                      "Complete the interrupted run in DIR (its manifest's batch; other options "
-                      "but --threads are ignored)");
+                      "Complete the interrupted run in DIR (its manifest's batch; for ecaif bench "
+                      "also a suite folder: its suite.json's scenarios); other options but "
+                      "--threads are ignored");
 }
 
 // the parts of the request the callbacks complete; false (after a message) on bad input
