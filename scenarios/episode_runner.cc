@@ -10,6 +10,7 @@
 
 #include "core/agent.h"
 #include "scenarios/optimal_agent.h"
+#include "scenarios/rules.h"
 
 namespace ecaif::scenarios {
 namespace {
@@ -59,7 +60,37 @@ void AppendRoutes(const WorldObservation& obs, std::vector<std::vector<int>>* ro
   }
 }
 
+// why an episode that ran out its timesteps (or lost an object) did not succeed
+FailureCause CauseOfFailure(const Scenario& scenario, const World& world,
+                            const std::vector<int>& targets, bool success, bool lost,
+                            int failed_grasps_in_a_row) {
+  if (success) return FailureCause::kNone;
+  if (lost) return FailureCause::kObjectLost;
+  const std::optional<DiscreteState> seen = StateOfObservation(world.Observe());
+  if (seen && Succeeds(scenario, *seen, targets)) return FailureCause::kFalseSuccess;
+  if (failed_grasps_in_a_row >= 2) return FailureCause::kGraspFailedRepeatedly;
+  return FailureCause::kTimeout;
+}
+
 }  // namespace
+
+const char* FailureCauseName(FailureCause cause) {
+  switch (cause) {
+    case FailureCause::kNone:
+      return "none";
+    case FailureCause::kObjectLost:
+      return "object_lost";
+    case FailureCause::kFalseSuccess:
+      return "false_success";
+    case FailureCause::kGraspFailedRepeatedly:
+      return "grasp_failed_repeatedly";
+    case FailureCause::kTimeout:
+      return "timeout";
+    case FailureCause::kError:
+      return "error";
+  }
+  return "unknown";
+}
 
 ObservationFaultStreams::ObservationFaultStreams(std::uint64_t seed)
     : noise(MixSeed(seed, kFaultStreamObservationNoise)),
@@ -129,8 +160,13 @@ EpisodeResult RunEpisode(const Scenario& scenario, const Case& c, const CaseMode
   AppendRoutes(world.Observe(), &ep.object_routes);
   ep.success = world.IsSuccess(targets);
 
-  for (int tau = 0; tau < c.T && !ep.success; ++tau) {
+  // an object no Move can reach ends the episode; two failed grasps in a row are a cause
+  std::optional<std::string> lost = world.LostObject();
+  int failed_grasps_in_a_row = 0;
+  for (int tau = 0; tau < c.T && !ep.success && !lost; ++tau) {
     world.BeginTimestep(tau);
+    lost = world.LostObject();
+    if (lost) break;
     // events of this timestep, in file order
     for (const Event& e : c.events) {
       if (e.at != tau) continue;
@@ -147,11 +183,20 @@ EpisodeResult RunEpisode(const Scenario& scenario, const Case& c, const CaseMode
     }
     // sends rec's action and records its outcome, a failure, and where a placed object landed
     const auto send = [&](DecisionRecord& rec) {
+      const WorldObservation before = world.Observe();
       const ActionResult outcome = world.Apply(rec.action);
       CheckDeadline(options, start, tau);
       rec.outcome = outcome.outcome;
       rec.outcome_text = outcome.text;
       if (outcome.outcome == Outcome::kFailed) ++ep.failures;
+      const bool at_object = std::find(before.objects.begin(), before.objects.end(),
+                                       std::optional<int>(rec.action.point)) !=
+                             before.objects.end();
+      const bool grasped_nothing = outcome.outcome == Outcome::kMoved ||
+                                   outcome.outcome == Outcome::kFailed ||
+                                   outcome.outcome == Outcome::kInfeasible;
+      failed_grasps_in_a_row = at_object && grasped_nothing ? failed_grasps_in_a_row + 1 : 0;
+      lost = world.LostObject();
       if (outcome.outcome == Outcome::kPlaced && outcome.object >= 0) {
         // a copy: the observation is a temporary
         const std::optional<int> where =
@@ -216,15 +261,18 @@ EpisodeResult RunEpisode(const Scenario& scenario, const Case& c, const CaseMode
         result.decisions.push_back(rec);
         if (rec.sent) {
           moved = true;
-          if (!every_robot) break;
+          if (!every_robot || lost) break;
         }
       }
     }
     AppendRoutes(world.Observe(), &ep.object_routes);
     ep.timesteps = tau + 1;
-    ep.success = world.IsSuccess(targets);
+    ep.success = !lost && world.IsSuccess(targets);
   }
   ep.final_targets = targets;
+  ep.failure_cause = CauseOfFailure(scenario, world, targets, ep.success, lost.has_value(),
+                                    failed_grasps_in_a_row);
+  if (lost) ep.failure_detail = *lost;
   const InjectedFaults injected = world.injected_faults();
   ep.slips = injected.slips;
   ep.disturbances = injected.disturbances;

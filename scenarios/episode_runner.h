@@ -15,6 +15,7 @@
 //       (Stop, or a move of another robot, sends nothing: the loop goes on)
 //     (if nothing was sent, the timestep passes with no motion)
 //     stop when every object with a target rests released at it
+//     (and end the episode as soon as an object is lost: World::LostObject)
 //
 // The agent-centric baseline on the every_robot schedule (AgentKind::kBaselineEveryRobot, or
 // kBaseline with agent.baseline_schedule every_robot) asks every controller each timestep and
@@ -80,6 +81,33 @@ struct DecisionRecord {
 // Returns the outcome column of a decision: OutcomeName(outcome) when sent, else "not_sent".
 std::string DecisionOutcomeName(const DecisionRecord& decision);
 
+// Why an episode did not succeed (episodes.csv failure_cause; docs/method.md, "Faults and
+// recovery").
+enum class FailureCause {
+  kNone,                   // "none": the episode succeeded
+  kObjectLost,             // "object_lost": an object no Move can reach (World::LostObject);
+                           // the episode ended at once
+  kFalseSuccess,           // "false_success": T ran out while the world's observation showed
+                           // every target met, but the world did not count it (a physical
+                           // world's object seen at its target outside success_tolerance, or
+                           // not at rest)
+  kGraspFailedRepeatedly,  // "grasp_failed_repeatedly": T ran out after at least two sent
+                           // moves in a row to the point where an object lay that grasped
+                           // nothing (outcome moved, failed or infeasible)
+  kTimeout,                // "timeout": T ran out otherwise
+  kError,                  // "error": the episode threw (a WorldFault, the wall-clock limit);
+                           // set by the batch, never by RunEpisode
+};
+
+// Returns the name of a cause as episodes.csv writes it ("none", "object_lost", ...).
+const char* FailureCauseName(FailureCause cause);
+
+// Every cause, in the order of the enum (summary.csv's cause columns, the cause figure).
+inline constexpr FailureCause kAllFailureCauses[] = {
+    FailureCause::kNone,    FailureCause::kObjectLost,
+    FailureCause::kFalseSuccess, FailureCause::kGraspFailedRepeatedly,
+    FailureCause::kTimeout, FailureCause::kError};
+
 // One episode.
 struct EpisodeRecord {
   // The case, the agent kind and the seed the episode ran with.
@@ -96,6 +124,10 @@ struct EpisodeRecord {
   double wall_time_s = 0.0;
   // Number of sent actions whose outcome was kFailed.
   int failures = 0;
+  // Why the episode did not succeed (kNone when it did), and for kObjectLost the world's
+  // sentence on where the object went (World::LostObject).
+  FailureCause failure_cause = FailureCause::kNone;
+  std::string failure_detail;
   // Injected faults (scenario `faults`): grasp slips and disturbances (World::injected_faults),
   // observed values that reported another point, and observed values that went missing; all 0
   // with faults off.

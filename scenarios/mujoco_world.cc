@@ -34,6 +34,8 @@ std::string FaultCause(const std::vector<std::string>& messages, sim::SimStatus 
                                              : "MuJoCo counted a warning";
 }
 
+constexpr double kPi = 3.14159265358979323846;
+
 bool InsideZone(const SafetyZone& zone, double x, double y) {
   return !zone.enabled ||
          (x >= zone.x_min && x <= zone.x_max && y >= zone.y_min && y <= zone.y_max);
@@ -73,6 +75,7 @@ MujocoWorld::MujocoWorld(Scenario scenario, const MujocoWorldOptions& options)
   }
 
   observer_.tolerance = scenario_.grid.tolerance;
+  observer_.object_radius = scenario_.grid.ObjectRadius();
   observer_.table_z = scenario_.grid.table_z;
   options_.skills.table_z = scenario_.grid.table_z;
   if (scenario_.faults.planner_time_limit > 0) {
@@ -247,39 +250,65 @@ ActionResult MujocoWorld::ApplyAction(const RobotAction& action) {
     return {Outcome::kInfeasible, label + " lies outside the safety zone of " + robot.name};
   }
   const int r = robots_[action.robot].skill_index;
+  const sim::WorldSnapshot snapshot = simulation_->Observe();
+  const sim::GridObservation seen =
+      sim::Discretize(snapshot, scenario_.grid.points, hand_info_, observer_, nullptr);
   const bool holding = skills_->Holding(r);
-  const int held = holding ? skills_->HeldObject(r) : -1;
-  if (holding) {
+  // a hand resting at home over an object that lies there holds it by the rules (docs/
+  // semantics.md, "Holding"): its carry picks the object up first
+  const int home_object =
+      holding || seen.hands[r] != robot.home ? -1 : ObjectSeenAt(seen, robot.home);
+  const bool carrying = holding || home_object >= 0;
+  const int held = holding ? skills_->HeldObject(r) : home_object;
+  if (carrying) {
     // a point takes one object: the cell does not set one down on another (rule 3)
-    const sim::GridObservation seen =
-        sim::Discretize(simulation_->Observe(), scenario_.grid.points, hand_info_, observer_,
-                        nullptr);
     for (std::size_t o = 0; o < seen.objects.size(); ++o) {
       if (static_cast<int>(o) != held && seen.objects[o] == action.point) {
         return {Outcome::kBlocked, label + " is occupied by " + scenario_.objects[o].name};
       }
     }
   }
-  const Eigen::Vector2d p_W(point.xy[0], point.xy[1]);
   const std::string name = ActionName(scenario_, action);
+  if (home_object >= 0) {
+    if (action.point == robot.home) {
+      return {Outcome::kPlaced, robot.name + " leaves the object at its home " + label, held};
+    }
+    const sim::SkillResult pick = PickObject(r, snapshot, home_object, NextSeed());
+    last_skills_.push_back(pick);
+    CheckPhysics(name + " (picking the object up at home)");
+    if (pick.outcome != sim::SkillOutcome::kOk || !skills_->Holding(r)) {
+      return FailedPart(r, name,
+                        robot.name + " picking the object up at its home " +
+                            PointLabel(scenario_.grid, robot.home),
+                        pick);
+    }
+  }
+  const Eigen::Vector2d p_W(point.xy[0], point.xy[1]);
+  // a pick aims at the object seen at the point, where it lies
+  const int target_object = carrying ? -1 : ObjectSeenAt(seen, action.point);
   const sim::SkillResult skill =
-      holding ? skills_->Place(r, p_W, NextSeed(), NextSlip()) : skills_->Pick(r, p_W, NextSeed());
+      carrying ? skills_->Place(r, p_W, NextSeed(), NextSlip())
+      : target_object >= 0 ? PickObject(r, snapshot, target_object, NextSeed())
+                           : skills_->Pick(r, p_W, NextSeed());
   last_skills_.push_back(skill);
   CheckPhysics(name);
-  const std::string verb = robot.name + (holding ? " placing at " : " picking at ") + label;
-  const bool moved = skill.sim_time > 0.0;
+  const std::string verb = robot.name + (carrying ? " placing at " : " picking at ") + label;
+  const bool moved = skill.sim_time > 0.0 || home_object >= 0;
   switch (skill.outcome) {
     case sim::SkillOutcome::kOk:
-      return holding ? ActionResult{Outcome::kPlaced,
-                                    robot.name + " placed the object at " + label, held}
-                     : ActionResult{Outcome::kGrasped,
-                                    robot.name + " grasped the object at " + label,
-                                    skills_->HeldObject(r)};
+      return carrying ? ActionResult{Outcome::kPlaced,
+                                     robot.name + " placed the object at " + label, held}
+                      : ActionResult{Outcome::kGrasped,
+                                     robot.name + " grasped the object at " + label,
+                                     skills_->HeldObject(r)};
     case sim::SkillOutcome::kNothingToGrasp:
       return {Outcome::kMoved,
               robot.name + " found nothing to grasp at " + label + " and returned to rest"};
     case sim::SkillOutcome::kOutsideSafetyZone:
-      return {Outcome::kInfeasible, label + " lies outside the safety zone of " + robot.name};
+      if (!moved) {
+        return {Outcome::kInfeasible, label + " lies outside the safety zone of " + robot.name};
+      }
+      break;
     case sim::SkillOutcome::kIkFailed:
       if (!moved) {
         return {Outcome::kInfeasible,
@@ -297,6 +326,11 @@ ActionResult MujocoWorld::ApplyAction(const RobotAction& action) {
     case sim::SkillOutcome::kUnstable:
       break;
   }
+  return FailedPart(r, name, verb, skill);
+}
+
+ActionResult MujocoWorld::FailedPart(int r, const std::string& name, const std::string& verb,
+                                     const sim::SkillResult& skill) {
   // failed part way: report it; a hand left holding nothing tries to go back to rest
   std::string text =
       verb + " failed: " + sim::SkillOutcomeName(skill.outcome) + " (" + skill.detail + ")";
@@ -310,6 +344,59 @@ ActionResult MujocoWorld::ApplyAction(const RobotAction& action) {
                       back.detail + ")";
   }
   return {Outcome::kFailed, text};
+}
+
+int MujocoWorld::ObjectSeenAt(const sim::GridObservation& seen, int point) const {
+  for (std::size_t o = 0; o < seen.objects.size(); ++o) {
+    if (seen.objects[o] != point) continue;
+    bool held = false;
+    for (const RobotBinding& binding : robots_) {
+      held = held || skills_->HeldObject(binding.skill_index) == static_cast<int>(o);
+    }
+    if (!held) return static_cast<int>(o);
+  }
+  return -1;
+}
+
+sim::SkillResult MujocoWorld::PickObject(int r, const sim::WorldSnapshot& snapshot, int object,
+                                         std::uint64_t seed) {
+  const sim::ObjectSnapshot& pose = snapshot.objects[static_cast<std::size_t>(object)];
+  // the object's turn about z, folded onto the symmetry of its footprint (a quarter turn for a
+  // square one, a half turn otherwise), added to the hand's yaw for an upright, unturned object
+  const Eigen::Vector3d x_axis = pose.R_WO * Eigen::Vector3d::UnitX();
+  const std::array<double, 3>& size = scenario_.objects[static_cast<std::size_t>(object)].size;
+  const double period = std::abs(size[0] - size[1]) < 1e-9 ? kPi / 2 : kPi;
+  double turn = std::atan2(x_axis.y(), x_axis.x());
+  turn -= period * std::round(turn / period);
+  const double yaw = robots_[static_cast<std::size_t>(r)].model.config.grasp_yaw + turn;
+  return skills_->Pick(r, Eigen::Vector2d(pose.p_WO.x(), pose.p_WO.y()), seed, yaw);
+}
+
+std::optional<std::string> MujocoWorld::LostObject() const {
+  const sim::WorldSnapshot snapshot = simulation_->Observe();
+  const double radius = scenario_.grid.ObjectRadius();
+  for (std::size_t o = 0; o < snapshot.objects.size(); ++o) {
+    bool held = false;
+    for (const sim::HandSnapshot& hand : snapshot.hands) {
+      held = held || hand.held_object == static_cast<int>(o);
+    }
+    if (held) continue;
+    const Eigen::Vector3d& p = snapshot.objects[o].p_WO;
+    char where[160];
+    if (p.z() < scenario_.grid.table_z - observer_.fall_margin) {
+      std::snprintf(where, sizeof(where), " fell off the table (at x %.3f, y %.3f, z %.3f m)",
+                    p.x(), p.y(), p.z());
+      return scenario_.objects[o].name + where;
+    }
+    if (!sim::NearestGridPoint(scenario_.grid.points, p.x(), p.y(), radius)) {
+      std::snprintf(where, sizeof(where),
+                    " lies at x %.3f, y %.3f m, farther than the recovery radius %.3f m from "
+                    "every grid point",
+                    p.x(), p.y(), radius);
+      return scenario_.objects[o].name + where;
+    }
+  }
+  return std::nullopt;
 }
 
 void MujocoWorld::SetPosture(int robot, int posture) {

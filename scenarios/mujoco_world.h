@@ -97,16 +97,19 @@ class MujocoWorld final : public World {
   void Reset(const Case& c, std::uint64_t seed) override;
 
   // Reads the simulation through sim::Discretize with the scenario's grid and tolerance: every
-  // object and each hand at the nearest point within tolerance (std::nullopt when off the grid
-  // or fallen off the table), a held object at the point under the hand, a hand at one of its
+  // object at the nearest point within the recovery radius (Grid::ObjectRadius) and each hand
+  // at the nearest point within tolerance (std::nullopt when off the grid or fallen off the
+  // table), a held object at the point under the hand, a hand at one of its
   // robot's rest positions at its home.
   WorldObservation Observe() const override;
 
   // Stop: kNothing, no physics. Move(r, w): a target outside r's safety zone is kInfeasible
-  // with nothing moved. If r holds the object it carries it to w, sets it down, opens, lifts
-  // and returns to rest (kPlaced). Otherwise it goes to w and closes the gripper: with the
-  // object between the fingers it lifts and holds it above w (kGrasped), else it reopens and
-  // returns to rest (kMoved). No IK solution before any motion: kInfeasible; a blocked pose or
+  // with nothing moved. If r holds an object (or rests at its home over an object seen there,
+  // which it then picks up first; w its home: kPlaced with nothing moved) it carries it to w,
+  // sets it down, opens, lifts and returns to rest (kPlaced). Otherwise it goes to w and closes
+  // the gripper, aiming at an object seen at w where it lies (centre and turn, PickObject), else
+  // at w: with the object between the fingers it lifts and holds it (kGrasped), else it reopens
+  // and returns to rest (kMoved). No IK solution before any motion: kInfeasible; a blocked pose or
   // no collision-free path before any motion: kBlocked (the hand, holding or not, stays where
   // it was). Anything that fails part way (grasp lost, timeout, a path not found after the arm
   // moved) is kFailed with the skill's detail; a robot that is then not holding the object
@@ -137,6 +140,12 @@ class MujocoWorld final : public World {
   // physically (sim::SkillRunner::SetRestPosture). Draws the same numbers from its own stream
   // every timestep, whatever happens. Nothing when the disturbance is off.
   void BeginTimestep(int tau) override;
+
+  // An object that no hand holds and no Move can reach any more: fallen off the table (lower
+  // than its top by ObserverOptions::fall_margin), or farther than the grid's recovery radius
+  // (Grid::ObjectRadius) from every point; says which and where, e.g. "object lies at x 0.170,
+  // y 0.095 m, farther than the recovery radius 0.120 m from every grid point".
+  std::optional<std::string> LostObject() const override;
 
   // Grasp slips and disturbances injected since the last Reset.
   InjectedFaults injected_faults() const override { return injected_; }
@@ -198,6 +207,16 @@ class MujocoWorld final : public World {
     const sim::ArmSpec& arm() const { return model.arm; }
   };
 
+  // The end of an action whose skill failed part way: kFailed with `verb`, the skill's outcome
+  // and detail; a robot `r` (skill index) then holding nothing tries to return to rest.
+  ActionResult FailedPart(int r, const std::string& name, const std::string& verb,
+                          const sim::SkillResult& skill);
+  // Index of an object no hand holds that `seen` shows at grid point `point`, or -1.
+  int ObjectSeenAt(const sim::GridObservation& seen, int point) const;
+  // Robot r (skill index) picks object `object` where `snapshot` shows it: the hand over its
+  // centre, turned to its faces (the pose a camera's estimate would give).
+  sim::SkillResult PickObject(int r, const sim::WorldSnapshot& snapshot, int object,
+                              std::uint64_t seed);
   // A seed for the next skill: a mix of the Reset seed and a counter of skills run since.
   std::uint64_t NextSeed();
   // Apply without the frame: the skills of one action and their outcome.

@@ -42,11 +42,11 @@ DiscreteState InitialState(const Scenario& scenario, const Case& c) {
   return state;
 }
 
-bool Holds(const Scenario& scenario, const DiscreteState& state, int robot) {
+bool Holds(const DiscreteState& state, int robot) {
   const int hand = state.hands[static_cast<std::size_t>(robot)];
-  if (hand == kNoPoint || hand == scenario.robots[static_cast<std::size_t>(robot)].home) {
-    return false;
-  }
+  if (hand == kNoPoint) return false;
+  // away from home after a grasp, or resting at home over an object that lies there (its next
+  // move picks it up on the way: no object is ever stranded on a home point)
   for (int o : state.objects) {
     if (o == hand) return true;
   }
@@ -107,7 +107,7 @@ Transition ApplyRules(const Scenario& scenario, const DiscreteState& state,
   }
   // rule 3: carry the held object to w, release, return to rest; a point where another object
   // lies cannot take it
-  if (Holds(scenario, state, action.robot)) {
+  if (Holds(state, action.robot)) {
     const int hand = state.hands[r];
     for (std::size_t i = 0; i < state.objects.size(); ++i) {
       if (state.objects[i] == w && w != hand) {

@@ -46,9 +46,10 @@ struct Transition {
 // postures.
 DiscreteState InitialState(const Scenario& scenario, const Case& c);
 
-// True when robot r holds an object: its hand is away from home, at an object's point
-// (docs/semantics.md: a hand away from home at the object's `where` holds it).
-bool Holds(const Scenario& scenario, const DiscreteState& state, int robot);
+// True when robot r holds an object: its hand is at an object's point (docs/semantics.md,
+// "Holding"): away from home after a grasp, or resting at its home over an object that lies
+// there, which its next carry picks up on the way.
+bool Holds(const DiscreteState& state, int robot);
 
 // True when every object with a target (targets[i] != kNoTarget, one entry per object) is at
 // its target and no hand holds it there (every hand at a target is at its own home); false

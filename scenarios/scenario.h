@@ -60,6 +60,13 @@ struct Grid {
   Table table;
   // A position within this x-y distance of a point (metres, > 0) is at that point.
   double tolerance = 0.03;
+  // Physical world only: an object resting farther than `tolerance` from every point but within
+  // this x-y distance (metres) of its nearest point is observed at that point, and a grasp there
+  // aims at where it lies; farther from every point (or off the table) it is lost, which ends
+  // the episode (docs/method.md, "Faults and recovery"). 0 (the default) means `tolerance`.
+  double recovery_radius = 0.0;
+  // The recovery radius in effect: recovery_radius, or tolerance when it is 0 or smaller.
+  double ObjectRadius() const { return recovery_radius > tolerance ? recovery_radius : tolerance; }
   // The points in grid order; at least one.
   std::vector<GridPoint> points;
 };

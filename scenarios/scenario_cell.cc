@@ -84,6 +84,9 @@ const Fields<Grid>& GridFields() {
       Member("table_z", Need::kOptional, &Grid::table_z, Real()),
       Member("tolerance", Need::kRequired, &Grid::tolerance, RealIn(0.0, true, 1e3, false))
           .ParseRank(1),
+      Member("recovery_radius", Need::kOptional, &Grid::recovery_radius,
+             RealIn(0.0, false, 1e3, false))
+          .When([](const Grid& g, const Scenario&) { return g.recovery_radius > 0.0; }),
       Custom<Grid>(
           "table", Need::kOptional,
           [](const KeyIn& k, Env& env, Grid* g) {

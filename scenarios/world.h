@@ -165,6 +165,11 @@ class World {
   // disturbance). The default does nothing.
   virtual void BeginTimestep(int tau) { static_cast<void>(tau); }
 
+  // An object that no Move can reach any more (a physical world's object fallen off the table,
+  // or farther than the recovery radius from every grid point), as a sentence naming it and
+  // where it lies; nullopt while every object can still be reached, and always in the symbolic
+  // world (the default). The episode runner ends the episode when there is one.
+  virtual std::optional<std::string> LostObject() const { return std::nullopt; }
   // The faults injected since the last Reset; the default (a world that injects none) is zeros.
   virtual InjectedFaults injected_faults() const { return {}; }
 

@@ -1,5 +1,6 @@
 #include "sim/observer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -88,8 +89,9 @@ GridObservation Discretize(const WorldSnapshot& snapshot, const std::vector<Grid
       observation.objects.push_back(
           NearestGridPoint(grid, hand_xy[holder].x(), hand_xy[holder].y(), options.tolerance));
     } else if (!fallen) {
-      observation.objects.push_back(
-          NearestGridPoint(grid, object_xy[o].x(), object_xy[o].y(), options.tolerance));
+      observation.objects.push_back(NearestGridPoint(
+          grid, object_xy[o].x(), object_xy[o].y(),
+          std::max(options.tolerance, options.object_radius)));
     } else {
       observation.objects.emplace_back(std::nullopt);
     }

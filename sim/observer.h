@@ -31,6 +31,10 @@ struct ObserverOptions {
   // A position within this x-y distance (m) of a point is at that point; farther from every
   // point it is off the grid. Must be > 0.
   double tolerance = 0.03;
+  // An object (not held) within this x-y distance (m) of its nearest point is at that point, so
+  // that one a fault left between points is seen where a grasp can still reach it; values below
+  // `tolerance` (the default 0) mean `tolerance`.
+  double object_radius = 0.0;
   // Height of the table top in W, m.
   double table_z = 0.0;
   // An object lower than table_z - fall_margin (m) has fallen off the table: off the grid.
@@ -56,7 +60,7 @@ struct GridObservation {
 std::optional<int> NearestGridPoint(const std::vector<GridPoint>& grid, double x, double y,
                                     double tolerance);
 
-// Maps a snapshot to grid indices: each object to the nearest point within tolerance (or the
+// Maps a snapshot to grid indices: each object to the nearest point within object_radius (or the
 // point under the hand that holds it; none when it fell off the table), each hand to the point
 // under it when it holds an object, to its home when it is at a rest position, else to the
 // nearest point within tolerance. `hand_info` is empty or has one entry per snapshot hand. With

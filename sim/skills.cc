@@ -195,14 +195,15 @@ std::vector<std::pair<int, int>> SkillRunner::ExpectedObjectContacts(const Robot
 
 SkillOutcome SkillRunner::SolvePose(Robot& robot, const Eigen::Vector3d& p_WT,
                                     const Eigen::VectorXd& seed_q, std::uint64_t seed,
-                                    std::optional<double> yaw, Eigen::VectorXd* q,
-                                    double* reached_yaw, std::string* detail) {
+                                    std::optional<double> yaw, double free_yaw,
+                                    Eigen::VectorXd* q, double* reached_yaw,
+                                    std::string* detail) {
   const mjModel& model = simulation_.model();
   // the scratch world is the live world, with this arm to be solved
   std::copy_n(simulation_.data().qpos, model.nq, scratch_->qpos);
   TopDownPose pose;
   pose.p_WT = p_WT;
-  pose.yaw = robot.config.grasp_yaw;
+  pose.yaw = free_yaw;
   IkOptions ik;
   ik.max_restarts = options_.ik_restarts;
   const int held = HeldBy(robot);
@@ -220,7 +221,7 @@ SkillOutcome SkillRunner::SolvePose(Robot& robot, const Eigen::Vector3d& p_WT,
     pose.yaw = *yaw;
     ik.yaw_symmetric = false;
     result = SolveTopDownIk(model, *scratch_, robot.arm, pose, seed_q, rng, ik);
-    pose.yaw = robot.config.grasp_yaw;
+    pose.yaw = free_yaw;
     ik.yaw_symmetric = true;
   }
   if (result.status != IkStatus::kOk) {
@@ -352,15 +353,17 @@ SkillResult SkillRunner::PlanAndTrack(Robot& robot, const Eigen::VectorXd& q_goa
 }
 
 SkillOutcome SkillRunner::SolveAboveAndAt(Robot& robot, const Eigen::Vector2d& p_W, double z,
-                                          std::uint64_t seed, Eigen::VectorXd* q_above,
-                                          Eigen::VectorXd* q_at, std::string* detail) {
+                                          std::optional<double> aim_yaw, std::uint64_t seed,
+                                          Eigen::VectorXd* q_above, Eigen::VectorXd* q_at,
+                                          std::string* detail) {
+  const double free_yaw = aim_yaw.value_or(robot.config.grasp_yaw);
   double yaw = 0.0;
   const SkillOutcome above =
       SolvePose(robot, {p_W.x(), p_W.y(), z + options_.approach_height}, CurrentQ(robot),
-                common::MixSeed(seed, 0), std::nullopt, q_above, &yaw, detail);
+                common::MixSeed(seed, 0), std::nullopt, free_yaw, q_above, &yaw, detail);
   if (above != SkillOutcome::kOk) return above;
-  return SolvePose(robot, {p_W.x(), p_W.y(), z}, *q_above, common::MixSeed(seed, 1), yaw, q_at,
-                   nullptr, detail);
+  return SolvePose(robot, {p_W.x(), p_W.y(), z}, *q_above, common::MixSeed(seed, 1), yaw,
+                   free_yaw, q_at, nullptr, detail);
 }
 
 SkillOutcome SkillRunner::DescendGripLift(Robot& robot, const Eigen::VectorXd& q_above,
@@ -376,15 +379,16 @@ SkillOutcome SkillRunner::DescendGripLift(Robot& robot, const Eigen::VectorXd& q
   return Track(robot, Interpolate(q_at, q_above, step), lift_speed, detail);
 }
 
-SkillResult SkillRunner::Pick(int index, const Eigen::Vector2d& p_W, std::uint64_t seed) {
+SkillResult SkillRunner::Pick(int index, const Eigen::Vector2d& p_W, std::uint64_t seed,
+                              std::optional<double> yaw) {
   Robot& robot = *robots_.at(index);
   const double t0 = simulation_.data().time;
   SkillResult result;
   // both poses first: a blocked or unreachable target moves nothing
   if (OutsideSafetyZone(robot.config, p_W, &result)) return result;
   Eigen::VectorXd q_pre, q_grasp;
-  result.outcome = SolveAboveAndAt(robot, p_W, options_.table_z + GraspHeight(robot), seed, &q_pre,
-                                   &q_grasp, &result.detail);
+  result.outcome = SolveAboveAndAt(robot, p_W, options_.table_z + GraspHeight(robot), yaw, seed,
+                                   &q_pre, &q_grasp, &result.detail);
   if (result.outcome != SkillOutcome::kOk) {
     result.sim_time = simulation_.data().time - t0;
     return result;
@@ -431,7 +435,7 @@ SkillResult SkillRunner::Place(int index, const Eigen::Vector2d& p_W, std::uint6
   Eigen::VectorXd q_pre, q_place;
   result.outcome =
       SolveAboveAndAt(robot, p_W, options_.table_z + GraspHeight(robot) + options_.place_clearance,
-                      seed, &q_pre, &q_place, &result.detail);
+                      std::nullopt, seed, &q_pre, &q_place, &result.detail);
   if (result.outcome != SkillOutcome::kOk) {
     result.sim_time = simulation_.data().time - t0;
     return result;

@@ -131,7 +131,11 @@ class SkillRunner {
 
   // Goes above p_W, descends, closes the gripper and lifts; the robot then holds the object
   // above p_W (kOk) or, with nothing grasped, reopens and returns to rest (kNothingToGrasp).
-  SkillResult Pick(int robot, const Eigen::Vector2d& p_W, std::uint64_t seed);
+  // `yaw` (rad, about +z of W) turns the hand for the grasp, e.g. to the faces of an object
+  // lying turned (yaw + pi is as good: the gripper is symmetric); nullopt uses the robot's
+  // grasp_yaw.
+  SkillResult Pick(int robot, const Eigen::Vector2d& p_W, std::uint64_t seed,
+                   std::optional<double> yaw = std::nullopt);
 
   // Carries the held object above p_W, descends, opens, lifts and returns to rest. With
   // `slip`, the grip force drops during the carry to the point above p_W (GripSlip); an object
@@ -162,14 +166,18 @@ class SkillRunner {
   SkillOutcome Track(Robot& robot, const std::vector<Eigen::VectorXd>& path, double speed,
                      std::string* detail, const GripSlip* slip = nullptr);
   void RunGripper(Robot& robot, double ctrl);
+  // Solves a top-down pose of the tool at p_WT: with `yaw`, that yaw alone first (when
+  // keep_grasp_yaw), then free_yaw or free_yaw + pi (rad).
   SkillOutcome SolvePose(Robot& robot, const Eigen::Vector3d& p_WT, const Eigen::VectorXd& seed_q,
-                         std::uint64_t seed, std::optional<double> yaw, Eigen::VectorXd* q,
-                         double* reached_yaw, std::string* detail);
+                         std::uint64_t seed, std::optional<double> yaw, double free_yaw,
+                         Eigen::VectorXd* q, double* reached_yaw, std::string* detail);
   // Solves the pose approach_height above (p_W, z) (W, m) from the current configuration into
-  // q_above, then the pose at z from it, with the yaw reached above, into q_at (seeds
-  // MixSeed(seed, 0) and MixSeed(seed, 1), common/seed.h); returns kOk or the first failure.
+  // q_above, at aim_yaw or aim_yaw + pi (the robot's grasp_yaw when nullopt), then the pose at z
+  // from it, with the yaw reached above, into q_at (seeds MixSeed(seed, 0) and MixSeed(seed, 1),
+  // common/seed.h); returns kOk or the first failure.
   SkillOutcome SolveAboveAndAt(Robot& robot, const Eigen::Vector2d& p_W, double z,
-                               std::uint64_t seed, Eigen::VectorXd* q_above, Eigen::VectorXd* q_at,
+                               std::optional<double> aim_yaw, std::uint64_t seed,
+                               Eigen::VectorXd* q_above, Eigen::VectorXd* q_at,
                                std::string* detail);
   // Descends along the straight joint line from q_above to q_at at descend_speed (rad/s), runs
   // the gripper to grip_ctrl, asks after_grip for the lift speed (it may run the gripper again)

@@ -8,13 +8,14 @@ namespace ecaif::bench {
 const char kEpisodesCsvHeader[] =
     "condition,case,agent,seed,success,timesteps,sim_time_s,wall_time_s,failures,object_route,"
     "final_target,slips,disturbances,noisy_observations,dropped_observations,failed,"
-    "error_message";
+    "error_message,failure_cause";
 const char kDecisionsCsvHeader[] =
     "condition,case,agent,seed,timestep,controller,action,sent,probability,G,latency_us,outcome";
 const char kPlacementsCsvHeader[] = "condition,case,agent,where,count";
 const char kSummaryCsvHeader[] =
     "condition,case,agent,runs,successes,success_rate,ci_low,ci_high,mean_timesteps,"
-    "median_decision_us,mean_moves,moves_over_optimal";
+    "median_decision_us,mean_moves,moves_over_optimal,object_lost,false_success,"
+    "grasp_failed_repeatedly,timeout,error";
 
 namespace {
 
@@ -59,7 +60,10 @@ std::string EpisodeRow(const Scenario& s, const std::string& condition, const Ep
          "," + (failed ? "" : CsvField(scenarios::TargetsText(s, e.final_targets))) + "," +
          std::to_string(e.slips) + "," + std::to_string(e.disturbances) + "," +
          std::to_string(e.noisy_observations) + "," + std::to_string(e.dropped_observations) + "," +
-         (failed ? "1" : "0") + "," + CsvField(OneLine(error)) + "\n";
+         (failed ? "1" : "0") + "," + CsvField(OneLine(error)) + "," +
+         scenarios::FailureCauseName(failed ? scenarios::FailureCause::kError
+                                            : e.failure_cause) +
+         "\n";
 }
 
 }  // namespace ecaif::bench

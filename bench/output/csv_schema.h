@@ -19,7 +19,9 @@ namespace ecaif::bench {
 // per object with a target when several); slips, disturbances, noisy_observations and
 // dropped_observations count the faults injected into the episode (scenario `faults`; 0 when
 // off; noisy and dropped count observed values); failed 1 when the episode threw
-// (error_message says why, on one line; the route and final_target are then empty).
+// (error_message says why, on one line; the route and final_target are then empty);
+// failure_cause why the episode did not succeed (scenarios::FailureCauseName: none,
+// object_lost, false_success, grasp_failed_repeatedly, timeout, or error when it threw).
 extern const char kEpisodesCsvHeader[];
 // The header of decisions.csv, without the newline. condition, case, agent and seed name the
 // episode; action is Move(UR5e,P7) / Stop(COBOTTA)
@@ -39,7 +41,10 @@ extern const char kPlacementsCsvHeader[];
 // mean_moves is the mean number of sent moves of the successful episodes (empty when none
 // succeeded); moves_over_optimal the sum of those moves over the sum of the optimal agent's on
 // the same condition, case and seed, where both succeeded (empty when the optimal agent did not
-// run, succeeded on none of them, or needed no move).
+// run, succeeded on none of them, or needed no move). object_lost, false_success,
+// grasp_failed_repeatedly, timeout and error count the episodes that failed with each cause
+// (episodes.csv failure_cause; a folder written before that column counts failed rows as error
+// and other failures as timeout).
 extern const char kSummaryCsvHeader[];
 
 // Returns one decisions.csv row per decision of `result` in condition `condition`, each

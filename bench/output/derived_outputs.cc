@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
+#include <iterator>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -111,7 +112,37 @@ struct Group {
   long successful_moves = 0;            // sent moves of those
   long paired_moves = 0;                // ... of those the optimal agent also solved
   long paired_optimal_moves = 0;        // the optimal agent's moves on the same seeds
+  // episodes per failure cause (scenarios::kAllFailureCauses order; kNone: the successes)
+  std::vector<int> causes = std::vector<int>(std::size(scenarios::kAllFailureCauses), 0);
 };
+
+// the index of a cause in kAllFailureCauses
+std::size_t CauseIndex(scenarios::FailureCause cause) {
+  return static_cast<std::size_t>(std::find(std::begin(scenarios::kAllFailureCauses),
+                                            std::end(scenarios::kAllFailureCauses), cause) -
+                                  std::begin(scenarios::kAllFailureCauses));
+}
+
+// a column index that no table has
+constexpr std::size_t kNoColumn = static_cast<std::size_t>(-1);
+
+// the cause of an episode row: its failure_cause (column `cause_column`, unless kNoColumn: a
+// table written before the column), else error for a failed row, none for a success and
+// timeout otherwise
+std::size_t CauseOfRow(const std::vector<std::string>& row, std::size_t cause_column, bool failed,
+                       bool success, const std::string& where) {
+  if (cause_column != kNoColumn) {
+    for (scenarios::FailureCause cause : scenarios::kAllFailureCauses) {
+      if (row[cause_column] == scenarios::FailureCauseName(cause)) return CauseIndex(cause);
+    }
+    throw std::runtime_error(where + ": expected a failure_cause (none, object_lost, "
+                             "false_success, grasp_failed_repeatedly, timeout, error), found '" +
+                             row[cause_column] + "'");
+  }
+  return CauseIndex(failed    ? scenarios::FailureCause::kError
+                    : success ? scenarios::FailureCause::kNone
+                              : scenarios::FailureCause::kTimeout);
+}
 
 // condition, case, agent and seed of one episode
 using EpisodeId = std::tuple<std::string, std::string, std::string, std::string>;
@@ -179,6 +210,11 @@ Groups ReadEpisodes(const Scenario& s, const TraceRows& trace_rows, const CsvTab
   const std::size_t timesteps_column = episodes.Column("timesteps");
   const std::size_t route_column = episodes.Column("object_route");
   const std::size_t failed_column = episodes.Column("failed");
+  const std::size_t cause_column =
+      std::find(episodes.header.begin(), episodes.header.end(), "failure_cause") !=
+              episodes.header.end()
+          ? episodes.Column("failure_cause")
+          : kNoColumn;
   Groups groups;
   for (std::size_t i = 0; i < episodes.rows.size(); ++i) {
     const std::vector<std::string>& row = episodes.rows[i];
@@ -193,7 +229,10 @@ Groups ReadEpisodes(const Scenario& s, const TraceRows& trace_rows, const CsvTab
     }
     Group& g = groups.list[found->second];
     ++g.runs;
-    if (ParseInteger(row[failed_column], where + ": failed") != 0) continue;
+    const bool failed = ParseInteger(row[failed_column], where + ": failed") != 0;
+    const bool succeeded = ParseInteger(row[success_column], where + ": success") != 0;
+    ++g.causes[CauseOfRow(row, cause_column, failed, succeeded, where)];
+    if (failed) continue;
     g.successes += ParseInteger(row[success_column], where + ": success") != 0 ? 1 : 0;
     const long timesteps = ParseInteger(row[timesteps_column], where + ": timesteps");
     if (timesteps < 0 || timesteps > g.scenario_case->T) {
@@ -313,7 +352,9 @@ void WriteTables(const Scenario& s, const std::vector<Group>& groups,
     summary += names + "," + std::to_string(g.runs) + "," + std::to_string(g.successes) + "," +
                CsvNumber(p.rate, 6) + "," + CsvNumber(p.low, 6) + "," + CsvNumber(p.high, 6) + "," +
                CsvNumber(mean_timesteps, 6) + "," + CsvNumber(Median(g.latencies_us), 6) + "," +
-               mean_moves + "," + moves_over_optimal + "\n";
+               mean_moves + "," + moves_over_optimal;
+    for (std::size_t k = 1; k < g.causes.size(); ++k) summary += "," + std::to_string(g.causes[k]);
+    summary += "\n";
   }
   WriteFileAtomically(dir / "placements.csv", placements);
   WriteFileAtomically(dir / "summary.csv", summary);
@@ -400,6 +441,39 @@ void WriteSuccessCharts(const std::vector<Group>& groups, const FigureNames& nam
   }
 }
 
+// one chart of the episodes' outcomes (success or failure cause): a bar per case x condition x
+// agent, grouped by case
+void WriteOutcomeCharts(const std::vector<Group>& groups, const FigureNames& names,
+                        const std::filesystem::path& figures) {
+  std::vector<std::string> outcomes;
+  for (scenarios::FailureCause cause : scenarios::kAllFailureCauses) {
+    outcomes.push_back(cause == scenarios::FailureCause::kNone
+                           ? "success"
+                           : scenarios::FailureCauseName(cause));
+  }
+  std::vector<std::string> cases;
+  for (const Group& g : groups) {
+    if (std::find(cases.begin(), cases.end(), g.case_name) == cases.end()) {
+      cases.push_back(g.case_name);
+    }
+  }
+  std::vector<OutcomeBar> bars;
+  for (const std::string& case_name : cases) {
+    for (const std::string& condition : names.conditions()) {
+      for (const Group& g : groups) {
+        if (g.case_name != case_name || g.condition != condition) continue;
+        const std::string prefix = names.FilePrefix(condition);
+        bars.push_back({case_name,
+                        (prefix.empty() ? "" : prefix.substr(0, prefix.size() - 1) + " ") +
+                            AgentTitle(g.agent),
+                        g.causes});
+      }
+    }
+  }
+  WriteOutcomeChart("Episode outcomes per case: success or the cause of failure", outcomes, bars,
+                    figures / "outcomes.png");
+}
+
 }  // namespace
 
 void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvTable& decisions,
@@ -413,6 +487,7 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
   std::filesystem::create_directories(figures);
   WriteGroupFigures(s, groups.list, trace_rows, names, figures);
   WriteSuccessCharts(groups.list, names, figures);
+  WriteOutcomeCharts(groups.list, names, figures);
 }
 
 }  // namespace ecaif::bench

@@ -303,6 +303,82 @@ void WriteSuccessChart(const std::string& title, const std::vector<RateBar>& bar
   canvas.Save(path);
 }
 
+void WriteOutcomeChart(const std::string& title, const std::vector<std::string>& outcomes,
+                       const std::vector<OutcomeBar>& bars, const std::filesystem::path& path) {
+  for (const OutcomeBar& bar : bars) {
+    if (bar.counts.size() != outcomes.size()) {
+      throw std::invalid_argument("WriteOutcomeChart: expected " +
+                                  std::to_string(outcomes.size()) + " counts per bar, found " +
+                                  std::to_string(bar.counts.size()));
+    }
+  }
+  // the outcomes' colours: success in the first series colour, then the others, then greys
+  const auto colour_of = [](std::size_t k) {
+    return k < 5 ? kSeries[k] : Colour{0.35 + 0.1 * static_cast<double>(k - 5), 0.35, 0.35};
+  };
+  const double left = 60.0, top = 78.0, plot_height = 240.0, bar_width = 34.0, gap = 18.0;
+  double x_end = left + 12;
+  std::vector<double> bar_x;
+  for (std::size_t b = 0; b < bars.size(); ++b) {
+    if (b > 0 && bars[b].group != bars[b - 1].group) x_end += gap;
+    bar_x.push_back(x_end);
+    x_end += bar_width;
+  }
+  const int width = std::max(520, static_cast<int>(x_end + 30));
+  const int height = static_cast<int>(top + plot_height + 84);
+  Canvas canvas(width, height);
+  cairo_t* cr = canvas.cr();
+  canvas.SetColour(kInk);
+  canvas.Title(title, width / 2.0, 22, 16, width - 16.0);
+  for (int tick = 0; tick <= 4; ++tick) {
+    const double y = top + plot_height * (1.0 - tick / 4.0);
+    canvas.GuideLine(y, left, width - 20.0);
+    canvas.SetColour(kInk);
+    canvas.Text(std::to_string(tick * 25) + "%", left - 6, y, 11, 1.0);
+  }
+  // legend, in two rows when long
+  double legend_x = left, legend_y = 40;
+  for (std::size_t k = 0; k < outcomes.size(); ++k) {
+    if (legend_x + 170 > width) {
+      legend_x = left;
+      legend_y += 16;
+    }
+    canvas.SetColour(colour_of(k));
+    cairo_rectangle(cr, legend_x, legend_y - 6, 12, 12);
+    cairo_fill(cr);
+    canvas.SetColour(kInk);
+    canvas.Text(outcomes[k], legend_x + 16, legend_y, 11);
+    legend_x += 170;
+  }
+  for (std::size_t b = 0; b < bars.size(); ++b) {
+    int total = 0;
+    for (int count : bars[b].counts) total += count;
+    double y = top + plot_height;
+    for (std::size_t k = 0; k < outcomes.size() && total > 0; ++k) {
+      const double h = plot_height * bars[b].counts[k] / total;
+      if (h <= 0) continue;
+      canvas.SetColour(colour_of(k));
+      cairo_rectangle(cr, bar_x[b] + 2, y - h, bar_width - 4, h);
+      cairo_fill(cr);
+      y -= h;
+    }
+    canvas.SetColour(kInk);
+    canvas.Text(bars[b].label, bar_x[b] + bar_width / 2, top + plot_height + 12, 9, 0.5);
+    canvas.Text(std::to_string(total), bar_x[b] + bar_width / 2, top + plot_height + 24, 9, 0.5);
+  }
+  // group names under their bars
+  for (std::size_t b = 0; b < bars.size();) {
+    std::size_t e = b;
+    while (e < bars.size() && bars[e].group == bars[b].group) ++e;
+    canvas.Text(bars[b].group, (bar_x[b] + bar_x[e - 1] + bar_width) / 2,
+                top + plot_height + 42, 12, 0.5, true);
+    b = e;
+  }
+  canvas.Text("share of episodes per outcome (episodes under each bar)", width / 2.0,
+              height - 14, 12, 0.5);
+  canvas.Save(path);
+}
+
 std::string AgentTitle(scenarios::AgentKind kind) {
   switch (kind) {
     case scenarios::AgentKind::kEcaif:

@@ -56,6 +56,21 @@ struct RateBar {
 void WriteSuccessChart(const std::string& title, const std::vector<RateBar>& bars,
                        const std::filesystem::path& path);
 
+// One bar of the episode-outcome chart: how many episodes of a group ended with each outcome.
+struct OutcomeBar {
+  std::string group;   // e.g. the case, "S1b"
+  std::string label;   // under the bar, e.g. "EC-AIF" or "c2 EC-AIF" (a sweep's condition)
+  std::vector<int> counts;  // one per outcome name of the chart, in its order
+};
+
+// Writes a chart of stacked bars, one per OutcomeBar, each the share of its episodes per
+// outcome (`outcomes` names them, in stacking order from the bottom, e.g. "success",
+// "object_lost", ...; every bar has one count per name), bars grouped by OutcomeBar::group, each
+// labelled below with its episode count. Throws std::invalid_argument when a bar's counts do not
+// match `outcomes`.
+void WriteOutcomeChart(const std::string& title, const std::vector<std::string>& outcomes,
+                       const std::vector<OutcomeBar>& bars, const std::filesystem::path& path);
+
 // Returns how figures and titles name an agent kind: "EC-AIF", "AIF", "AIF (every robot)" or
 // "optimal".
 std::string AgentTitle(scenarios::AgentKind kind);

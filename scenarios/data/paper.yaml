@@ -11,6 +11,10 @@ scene: ../../models/scene.xml
 grid:
   table_z: 0.0          # m, height of the table top
   tolerance: 0.03       # m, a position within this distance (in x-y) of a point is at that point
+  # m: an object that a fault left between points is seen at its nearest point within this
+  # distance and grasped where it lies; farther from every point (or off the table) it is lost.
+  # 0.14 covers the table between the points both arms reach (CO to P5 is 0.26 apart).
+  recovery_radius: 0.14
   # m: the table top (its centre and extent in x-y) under the grid and the UR5e's base
   table: {center: [-0.12, 0.10], size: [1.2, 0.9]}
   # 5 columns x 3 rows, in grid order; the order is the `where` index order of the models.

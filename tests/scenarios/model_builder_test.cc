@@ -1,6 +1,7 @@
 #include "scenarios/model_builder.h"
 
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,20 +21,29 @@ constexpr char kEcaifFixture[] = "tests/testdata/pymdp/world_ecaif_P5_L1.json";
 constexpr char kBaselineFixture[] = "tests/testdata/pymdp/world_baseline_ur5e_P12_L2.json";
 constexpr double kTolerance = 1e-9;
 
-// largest absolute entry difference of two sparse matrices of equal shape
-double MaxDifference(const core::SparseMatrix& a, const core::SparseMatrix& b) {
+// largest absolute entry difference of two sparse matrices of equal shape (column-major: the
+// outer index is the column), over the columns for which `compared` holds (all when empty)
+double MaxDifference(const core::SparseMatrix& a, const core::SparseMatrix& b,
+                     const std::function<bool(int)>& compared = {}) {
   EXPECT_EQ(a.rows(), b.rows());
   EXPECT_EQ(a.cols(), b.cols());
   const core::SparseMatrix d = a - b;
   double worst = 0.0;
   for (int k = 0; k < d.outerSize(); ++k) {
+    if (compared && !compared(k)) continue;
     for (core::SparseMatrix::InnerIterator it(d, k); it; ++it)
       worst = std::max(worst, std::abs(it.value()));
   }
   return worst;
 }
 
-void ExpectSameModel(const core::GenerativeModel& built, const core::GenerativeModel& fixture) {
+// The fixtures' world strands an object on a home point: a hand resting at its home never holds,
+// so (UO, CO, UO) is a fixed point of every action. This project's rules let the resting robot
+// carry it (docs/semantics.md, "Holding"), so B differs from the fixture's exactly in the columns
+// of the states with an object on the home point of the robot resting there; every other column
+// must equal the fixture's. `home_held(k)` says whether column k is such a state.
+void ExpectSameModel(const core::GenerativeModel& built, const core::GenerativeModel& fixture,
+                     const std::function<bool(int)>& home_held) {
   ASSERT_EQ(built.num_states, fixture.num_states);
   ASSERT_EQ(built.num_obs, fixture.num_obs);
   ASSERT_EQ(built.A.size(), fixture.A.size());
@@ -42,10 +52,15 @@ void ExpectSameModel(const core::GenerativeModel& built, const core::GenerativeM
   }
   ASSERT_EQ(built.B.size(), 1u);
   ASSERT_EQ(built.B[0].size(), fixture.B[0].size());
+  const auto other_states = [&](int k) { return !home_held(k); };
+  int differing_actions = 0;
   for (std::size_t u = 0; u < built.B[0].size(); ++u) {
-    EXPECT_EQ(MaxDifference(built.B[0][u], fixture.B[0][u]), 0.0)
+    EXPECT_EQ(MaxDifference(built.B[0][u], fixture.B[0][u], other_states), 0.0)
         << "B[0][" << u << "] " << built.control_names[0][u];
+    if (MaxDifference(built.B[0][u], fixture.B[0][u]) > 0.0) ++differing_actions;
   }
+  // the home-held columns do differ (the resting robot's moves carry the object away)
+  EXPECT_GT(differing_actions, 0);
   ASSERT_EQ(built.C.size(), fixture.C.size());
   for (std::size_t m = 0; m < built.C.size(); ++m) {
     EXPECT_EQ((built.C[m] - fixture.C[m]).cwiseAbs().maxCoeff(), 0.0) << "C[" << m << "]";
@@ -54,6 +69,38 @@ void ExpectSameModel(const core::GenerativeModel& built, const core::GenerativeM
   EXPECT_EQ(built.E.size(), 0);
   EXPECT_NO_THROW(core::ValidateModel(built));
 }
+
+// `built` with the columns k for which `taken(k)` holds replaced by `fixture`'s
+core::SparseMatrix WithColumnsOf(const core::SparseMatrix& built, const core::SparseMatrix& fixture,
+                                 const std::function<bool(int)>& taken) {
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int k = 0; k < built.outerSize(); ++k) {
+    const core::SparseMatrix& from = taken(k) ? fixture : built;
+    for (core::SparseMatrix::InnerIterator it(from, k); it; ++it) {
+      entries.emplace_back(static_cast<int>(it.row()), k, it.value());
+    }
+  }
+  core::SparseMatrix m(built.rows(), built.cols());
+  m.setFromTriplets(entries.begin(), entries.end());
+  return m;
+}
+
+// the built model with the fixture's B in the home-held columns: the fixture's world
+ControllerModel InFixtureWorld(ControllerModel cm, const io::ModelFile& file,
+                               const std::function<bool(int)>& home_held) {
+  for (std::size_t u = 0; u < cm.model.B[0].size(); ++u) {
+    cm.model.B[0][u] = WithColumnsOf(cm.model.B[0][u], file.model.B[0][u], home_held);
+  }
+  return cm;
+}
+
+// the home-held states of the S1b EC-AIF model and the S1a UR5e baseline model (see
+// ExpectSameModel for the layouts)
+bool EcaifHomeHeld(int k) {
+  const int ur5e = k / 225, cobotta = k / 15 % 15, object = k % 15;
+  return (ur5e == 1 && object == 1) || (cobotta == 3 && object == 3);
+}
+bool BaselineHomeHeld(int k) { return k / 12 == 1 && k % 12 == 1; }
 
 // runs the fixture's steps on the built model and compares every number pymdp computed
 void ExpectSameDecisions(const ControllerModel& cm, const io::ModelFile& file,
@@ -88,7 +135,14 @@ TEST_F(ModelBuilderTest, EcaifModelEqualsThePymdpFixture) {
   // the fixture: target P5, each robot with one posture during the case: S1b
   const Case& c = FindCase(scenario_, "S1b");
   const ControllerModel cm = BuildEcaifModel(scenario_, c, 0);
-  ExpectSameModel(cm.model, file.model);
+  // joint index = UR5e's hand x 225 + COBOTTA's hand x 15 + the object (UO = 1, CO = 3)
+  ExpectSameModel(cm.model, file.model, EcaifHomeHeld);
+  // the stranded state of the fixture is left by UR5e's carry: (UO, CO, UO) -> (UO, CO, P7)
+  const int ur5e_p7 = 4;  // control index of Move(UR5e,P7)
+  ASSERT_EQ(cm.model.control_names[0][ur5e_p7], "Move(UR5e,P7)");
+  const int stranded = 1 * 225 + 3 * 15 + 1, carried = 1 * 225 + 3 * 15 + 6;
+  EXPECT_EQ(file.model.B[0][ur5e_p7].coeff(stranded, stranded), 1.0);
+  EXPECT_EQ(cm.model.B[0][ur5e_p7].coeff(carried, stranded), 1.0);
   // its first observation is the case's initial state
   WorldObservation obs;
   const DiscreteState initial = InitialState(scenario_, c);
@@ -102,21 +156,36 @@ TEST_F(ModelBuilderTest, EcaifModelEqualsThePymdpFixture) {
 TEST_F(ModelBuilderTest, BaselineModelEqualsThePymdpFixture) {
   const io::ModelFile file = io::LoadModelFile(kBaselineFixture);
   const ControllerModel cm = BuildBaselineModel(scenario_, FindCase(scenario_, "S1a"), 0);
-  ExpectSameModel(cm.model, file.model);
+  // joint index = UR5e's hand (its 11 reach points) x 12 + the object (its reach, or outside);
+  // UO is the second point of the reach
+  ExpectSameModel(cm.model, file.model, BaselineHomeHeld);
 }
 
 TEST_F(ModelBuilderTest, EcaifDecisionsEqualPymdp) {
   const io::ModelFile file = io::LoadModelFile(kEcaifFixture);
-  const ControllerModel cm = BuildEcaifModel(scenario_, FindCase(scenario_, "S1b"), 1);
+  const ControllerModel cm = InFixtureWorld(
+      BuildEcaifModel(scenario_, FindCase(scenario_, "S1b"), 1), file, EcaifHomeHeld);
   ExpectSameDecisions(cm, file, core::PlannerKind::kTree);
   ExpectSameDecisions(cm, file, core::PlannerKind::kEnumerate);
 }
 
 TEST_F(ModelBuilderTest, BaselineDecisionsEqualPymdp) {
   const io::ModelFile file = io::LoadModelFile(kBaselineFixture);
-  const ControllerModel cm = BuildBaselineModel(scenario_, FindCase(scenario_, "S1a"), 0);
+  // in the fixture's world every number is pymdp's; in this project's (a carry from home is
+  // possible, so the policies that set the object down at UO score differently) the actions
+  // are still pymdp's
+  const ControllerModel built = BuildBaselineModel(scenario_, FindCase(scenario_, "S1a"), 0);
+  const ControllerModel cm = InFixtureWorld(built, file, BaselineHomeHeld);
   ExpectSameDecisions(cm, file, core::PlannerKind::kTree);
   ExpectSameDecisions(cm, file, core::PlannerKind::kEnumerate);
+  core::AgentBeliefs beliefs;
+  core::Rng rng(0);
+  for (std::size_t k = 0; k < file.steps.size(); ++k) {
+    const core::Decision d =
+        core::Decide(built.model, file.options, beliefs, file.steps[k].obs, rng);
+    EXPECT_EQ(d.action, *file.steps[k].action) << "step " << k;
+    beliefs = core::Remember(d, d.action);
+  }
 }
 
 TEST_F(ModelBuilderTest, ControlsFollowReachOrderThenStop) {

@@ -59,8 +59,21 @@ TEST_F(MujocoFaultsTest, AGraspSlipDropsTheCarriedObject) {
   for (const sim::HandSnapshot& hand : world.simulation().Observe().hands) {
     EXPECT_FALSE(hand.holding) << hand.robot;
   }
-  EXPECT_LT(ObjectPosition(world).z(), 0.05);
-  EXPECT_EQ(world.Observe().objects[0], std::nullopt);
+  const Eigen::Vector3d fell = ObjectPosition(world);
+  EXPECT_LT(fell.z(), 0.05);
+  // it lies between points, off every point's tolerance but within the recovery radius of its
+  // nearest point, where it is observed; it is not lost
+  const std::optional<int> seen = world.Observe().objects[0];
+  ASSERT_TRUE(seen.has_value());
+  const GridPoint& nearest = s.grid.points[static_cast<std::size_t>(*seen)];
+  const double off = std::hypot(fell.x() - nearest.xy[0], fell.y() - nearest.xy[1]);
+  EXPECT_GT(off, s.grid.tolerance) << PointLabel(s.grid, *seen);
+  EXPECT_LE(off, s.grid.ObjectRadius());
+  EXPECT_EQ(world.LostObject(), std::nullopt);
+  // a Move to that point grasps it where it lies (at the nominal point the fingers would
+  // close on nothing)
+  const ActionResult regrasp = world.Apply({R(s, "UR5e"), *seen});
+  EXPECT_EQ(regrasp.outcome, Outcome::kGrasped) << regrasp.text;
 }
 
 TEST_F(MujocoFaultsTest, WithoutTheSlipTheSameCarryPlaces) {

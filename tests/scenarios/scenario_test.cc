@@ -332,7 +332,7 @@ TEST(ScenarioTest, ErrorsNameFileLineColumnExpectedAndFound) {
       {"  tolerance: 0.03", "  tolerance: .inf",
        "t.yaml:4:14: expected a finite number for grid.tolerance, found '.inf'"},
       {"  tolerance: 0.03", "  tolerance: 0.03\n  colour: red",
-       "t.yaml:5:3: expected one of table_z, tolerance, table, points in grid, found unknown key "
+       "t.yaml:5:3: expected one of table_z, tolerance, recovery_radius, table, points in grid, found unknown key "
        "'colour'"},
       {"{name: C, xy: [2, 0]}", "{name: B, xy: [2, 0]}",
        "t.yaml:8:14: expected a unique point name or alias, found 'B' again"},

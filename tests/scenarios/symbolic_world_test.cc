@@ -28,7 +28,7 @@ TEST_F(SymbolicWorldTest, RulesOneToFive) {
   EXPECT_EQ(w.Observe().hands[0], P("UO"));
   // rule 4: grasp at P7
   EXPECT_EQ(Move(w, 0, "P7").outcome, Outcome::kGrasped);
-  EXPECT_TRUE(Holds(scenario_, w.state(), 0));
+  EXPECT_TRUE(Holds(w.state(), 0));
   EXPECT_FALSE(w.IsSuccess({P("P7")}));  // held, not released
   // rule 3: carry to Int, release, rest
   EXPECT_EQ(Move(w, 0, "Int").outcome, Outcome::kPlaced);
@@ -51,7 +51,7 @@ TEST_F(SymbolicWorldTest, KeepOutFollowsThePosture) {
   const ActionResult blocked = Move(w, 0, "P14");
   EXPECT_EQ(blocked.outcome, Outcome::kBlocked);
   EXPECT_NE(blocked.text.find("keep-out"), std::string::npos);
-  EXPECT_TRUE(Holds(scenario_, w.state(), 0));  // nothing changed
+  EXPECT_TRUE(Holds(w.state(), 0));  // nothing changed
   // COBOTTA's own posture does not keep COBOTTA out of P14
   w.SetPosture(1, FindPosture(scenario_.robots[1], "away"));
   EXPECT_EQ(Move(w, 0, "P14").outcome, Outcome::kPlaced);
@@ -73,7 +73,7 @@ TEST_F(SymbolicWorldTest, TwoObjectsOnePointEachAndATargetEach) {
   const ActionResult occupied = w.Apply({0, at("Int")});
   EXPECT_EQ(occupied.outcome, Outcome::kBlocked);
   EXPECT_EQ(occupied.text, "Int is occupied by box2");
-  EXPECT_TRUE(Holds(two, w.state(), 0));
+  EXPECT_TRUE(Holds(w.state(), 0));
   const ActionResult placed = w.Apply({0, at("P9")});
   EXPECT_EQ(placed.outcome, Outcome::kPlaced);
   EXPECT_EQ(placed.object, 0);
