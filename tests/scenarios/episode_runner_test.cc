@@ -1,6 +1,7 @@
 #include "scenarios/episode_runner.h"
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -192,6 +193,140 @@ TEST_F(EpisodeRunnerTest, StochasticSelectionKeepsTheSameStory) {
   EXPECT_GE(SuccessRate(s, "S2a", AgentKind::kBaseline, kSeeds), 0.9);
   EXPECT_LE(SuccessRate(s, "S1b", AgentKind::kBaseline, kSeeds), 0.2);
   EXPECT_LE(SuccessRate(s, "S2b", AgentKind::kBaseline, kSeeds), 0.2);
+}
+
+}  // namespace
+}  // namespace ecaif::scenarios
+
+namespace ecaif::scenarios {
+namespace {
+
+// The symbolic world with faults a physical world has: the object lost after a number of
+// applied actions (off the table: no observation, World::LostObject says so), grasps that
+// close on nothing, or a judge that never counts success.
+class FaultyWorld final : public World {
+ public:
+  explicit FaultyWorld(const Scenario& s) : inner_(s) {}
+  void Reset(const Case& c, std::uint64_t seed) override {
+    inner_.Reset(c, seed);
+    applied = 0;
+  }
+  WorldObservation Observe() const override {
+    WorldObservation obs = inner_.Observe();
+    if (Lost()) obs.objects[0] = std::nullopt;
+    return obs;
+  }
+  ActionResult Apply(const RobotAction& action) override {
+    ++applied;
+    const WorldObservation before = inner_.Observe();
+    if (grasps_fail && !action.is_stop() && before.objects[0] == action.point &&
+        before.hands[static_cast<std::size_t>(action.robot)] != action.point) {
+      return {Outcome::kMoved, "found nothing to grasp"};
+    }
+    return inner_.Apply(action);
+  }
+  void SetPosture(int robot, int posture) override { inner_.SetPosture(robot, posture); }
+  bool IsSuccess(const std::vector<int>& targets) const override {
+    return !never_success && !Lost() && inner_.IsSuccess(targets);
+  }
+  double sim_time() const override { return 0.0; }
+  std::optional<std::string> LostObject() const override {
+    if (!Lost()) return std::nullopt;
+    return std::string("object fell off the table");
+  }
+
+  int lose_after = -1;          // applied actions after which the object is lost; -1: never
+  bool grasps_fail = false;     // every grasp at the object's point closes on nothing
+  bool never_success = false;   // the judge never counts success
+  int applied = 0;
+
+ private:
+  bool Lost() const { return lose_after >= 0 && applied >= lose_after; }
+  SymbolicWorld inner_;
+};
+
+EpisodeResult RunFaulty(const Scenario& s, const std::string& case_name, FaultyWorld& world) {
+  const Case& c = FindCase(s, case_name);
+  return RunEpisode(s, c, BuildCaseModels(s, c, AgentKind::kEcaif), 0, world);
+}
+
+TEST(FailureCauseTest, ASuccessHasNoCause) {
+  const Scenario s = LoadScenario(kPaper);
+  FaultyWorld world(s);
+  const EpisodeResult r = RunFaulty(s, "S1b", world);
+  EXPECT_TRUE(r.episode.success);
+  EXPECT_EQ(r.episode.failure_cause, FailureCause::kNone);
+  EXPECT_STREQ(FailureCauseName(r.episode.failure_cause), "none");
+}
+
+TEST(FailureCauseTest, ALostObjectEndsTheEpisodeAtOnceInsteadOfIdling) {
+  // the carry of S1b's first handover step drops the object off the table: before, a missing
+  // observation let EC-AIF believe its prediction (the object at Int, then the target) and idle
+  // until T; now the episode ends after that timestep
+  const Scenario s = LoadScenario(kPaper);
+  FaultyWorld world(s);
+  world.lose_after = 2;  // after Move(UR5e,P7) and Move(UR5e,Int)
+  const EpisodeResult r = RunFaulty(s, "S1b", world);
+  EXPECT_FALSE(r.episode.success);
+  EXPECT_EQ(r.episode.failure_cause, FailureCause::kObjectLost);
+  EXPECT_EQ(r.episode.failure_detail, "object fell off the table");
+  EXPECT_EQ(r.episode.timesteps, 2);
+  EXPECT_EQ(world.applied, 2);
+  int sent = 0;
+  for (const DecisionRecord& d : r.decisions) sent += d.sent ? 1 : 0;
+  EXPECT_EQ(sent, 2);
+}
+
+TEST(FailureCauseTest, AnObjectLostBeforeAnyActionEndsTheEpisodeAtTimestepZero) {
+  const Scenario s = LoadScenario(kPaper);
+  FaultyWorld world(s);
+  world.lose_after = 0;
+  const EpisodeResult r = RunFaulty(s, "S1a", world);
+  EXPECT_EQ(r.episode.failure_cause, FailureCause::kObjectLost);
+  EXPECT_EQ(r.episode.timesteps, 0);
+  EXPECT_TRUE(r.decisions.empty());
+}
+
+TEST(FailureCauseTest, GraspsThatFindNothingAreNamed) {
+  const Scenario s = LoadScenario(kPaper);
+  FaultyWorld world(s);
+  world.grasps_fail = true;
+  const EpisodeResult r = RunFaulty(s, "S1a", world);
+  EXPECT_FALSE(r.episode.success);
+  EXPECT_EQ(r.episode.timesteps, FindCase(s, "S1a").T);
+  EXPECT_EQ(r.episode.failure_cause, FailureCause::kGraspFailedRepeatedly);
+}
+
+TEST(FailureCauseTest, ASuccessTheJudgeDoesNotCountIsAFalseSuccess) {
+  // the agents' observation shows the object at its target; the world does not count it (a
+  // physical world's object outside success_tolerance): T runs out and the cause says so
+  const Scenario s = LoadScenario(kPaper);
+  FaultyWorld world(s);
+  world.never_success = true;
+  const EpisodeResult r = RunFaulty(s, "S1a", world);
+  EXPECT_FALSE(r.episode.success);
+  EXPECT_EQ(r.episode.failure_cause, FailureCause::kFalseSuccess);
+}
+
+TEST(FailureCauseTest, TheBaselineThatCannotReachTheTargetTimesOut) {
+  const Scenario s = LoadScenario(kPaper);
+  const EpisodeResult r = RunCase(s, "S1b", AgentKind::kBaseline);
+  EXPECT_FALSE(r.episode.success);
+  EXPECT_EQ(r.episode.failure_cause, FailureCause::kTimeout);
+}
+
+TEST(HomePointTest, AnObjectOnAHomePointIsCarriedAwayByTheRobotResting) {
+  // the object starts on UR5e's home point UO: the resting UR5e holds it by the rules, so its
+  // first move carries it (before, no action of the model moved it, and every agent idled)
+  const Scenario s = LoadScenario(kPaper, {"objects.object.start=UO"});
+  for (const Case& c : s.cases) {
+    if (c.name != "S1a" && c.name != "S1b") continue;
+    const EpisodeResult r = RunCase(s, c.name, AgentKind::kEcaif);
+    EXPECT_TRUE(r.episode.success) << c.name << ": " << Join(SentTrace(s, r));
+    EXPECT_EQ(r.episode.object_routes[0].front(), FindPoint(s.grid, "UO")) << c.name;
+    const EpisodeResult optimal = RunCase(s, c.name, AgentKind::kOptimal);
+    EXPECT_EQ(SentTrace(s, r), SentTrace(s, optimal)) << c.name;
+  }
 }
 
 }  // namespace

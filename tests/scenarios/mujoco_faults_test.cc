@@ -76,6 +76,22 @@ TEST_F(MujocoFaultsTest, AGraspSlipDropsTheCarriedObject) {
   EXPECT_EQ(regrasp.outcome, Outcome::kGrasped) << regrasp.text;
 }
 
+TEST_F(MujocoFaultsTest, TheNoisySeedThatStrandedTheObjectOnAHomePointNowSucceeds) {
+  // S2b and S2c seed 98 at 5% observation noise: before, a noisy observation made EC-AIF set
+  // the object down on UR5e's home point, which no action of its model could leave, and it
+  // idled until T. A resting hand now carries an object from its home.
+  const Scenario s = Paper({"faults.observation_noise=0.05"});
+  MujocoWorld world(s);
+  for (const char* name : {"S2b", "S2c"}) {
+    const Case& c = FindCase(s, name);
+    const EpisodeResult r =
+        RunEpisode(s, c, BuildCaseModels(s, c, AgentKind::kEcaif), 98, world);
+    EXPECT_TRUE(r.episode.success) << name;
+    EXPECT_EQ(r.episode.failure_cause, FailureCause::kNone) << name;
+    EXPECT_GT(r.episode.noisy_observations, 0) << name;
+  }
+}
+
 TEST_F(MujocoFaultsTest, WithoutTheSlipTheSameCarryPlaces) {
   // force_scale and duration set, probability 0: the fault is off and the carry is the usual one
   const Scenario s = Paper({"faults.grasp_slip.force_scale=0"});
