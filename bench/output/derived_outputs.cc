@@ -464,7 +464,7 @@ void WriteOutcomeCharts(const std::vector<Group>& groups, const FigureNames& nam
         if (g.case_name != case_name || g.condition != condition) continue;
         const std::string prefix = names.FilePrefix(condition);
         bars.push_back({case_name,
-                        (prefix.empty() ? "" : prefix.substr(0, prefix.size() - 1) + " ") +
+                        (prefix.empty() ? "" : prefix.substr(0, prefix.size() - 1) + "\n") +
                             AgentTitle(g.agent),
                         g.causes});
       }

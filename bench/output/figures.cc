@@ -316,7 +316,7 @@ void WriteOutcomeChart(const std::string& title, const std::vector<std::string>&
   const auto colour_of = [](std::size_t k) {
     return k < 5 ? kSeries[k] : Colour{0.35 + 0.1 * static_cast<double>(k - 5), 0.35, 0.35};
   };
-  const double left = 60.0, top = 78.0, plot_height = 240.0, bar_width = 34.0, gap = 18.0;
+  const double left = 60.0, top = 78.0, plot_height = 240.0, bar_width = 40.0, gap = 18.0;
   double x_end = left + 12;
   std::vector<double> bar_x;
   for (std::size_t b = 0; b < bars.size(); ++b) {
@@ -325,7 +325,7 @@ void WriteOutcomeChart(const std::string& title, const std::vector<std::string>&
     x_end += bar_width;
   }
   const int width = std::max(520, static_cast<int>(x_end + 30));
-  const int height = static_cast<int>(top + plot_height + 84);
+  const int height = static_cast<int>(top + plot_height + 94);
   Canvas canvas(width, height);
   cairo_t* cr = canvas.cr();
   canvas.SetColour(kInk);
@@ -363,15 +363,22 @@ void WriteOutcomeChart(const std::string& title, const std::vector<std::string>&
       y -= h;
     }
     canvas.SetColour(kInk);
-    canvas.Text(bars[b].label, bar_x[b] + bar_width / 2, top + plot_height + 12, 9, 0.5);
-    canvas.Text(std::to_string(total), bar_x[b] + bar_width / 2, top + plot_height + 24, 9, 0.5);
+    double line_y = top + plot_height + 12;
+    for (std::size_t from = 0; from <= bars[b].label.size();) {
+      const std::size_t end = std::min(bars[b].label.find('\n', from), bars[b].label.size());
+      canvas.Text(bars[b].label.substr(from, end - from), bar_x[b] + bar_width / 2, line_y, 9,
+                  0.5);
+      line_y += 11;
+      from = end + 1;
+    }
+    canvas.Text(std::to_string(total), bar_x[b] + bar_width / 2, line_y, 9, 0.5);
   }
   // group names under their bars
   for (std::size_t b = 0; b < bars.size();) {
     std::size_t e = b;
     while (e < bars.size() && bars[e].group == bars[b].group) ++e;
     canvas.Text(bars[b].group, (bar_x[b] + bar_x[e - 1] + bar_width) / 2,
-                top + plot_height + 42, 12, 0.5, true);
+                top + plot_height + 52, 12, 0.5, true);
     b = e;
   }
   canvas.Text("share of episodes per outcome (episodes under each bar)", width / 2.0,

@@ -59,7 +59,9 @@ void WriteSuccessChart(const std::string& title, const std::vector<RateBar>& bar
 // One bar of the episode-outcome chart: how many episodes of a group ended with each outcome.
 struct OutcomeBar {
   std::string group;   // e.g. the case, "S1b"
-  std::string label;   // under the bar, e.g. "EC-AIF" or "c2 EC-AIF" (a sweep's condition)
+  // under the bar, one line per '\n'-separated part, e.g. "EC-AIF" or "c2\nEC-AIF" (a
+  // sweep's condition, then the agent)
+  std::string label;
   std::vector<int> counts;  // one per outcome name of the chart, in its order
 };
 
