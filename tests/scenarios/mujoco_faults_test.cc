@@ -59,8 +59,37 @@ TEST_F(MujocoFaultsTest, AGraspSlipDropsTheCarriedObject) {
   for (const sim::HandSnapshot& hand : world.simulation().Observe().hands) {
     EXPECT_FALSE(hand.holding) << hand.robot;
   }
-  EXPECT_LT(ObjectPosition(world).z(), 0.05);
-  EXPECT_EQ(world.Observe().objects[0], std::nullopt);
+  const Eigen::Vector3d fell = ObjectPosition(world);
+  EXPECT_LT(fell.z(), 0.05);
+  // it lies between points, off every point's tolerance but within the recovery radius of its
+  // nearest point, where it is observed; it is not lost
+  const std::optional<int> seen = world.Observe().objects[0];
+  ASSERT_TRUE(seen.has_value());
+  const GridPoint& nearest = s.grid.points[static_cast<std::size_t>(*seen)];
+  const double off = std::hypot(fell.x() - nearest.xy[0], fell.y() - nearest.xy[1]);
+  EXPECT_GT(off, s.grid.tolerance) << PointLabel(s.grid, *seen);
+  EXPECT_LE(off, s.grid.ObjectRadius());
+  EXPECT_EQ(world.LostObject(), std::nullopt);
+  // a Move to that point grasps it where it lies (at the nominal point the fingers would
+  // close on nothing)
+  const ActionResult regrasp = world.Apply({R(s, "UR5e"), *seen});
+  EXPECT_EQ(regrasp.outcome, Outcome::kGrasped) << regrasp.text;
+}
+
+TEST_F(MujocoFaultsTest, TheNoisySeedThatStrandedTheObjectOnAHomePointNowSucceeds) {
+  // S2b and S2c seed 98 at 5% observation noise: before, a noisy observation made EC-AIF set
+  // the object down on UR5e's home point, which no action of its model could leave, and it
+  // idled until T. A resting hand now carries an object from its home.
+  const Scenario s = Paper({"faults.observation_noise=0.05"});
+  MujocoWorld world(s);
+  for (const char* name : {"S2b", "S2c"}) {
+    const Case& c = FindCase(s, name);
+    const EpisodeResult r =
+        RunEpisode(s, c, BuildCaseModels(s, c, AgentKind::kEcaif), 98, world);
+    EXPECT_TRUE(r.episode.success) << name;
+    EXPECT_EQ(r.episode.failure_cause, FailureCause::kNone) << name;
+    EXPECT_GT(r.episode.noisy_observations, 0) << name;
+  }
 }
 
 TEST_F(MujocoFaultsTest, WithoutTheSlipTheSameCarryPlaces) {
