@@ -266,6 +266,21 @@ ChartLayout LayOutGroups(const std::vector<RateBar>& bars, double left, double g
 
 }  // namespace
 
+namespace {
+
+// The vertical axis of a share chart: guide lines and labels at 0, 25, 50, 75 and 100 % of a
+// plot `plot_height` px high from `top`, starting at x = `left` on a canvas `width` px wide.
+void PercentAxis(const Canvas& canvas, double left, double top, double plot_height, int width) {
+  for (int tick = 0; tick <= 4; ++tick) {
+    const double y = top + plot_height * (1.0 - tick / 4.0);
+    canvas.GuideLine(y, left, width - 20.0);
+    canvas.SetColour(kInk);
+    canvas.Text(std::to_string(tick * 25) + "%", left - 6, y, 11, 1.0);
+  }
+}
+
+}  // namespace
+
 void WriteSuccessChart(const std::string& title, const std::vector<RateBar>& bars,
                        const std::filesystem::path& path) {
   std::vector<std::string> series;
@@ -287,13 +302,7 @@ void WriteSuccessChart(const std::string& title, const std::vector<RateBar>& bar
   canvas.SetColour(kInk);
   canvas.Title(title, width / 2.0, 22, 16, width - 16.0);
 
-  // axis with 0, 25, 50, 75, 100 %
-  for (int tick = 0; tick <= 4; ++tick) {
-    const double y = top + plot_height * (1.0 - tick / 4.0);
-    canvas.GuideLine(y, left, width - 20.0);
-    canvas.SetColour(kInk);
-    canvas.Text(std::to_string(tick * 25) + "%", left - 6, y, 11, 1.0);
-  }
+  PercentAxis(canvas, left, top, plot_height, width);
   // legend
   double legend_x = left;
   for (std::size_t s = 0; s < series.size(); ++s) {
@@ -389,12 +398,7 @@ void WriteOutcomeChart(const std::string& title, const std::vector<std::string>&
   cairo_t* cr = canvas.cr();
   canvas.SetColour(kInk);
   canvas.Title(title, width / 2.0, 22, 16, width - 16.0);
-  for (int tick = 0; tick <= 4; ++tick) {
-    const double y = top + plot_height * (1.0 - tick / 4.0);
-    canvas.GuideLine(y, left, width - 20.0);
-    canvas.SetColour(kInk);
-    canvas.Text(std::to_string(tick * 25) + "%", left - 6, y, 11, 1.0);
-  }
+  PercentAxis(canvas, left, top, plot_height, width);
   // legend, in two rows when long
   double legend_x = left, legend_y = 40;
   for (std::size_t k = 0; k < outcomes.size(); ++k) {
