@@ -66,7 +66,11 @@ FailureCause CauseOfFailure(const Scenario& scenario, const World& world,
                             int failed_grasps_in_a_row) {
   if (success) return FailureCause::kNone;
   if (lost) return FailureCause::kObjectLost;
-  const std::optional<DiscreteState> seen = StateOfObservation(world.Observe());
+  // the observation as the agents' models can read it: without displaced-object values an
+  // off-centre object is seen at its point
+  WorldObservation observation = world.Observe();
+  if (!scenario.agent.displaced_objects) observation.objects_off_centre.clear();
+  const std::optional<DiscreteState> seen = StateOfObservation(observation);
   if (seen && Succeeds(scenario, *seen, targets)) return FailureCause::kFalseSuccess;
   if (failed_grasps_in_a_row >= 2) return FailureCause::kGraspFailedRepeatedly;
   return FailureCause::kTimeout;
@@ -103,8 +107,13 @@ WorldObservation PerturbObservation(const WorldObservation& truth, const FaultSe
   for (std::optional<int>& hand : seen.hands) {
     hand = PerturbValue(hand, faults, num_points, streams, counts);
   }
-  for (std::optional<int>& object : seen.objects) {
-    object = PerturbValue(object, faults, num_points, streams, counts);
+  for (std::size_t i = 0; i < seen.objects.size(); ++i) {
+    const std::optional<int> truth_value = seen.objects[i];
+    seen.objects[i] = PerturbValue(truth_value, faults, num_points, streams, counts);
+    // a value reported wrong or dropped says nothing of how the object lies
+    if (seen.objects[i] != truth_value && i < seen.objects_off_centre.size()) {
+      seen.objects_off_centre[i] = false;
+    }
   }
   return seen;
 }

@@ -178,6 +178,7 @@ void CheckRobot(const Scenario& s, int robot, const char* who) {
   }
 }
 
+
 }  // namespace
 
 std::vector<int> CasePostures(const Case& c, int robot) {
@@ -217,6 +218,21 @@ bool IsBaseline(AgentKind kind) {
   return kind == AgentKind::kBaseline || kind == AgentKind::kBaselineEveryRobot;
 }
 
+namespace {
+
+// the values of an object component: `points` (grid indices, maybe kNoPoint), then with
+// agent.displaced_objects an off-centre value per grid point among them
+std::vector<int> ObjectValues(const Scenario& s, std::vector<int> points) {
+  if (!s.agent.displaced_objects) return points;
+  const std::size_t n = points.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (points[i] != kNoPoint) points.push_back(OffCentre(points[i]));
+  }
+  return points;
+}
+
+}  // namespace
+
 ControllerModel BuildEcaifModel(const Scenario& s, const Case& c, int controller) {
   CheckRobot(s, controller, "BuildEcaifModel");
   ControllerModel cm;
@@ -229,7 +245,8 @@ ControllerModel BuildEcaifModel(const Scenario& s, const Case& c, int controller
   }
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
     cm.object_modalities.push_back(static_cast<int>(cm.components.size()));
-    cm.components.push_back({StateComponent::What::kObject, static_cast<int>(i), all});
+    cm.components.push_back(
+        {StateComponent::What::kObject, static_cast<int>(i), ObjectValues(s, all)});
   }
   for (std::size_t r = 0; r < s.robots.size(); ++r) {
     // a posture the case never changes adds nothing (it is folded into B's keep-outs)
@@ -258,7 +275,8 @@ ControllerModel BuildBaselineModel(const Scenario& s, const Case& c, int robot) 
   object_values.push_back(kNoPoint);
   for (std::size_t i = 0; i < s.objects.size(); ++i) {
     cm.object_modalities.push_back(static_cast<int>(cm.components.size()));
-    cm.components.push_back({StateComponent::What::kObject, static_cast<int>(i), object_values});
+    cm.components.push_back(
+        {StateComponent::What::kObject, static_cast<int>(i), ObjectValues(s, object_values)});
   }
   for (int w : reach) cm.controls.push_back({robot, w});
   cm.controls.push_back({robot, -1});
@@ -296,12 +314,18 @@ core::Observation ToModelObservation(const ControllerModel& cm, const WorldObser
         break;
       case StateComponent::What::kObject:
         value = obs.objects[comp.index];
+        // a displaced object, where the model has the values for it
+        if (value && obs.off_centre(static_cast<std::size_t>(comp.index)) &&
+            IndexOf(comp, OffCentre(*value)) >= 0) {
+          value = OffCentre(*value);
+        }
         break;
       case StateComponent::What::kPosture:
         value = obs.postures[comp.index];
         break;
     }
     int k = value ? IndexOf(comp, *value) : -1;
+    // (a displaced object at a point outside the agent-centric model is outside as well)
     // a point the agent-centric model does not represent is its "outside"
     if (value && k < 0 && comp.what == StateComponent::What::kObject) k = IndexOf(comp, kNoPoint);
     out.push_back(k >= 0 ? k : core::kMissingObservation);

@@ -132,6 +132,9 @@ void MujocoWorld::Reset(const Case& c, std::uint64_t seed) {
                                 std::to_string(c.starts.size()));
   }
   case_ = c;
+  // an object farther from its point than the case's success tolerance (or the grid's, when
+  // smaller) is reported off-centre: seen, it is not placed
+  observer_.centre_tolerance = std::min(scenario_.grid.tolerance, c.success_tolerance);
   postures_ = c.postures;
   seed_ = seed;
   skill_count_ = 0;
@@ -205,6 +208,7 @@ WorldObservation MujocoWorld::Observe() const {
   WorldObservation obs;
   for (const RobotBinding& binding : robots_) obs.hands.push_back(grid.hands[binding.skill_index]);
   obs.objects = grid.objects;
+  obs.objects_off_centre = grid.objects_off_centre;
   obs.postures = postures_;
   // what the video shows of this observation
   if (!obs.objects.empty()) {

@@ -59,9 +59,10 @@ std::optional<DiscreteState> StateOfObservation(const WorldObservation& observat
     if (!hand) return std::nullopt;
     state.hands.push_back(*hand);
   }
-  for (const std::optional<int>& object : observation.objects) {
+  for (std::size_t i = 0; i < observation.objects.size(); ++i) {
+    const std::optional<int>& object = observation.objects[i];
     if (!object) return std::nullopt;
-    state.objects.push_back(*object);
+    state.objects.push_back(observation.off_centre(i) ? OffCentre(*object) : *object);
   }
   state.postures = observation.postures;
   return state;

@@ -25,8 +25,9 @@ std::optional<std::vector<RobotAction>> ShortestPlan(const Scenario& scenario,
                                                      const DiscreteState& state,
                                                      const std::vector<int>& targets);
 
-// Returns the discrete state of an observation (hands, objects, postures), or std::nullopt when
-// some hand or object is not on the grid (no state of the rules stands for it).
+// Returns the discrete state of an observation (hands, objects, postures; an object reported
+// off-centre as OffCentre(point)), or std::nullopt when some hand or object is not on the grid
+// (no state of the rules stands for it).
 std::optional<DiscreteState> StateOfObservation(const WorldObservation& observation);
 
 }  // namespace ecaif::scenarios

@@ -110,7 +110,7 @@ Transition ApplyRules(const Scenario& scenario, const DiscreteState& state,
   if (Holds(state, action.robot)) {
     const int hand = state.hands[r];
     for (std::size_t i = 0; i < state.objects.size(); ++i) {
-      if (state.objects[i] == w && w != hand) {
+      if (PointOf(state.objects[i]) == w && state.objects[i] != hand) {
         t.outcome = Outcome::kBlocked;
         t.text = where + " is occupied by " + scenario.objects[i].name;
         return t;
@@ -124,10 +124,12 @@ Transition ApplyRules(const Scenario& scenario, const DiscreteState& state,
     t.text = robot.name + " placed the object at " + where;
     return t;
   }
-  // rule 4: the object is at w: go there and grasp it
-  for (int o : state.objects) {
-    if (o == w) {
+  // rule 4: the object is at w: go there and grasp it (a displaced one too: it is then centred
+  // under the hand)
+  for (std::size_t i = 0; i < state.objects.size(); ++i) {
+    if (PointOf(state.objects[i]) == w) {
       t.next.hands[r] = w;
+      t.next.objects[i] = w;
       t.outcome = Outcome::kGrasped;
       t.text = robot.name + " grasped the object at " + where;
       return t;

@@ -17,11 +17,23 @@ namespace ecaif::scenarios {
 // agent-centric model knows only its own robot) or an object outside the modelled points.
 inline constexpr int kNoPoint = -1;
 
+// An object's `where` may also be a point with the object *off-centre* there: lying within the
+// recovery radius of the point but outside the case's success tolerance (a fault displaced it;
+// docs/semantics.md, "Displaced objects"). Such a value is OffCentre(point), a negative code
+// below kNoPoint; only objects take it, and only models with agent.displaced_objects.
+constexpr int OffCentre(int point) { return -2 - point; }
+// True for an OffCentre value.
+constexpr bool IsOffCentre(int value) { return value <= -2; }
+// The grid point of an object's value: the point itself, or the point an OffCentre value is
+// near; kNoPoint stays kNoPoint.
+constexpr int PointOf(int value) { return IsOffCentre(value) ? -2 - value : value; }
+
 // A discrete world state.
 struct DiscreteState {
   // hands[r]: grid index of robot r's hand, or kNoPoint when robot r is absent. One per robot.
   std::vector<int> hands;
-  // objects[i]: grid index of object i, or kNoPoint when it is outside the modelled points.
+  // objects[i]: grid index of object i, OffCentre(point) when it lies displaced near a point,
+  // or kNoPoint when it is outside the modelled points.
   std::vector<int> objects;
   // postures[r]: posture index of robot r. One per robot.
   std::vector<int> postures;
@@ -61,10 +73,11 @@ bool Succeeds(const Scenario& scenario, const DiscreteState& state,
 //  1. the point is outside reach(r): nothing changes (kInfeasible);
 //  2. another present robot's hand is at the point, or the point lies in the keep-out that
 //     another present robot's posture casts on r: nothing changes (kBlocked);
-//  3. r holds an object: when another object lies at the point nothing changes (kBlocked: a
-//     point takes one object); else every object at r's hand is carried to the point and
+//  3. r holds an object (an off-centre object is never held): when another object lies at
+//     the point, centred or not, nothing changes (kBlocked: a point takes one object); else every object at r's hand is carried to the point and
 //     released, r's hand returns home (kPlaced);
-//  4. an object is at the point: r's hand goes there and grasps it (kGrasped);
+//  4. an object is at the point (centred or off-centre): r's hand goes there and grasps it, so
+//     that it is centred under the hand (kGrasped);
 //  5. otherwise nothing lasting changes (kMoved).
 // Stop changes nothing (kNothing). Robots with hands[q] == kNoPoint take no part in rule 2.
 // Precondition: the acting robot is present and indices are in range.

@@ -223,6 +223,12 @@ struct AgentSettings {
   // The planners' approximate mode (core::PlannerOptions::prune_mass): each belief cut to the
   // smallest support holding 1 - prune_mass of its mass; 0 (the default) is exact. In [0, 1).
   double prune_mass = 0.0;
+  // When true, every model's object `where` also has an off-centre value per point
+  // (OffCentre, scenarios/rules.h): an object a fault left near a point but outside the case's
+  // success tolerance is then seen as displaced, not as placed, and the agents pick it up again
+  // (docs/semantics.md, "Displaced objects"). Doubles each object's values; false (the default)
+  // keeps the paper's models.
+  bool displaced_objects = false;
   // The schedule of the agent-centric baseline (agent kind "aif"): algorithm1 (the default,
   // the paper's) or every_robot.
   BaselineSchedule baseline_schedule = BaselineSchedule::kAlgorithm1;

@@ -63,8 +63,16 @@ struct WorldObservation {
   std::vector<std::optional<int>> hands;
   // objects[i]: grid index of object i.
   std::vector<std::optional<int>> objects;
+  // True when object i is reported off-centre.
+  bool off_centre(std::size_t i) const {
+    return i < objects_off_centre.size() && objects_off_centre[i];
+  }
   // postures[r]: posture index of robot r (always known).
   std::vector<int> postures;
+  // objects_off_centre[i]: object i lies near objects[i] but outside the case's success
+  // tolerance of it, released (a physical world's object displaced by a fault). Empty, or one
+  // entry per object; the symbolic world never displaces an object.
+  std::vector<bool> objects_off_centre;
 };
 
 // Thrown by a world when its physics can no longer be trusted: a MuJoCo instability (bad

@@ -85,16 +85,24 @@ GridObservation Discretize(const WorldSnapshot& snapshot, const std::vector<Grid
       }
     }
     const bool fallen = snapshot.objects[o].p_WO.z() < options.table_z - options.fall_margin;
+    bool off_centre = false;
     if (holder >= 0) {
       observation.objects.push_back(
           NearestGridPoint(grid, hand_xy[holder].x(), hand_xy[holder].y(), options.tolerance));
     } else if (!fallen) {
-      observation.objects.push_back(NearestGridPoint(
+      const std::optional<int> at = NearestGridPoint(
           grid, object_xy[o].x(), object_xy[o].y(),
-          std::max(options.tolerance, options.object_radius)));
+          std::max(options.tolerance, options.object_radius));
+      observation.objects.push_back(at);
+      if (at && options.centre_tolerance > 0.0) {
+        const GridPoint& p = grid[static_cast<std::size_t>(*at)];
+        off_centre = std::hypot(p.xy[0] - object_xy[o].x(), p.xy[1] - object_xy[o].y()) >
+                     options.centre_tolerance;
+      }
     } else {
       observation.objects.emplace_back(std::nullopt);
     }
+    observation.objects_off_centre.push_back(off_centre);
   }
   // the hands
   for (size_t h = 0; h < snapshot.hands.size(); ++h) {

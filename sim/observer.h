@@ -35,6 +35,10 @@ struct ObserverOptions {
   // that one a fault left between points is seen where a grasp can still reach it; values below
   // `tolerance` (the default 0) mean `tolerance`.
   double object_radius = 0.0;
+  // An object (not held) farther than this x-y distance (m) from the point it is observed at is
+  // reported off-centre there (GridObservation::objects_off_centre); 0 (the default) reports
+  // none.
+  double centre_tolerance = 0.0;
   // Height of the table top in W, m.
   double table_z = 0.0;
   // An object lower than table_z - fall_margin (m) has fallen off the table: off the grid.
@@ -51,6 +55,9 @@ struct GridObservation {
   // Where each object is, in snapshot order; a held object is at the point under the holding
   // hand.
   std::vector<std::optional<int>> objects;
+  // Whether each object, not held and observed at a point, lies farther than
+  // ObserverOptions::centre_tolerance from it; in snapshot order.
+  std::vector<bool> objects_off_centre;
   // Where each hand is, in snapshot order.
   std::vector<std::optional<int>> hands;
 };

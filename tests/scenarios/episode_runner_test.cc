@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "scenarios/model_builder.h"
 #include "scenarios/scenario.h"
 #include "scenarios/symbolic_world.h"
 
@@ -210,24 +211,31 @@ class FaultyWorld final : public World {
   void Reset(const Case& c, std::uint64_t seed) override {
     inner_.Reset(c, seed);
     applied = 0;
+    displaced = false;
   }
   WorldObservation Observe() const override {
     WorldObservation obs = inner_.Observe();
     if (Lost()) obs.objects[0] = std::nullopt;
+    obs.objects_off_centre = {displaced};
     return obs;
   }
   ActionResult Apply(const RobotAction& action) override {
     ++applied;
+    if (displaced && !action.is_stop() && inner_.Observe().objects[0] == action.point) {
+      displaced = false;  // picked up: centred under the hand
+    }
     const WorldObservation before = inner_.Observe();
     if (grasps_fail && !action.is_stop() && before.objects[0] == action.point &&
         before.hands[static_cast<std::size_t>(action.robot)] != action.point) {
       return {Outcome::kMoved, "found nothing to grasp"};
     }
-    return inner_.Apply(action);
+    const ActionResult result = inner_.Apply(action);
+    if (applied == displace_after) displaced = true;
+    return result;
   }
   void SetPosture(int robot, int posture) override { inner_.SetPosture(robot, posture); }
   bool IsSuccess(const std::vector<int>& targets) const override {
-    return !never_success && !Lost() && inner_.IsSuccess(targets);
+    return !never_success && !Lost() && !displaced && inner_.IsSuccess(targets);
   }
   double sim_time() const override { return 0.0; }
   std::optional<std::string> LostObject() const override {
@@ -238,6 +246,9 @@ class FaultyWorld final : public World {
   int lose_after = -1;          // applied actions after which the object is lost; -1: never
   bool grasps_fail = false;     // every grasp at the object's point closes on nothing
   bool never_success = false;   // the judge never counts success
+  int displace_after = -1;      // applied actions after which the object lies off-centre, until
+                                // it is picked up again; -1: never
+  bool displaced = false;
   int applied = 0;
 
  private:
@@ -306,6 +317,47 @@ TEST(FailureCauseTest, ASuccessTheJudgeDoesNotCountIsAFalseSuccess) {
   const EpisodeResult r = RunFaulty(s, "S1a", world);
   EXPECT_FALSE(r.episode.success);
   EXPECT_EQ(r.episode.failure_cause, FailureCause::kFalseSuccess);
+}
+
+TEST(DisplacedObjectTest, AnObjectLeftOffCentreAtItsTargetIsPickedUpAndPlacedAgain) {
+  // S1a's place at P12 leaves the object off-centre there (a slip late in the carry): with the
+  // displaced-object values the agents see that it is not placed, and re-place it; without
+  // them they see it at its target and idle (a false success)
+  Scenario s = LoadScenario(kPaper, {"agent.displaced_objects=true"});
+  FaultyWorld world(s);
+  world.displace_after = 2;
+  const EpisodeResult r = RunFaulty(s, "S1a", world);
+  EXPECT_TRUE(r.episode.success) << Join(SentTrace(s, r));
+  // the observation contradicts the prediction (placed, centred) that the prior held with
+  // certainty: the first posterior after it spreads, and that timestep's move finds nothing;
+  // from the next one on the agent picks the object up and places it again
+  EXPECT_EQ(SentTrace(s, r),
+            (Trace{"UR5e->P7", "UR5e->P12", "UR5e->P1", "UR5e->P12", "UR5e->P12"}));
+
+  s.agent.displaced_objects = false;
+  FaultyWorld blind(s);
+  blind.displace_after = 2;
+  const EpisodeResult idle = RunFaulty(s, "S1a", blind);
+  EXPECT_FALSE(idle.episode.success);
+  EXPECT_EQ(idle.episode.failure_cause, FailureCause::kFalseSuccess);
+}
+
+TEST(DisplacedObjectTest, TheModelsGetAnOffCentreValuePerPoint) {
+  const Scenario off = LoadScenario(kPaper);
+  const Scenario on = LoadScenario(kPaper, {"agent.displaced_objects=true"});
+  const Case& c = FindCase(off, "S1b");
+  EXPECT_EQ(BuildEcaifModel(off, c, 0).model.num_states[0], 15 * 15 * 15);
+  EXPECT_EQ(BuildEcaifModel(on, c, 0).model.num_states[0], 15 * 15 * 30);
+  // the baseline: its 11 reach points, outside, and an off-centre value per reach point
+  EXPECT_EQ(BuildBaselineModel(on, c, 0).model.num_states[0], 11 * 23);
+  // the preference stays on the centred target only
+  const ControllerModel cm = BuildEcaifModel(on, c, 0);
+  const Eigen::VectorXd& C = cm.model.C[static_cast<std::size_t>(cm.object_modalities[0])];
+  EXPECT_EQ(C.sum(), on.agent.c_value);
+  // an off-centre observation maps to its value
+  WorldObservation obs{{1, 3}, {4}, {0, 0}, {true}};
+  const core::Observation o = ToModelObservation(cm, obs);
+  EXPECT_EQ(o[2], 15 + 4);
 }
 
 TEST(FailureCauseTest, TheBaselineThatCannotReachTheTargetTimesOut) {

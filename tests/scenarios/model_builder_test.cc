@@ -262,7 +262,7 @@ TEST_F(ModelBuilderTest, EachObjectsModalityCarriesItsOwnTarget) {
 
 TEST_F(ModelBuilderTest, BaselineSeesPointsOutsideItsReachAsOutside) {
   const ControllerModel cm = BuildBaselineModel(scenario_, FindCase(scenario_, "S1b"), 1);
-  WorldObservation obs{{1, 3}, {6}, {0, 0}};  // object at P7, outside COBOTTA's reach
+  WorldObservation obs{{1, 3}, {6}, {0, 0}, {}};  // object at P7, outside COBOTTA's reach
   EXPECT_EQ(ToModelObservation(cm, obs), (core::Observation{1, 7}));
   obs.objects[0] = std::nullopt;
   EXPECT_EQ(ToModelObservation(cm, obs), (core::Observation{1, core::kMissingObservation}));

@@ -67,7 +67,7 @@ TEST(OptimalAgentTest, EcaifMovesEqualTheOptimalAgentsInEveryPaperCase) {
 }
 
 TEST(OptimalAgentTest, StateOfObservationNeedsEveryWhatOnTheGrid) {
-  WorldObservation obs{{1, 3}, {6}, {0, 0}};
+  WorldObservation obs{{1, 3}, {6}, {0, 0}, {}};
   const auto state = StateOfObservation(obs);
   ASSERT_TRUE(state.has_value());
   EXPECT_EQ(state->hands, (std::vector<int>{1, 3}));

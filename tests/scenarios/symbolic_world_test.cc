@@ -93,3 +93,32 @@ TEST_F(SymbolicWorldTest, ActionNamesUseAliases) {
 
 }  // namespace
 }  // namespace ecaif::scenarios
+
+namespace ecaif::scenarios {
+namespace {
+
+TEST(DisplacedRulesTest, AnOffCentreObjectIsGraspedCentredAndIsNotASuccess) {
+  const Scenario s = LoadScenario("scenarios/data/paper.yaml");
+  const int ur5e = FindRobot(s, "UR5e"), p7 = FindPoint(s.grid, "P7"),
+            p12 = FindPoint(s.grid, "P12");
+  DiscreteState state = InitialState(s, FindCase(s, "S1a"));
+  state.objects[0] = OffCentre(p12);
+  EXPECT_TRUE(IsOffCentre(state.objects[0]));
+  EXPECT_EQ(PointOf(state.objects[0]), p12);
+  // at its target, but off-centre: not a success, and not held by anyone
+  EXPECT_FALSE(Succeeds(s, state, {p12}));
+  EXPECT_FALSE(Holds(state, ur5e));
+  // a Move to a point without it finds nothing; a Move to its point grasps it, centred
+  EXPECT_EQ(ApplyRules(s, state, {ur5e, p7}).outcome, Outcome::kMoved);
+  const Transition grasp = ApplyRules(s, state, {ur5e, p12});
+  EXPECT_EQ(grasp.outcome, Outcome::kGrasped);
+  EXPECT_EQ(grasp.next.objects[0], p12);
+  EXPECT_EQ(grasp.next.hands[static_cast<std::size_t>(ur5e)], p12);
+  // placed again at its own point, it counts
+  const Transition place = ApplyRules(s, grasp.next, {ur5e, p12});
+  EXPECT_EQ(place.outcome, Outcome::kPlaced);
+  EXPECT_TRUE(Succeeds(s, place.next, {p12}));
+}
+
+}  // namespace
+}  // namespace ecaif::scenarios
