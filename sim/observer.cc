@@ -86,13 +86,15 @@ GridObservation Discretize(const WorldSnapshot& snapshot, const std::vector<Grid
     }
     const bool fallen = snapshot.objects[o].p_WO.z() < options.table_z - options.fall_margin;
     bool off_centre = false;
+    // (a held object, and the hand that holds it, are at the point the object was taken from:
+    // a grasp of a displaced object holds it over where it lay, within the object radius)
+    const double object_radius = std::max(options.tolerance, options.object_radius);
     if (holder >= 0) {
       observation.objects.push_back(
-          NearestGridPoint(grid, hand_xy[holder].x(), hand_xy[holder].y(), options.tolerance));
+          NearestGridPoint(grid, hand_xy[holder].x(), hand_xy[holder].y(), object_radius));
     } else if (!fallen) {
-      const std::optional<int> at = NearestGridPoint(
-          grid, object_xy[o].x(), object_xy[o].y(),
-          std::max(options.tolerance, options.object_radius));
+      const std::optional<int> at =
+          NearestGridPoint(grid, object_xy[o].x(), object_xy[o].y(), object_radius);
       observation.objects.push_back(at);
       if (at && options.centre_tolerance > 0.0) {
         const GridPoint& p = grid[static_cast<std::size_t>(*at)];
@@ -112,8 +114,10 @@ GridObservation Discretize(const WorldSnapshot& snapshot, const std::vector<Grid
       observation.hands.emplace_back(hand_info[h].home);
       continue;
     }
-    observation.hands.push_back(
-        NearestGridPoint(grid, hand_xy[h].x(), hand_xy[h].y(), options.tolerance));
+    const double radius =
+        hand.held_object >= 0 ? std::max(options.tolerance, options.object_radius)
+                              : options.tolerance;
+    observation.hands.push_back(NearestGridPoint(grid, hand_xy[h].x(), hand_xy[h].y(), radius));
   }
   return observation;
 }

@@ -68,7 +68,8 @@ std::optional<int> NearestGridPoint(const std::vector<GridPoint>& grid, double x
                                     double tolerance);
 
 // Maps a snapshot to grid indices: each object to the nearest point within object_radius (or the
-// point under the hand that holds it; none when it fell off the table), each hand to the point
+// point under the hand that holds it, within object_radius too; none when it fell off the
+// table), each hand to the point
 // under it when it holds an object, to its home when it is at a rest position, else to the
 // nearest point within tolerance. `hand_info` is empty or has one entry per snapshot hand. With
 // options.noise_std > 0 the x-y positions are perturbed with draws from `rng` (which must then
