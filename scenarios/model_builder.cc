@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/SparseCore>
@@ -98,6 +99,31 @@ void SetPreference(const Scenario& s, const std::vector<int>& targets, Controlle
   }
 }
 
+// The states that follow `next` and their probabilities: `next` alone, or with
+// agent.displaced_objects each object resting centred on a point (held by no hand) becoming
+// off-centre there with probability agent.displacement_probability, independently (an
+// unintended change the models expect, so that seeing one is not an impossible observation).
+std::vector<std::pair<DiscreteState, double>> WithDisplacements(const Scenario& s,
+                                                                const DiscreteState& next) {
+  std::vector<std::pair<DiscreteState, double>> out = {{next, 1.0}};
+  const double q = s.agent.displacement_probability;
+  if (!s.agent.displaced_objects || q <= 0.0) return out;
+  for (std::size_t o = 0; o < next.objects.size(); ++o) {
+    const int where = next.objects[o];
+    if (where == kNoPoint || IsOffCentre(where)) continue;
+    // a hand at the object's point holds it (Holds): a held object is not displaced
+    if (std::find(next.hands.begin(), next.hands.end(), where) != next.hands.end()) continue;
+    const std::size_t before = out.size();
+    for (std::size_t k = 0; k < before; ++k) {
+      DiscreteState displaced = out[k].first;
+      displaced.objects[o] = OffCentre(where);
+      out.emplace_back(std::move(displaced), out[k].second * q);
+      out[k].second *= 1.0 - q;
+    }
+  }
+  return out;
+}
+
 // fills A, B, C, D and the names from the components and controls
 void Assemble(const Scenario& s, const Case& c, ControllerModel* cm) {
   core::GenerativeModel& model = cm->model;
@@ -152,9 +178,11 @@ void Assemble(const Scenario& s, const Case& c, ControllerModel* cm) {
     triplets.reserve(static_cast<std::size_t>(n));
     for (long flat = 0; flat < n; ++flat) {
       const Transition t = ApplyRules(s, states[flat], action);
-      const long next = JointIndex(*cm, t.next);
-      ECAIF_DEMAND(next >= 0);
-      triplets.emplace_back(next, flat, 1.0);
+      for (const auto& [next_state, p] : WithDisplacements(s, t.next)) {
+        const long next = JointIndex(*cm, next_state);
+        ECAIF_DEMAND(next >= 0);
+        triplets.emplace_back(next, flat, p);
+      }
     }
     core::SparseMatrix B(n, n);
     B.setFromTriplets(triplets.begin(), triplets.end());

@@ -94,7 +94,7 @@ MujocoWorld::MujocoWorld(Scenario scenario, const MujocoWorldOptions& options)
       const mjtNum* p = scratch->site_xpos + 3 * robots_[r].arm().site_id;
       info.rest_positions.emplace_back(p[0], p[1], p[2]);
     }
-    hand_info_.push_back(std::move(info));
+    nominal_hand_info_.push_back(std::move(info));
   }
   Reset(scenario_.cases.front(), 0);
 }
@@ -132,6 +132,7 @@ void MujocoWorld::Reset(const Case& c, std::uint64_t seed) {
                                 std::to_string(c.starts.size()));
   }
   case_ = c;
+  hand_info_ = nominal_hand_info_;
   // an object farther from its point than the case's success tolerance (or the grid's, when
   // smaller) is reported off-centre: seen, it is not placed
   observer_.centre_tolerance = std::min(scenario_.grid.tolerance, c.success_tolerance);

@@ -248,6 +248,9 @@ class MujocoWorld final : public World {
   sim::Simulation* simulation_ = nullptr;
   std::unique_ptr<sim::SkillRunner> skills_;
   std::vector<RobotBinding> robots_;
+  // the observer's home test per robot: the rest positions of its postures, and in hand_info_
+  // (reset from nominal_hand_info_ at Reset) also those a disturbance moved its rest to
+  std::vector<sim::HandGridInfo> nominal_hand_info_;
   std::vector<sim::HandGridInfo> hand_info_;
   sim::ObserverOptions observer_;
   Case case_;

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "core/action_selection.h"
+#include "sim/arm.h"
 
 namespace ecaif::scenarios {
 std::optional<sim::GripSlip> MujocoWorld::NextSlip() {
@@ -64,6 +65,14 @@ void MujocoWorld::BeginTimestep(int tau) {
     }
     last_posture_result_ = skills_->SetRestPosture(binding.skill_index, q, NextSeed());
     CheckPhysics(during + " (" + scenario_.robots[fault.robot].name + " rest offset)");
+    // the cell knows its arm's rest configuration: a hand resting at the offset one is at home
+    sim::MjDataPtr scratch(mj_makeData(&model));
+    std::copy_n(simulation_->data().qpos, model.nq, scratch->qpos);
+    sim::SetArmConfiguration(binding.arm(), q, *scratch);
+    mj_kinematics(&model, scratch.get());
+    const mjtNum* tool = scratch->site_xpos + 3 * binding.arm().site_id;
+    hand_info_[static_cast<std::size_t>(fault.robot)].rest_positions.emplace_back(
+        tool[0], tool[1], tool[2]);
   }
 }
 

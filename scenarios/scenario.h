@@ -229,6 +229,10 @@ struct AgentSettings {
   // (docs/semantics.md, "Displaced objects"). Doubles each object's values; false (the default)
   // keeps the paper's models.
   bool displaced_objects = false;
+  // With displaced_objects: the probability, per timestep, that the models give an object
+  // resting centred on a point (held by no hand) of becoming off-centre there, an unintended
+  // change they expect, so that seeing one is not an impossible observation. In [0, 1).
+  double displacement_probability = 0.01;
   // The schedule of the agent-centric baseline (agent kind "aif"): algorithm1 (the default,
   // the paper's) or every_robot.
   BaselineSchedule baseline_schedule = BaselineSchedule::kAlgorithm1;

@@ -57,6 +57,9 @@ const Fields<AgentSettings>& AgentFields() {
       // and the displaced-object values only when on
       Member("displaced_objects", Need::kOptional, &A::displaced_objects, Boolean())
           .When([](const A& a, const Scenario&) { return a.displaced_objects; }),
+      Member("displacement_probability", Need::kOptional, &A::displacement_probability,
+             RealIn(0.0, false, 1.0, true))
+          .When([](const A& a, const Scenario&) { return a.displaced_objects; }),
       // likewise the baseline's schedule only when it is not the paper's
       Custom<A>(
           "baseline_schedule", Need::kOptional,

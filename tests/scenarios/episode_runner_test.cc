@@ -328,10 +328,19 @@ TEST(DisplacedObjectTest, AnObjectLeftOffCentreAtItsTargetIsPickedUpAndPlacedAga
   world.displace_after = 2;
   const EpisodeResult r = RunFaulty(s, "S1a", world);
   EXPECT_TRUE(r.episode.success) << Join(SentTrace(s, r));
-  // the observation contradicts the prediction (placed, centred) that the prior held with
-  // certainty: the first posterior after it spreads, and that timestep's move finds nothing;
-  // from the next one on the agent picks the object up and places it again
-  EXPECT_EQ(SentTrace(s, r),
+  // the models expect a displacement with agent.displacement_probability, so the observation
+  // is believed at once: the agent picks the object up and places it again
+  EXPECT_EQ(SentTrace(s, r), (Trace{"UR5e->P7", "UR5e->P12", "UR5e->P12", "UR5e->P12"}));
+  // with a displacement the models do not expect, the observation contradicts a prior held
+  // with certainty: the first posterior after it spreads and that timestep's move finds
+  // nothing, then the same repair follows
+  Scenario unexpected = s;
+  unexpected.agent.displacement_probability = 0.0;
+  FaultyWorld surprised(unexpected);
+  surprised.displace_after = 2;
+  const EpisodeResult late = RunFaulty(unexpected, "S1a", surprised);
+  EXPECT_TRUE(late.episode.success);
+  EXPECT_EQ(SentTrace(unexpected, late),
             (Trace{"UR5e->P7", "UR5e->P12", "UR5e->P1", "UR5e->P12", "UR5e->P12"}));
 
   s.agent.displaced_objects = false;
