@@ -34,8 +34,6 @@ std::string FaultCause(const std::vector<std::string>& messages, sim::SimStatus 
                                              : "MuJoCo counted a warning";
 }
 
-constexpr double kPi = 3.14159265358979323846;
-
 bool InsideZone(const SafetyZone& zone, double x, double y) {
   return !zone.enabled ||
          (x >= zone.x_min && x <= zone.x_max && y >= zone.y_min && y <= zone.y_max);
@@ -370,6 +368,7 @@ sim::SkillResult MujocoWorld::PickObject(int r, const sim::WorldSnapshot& snapsh
   // square one, a half turn otherwise), added to the hand's yaw for an upright, unturned object
   const Eigen::Vector3d x_axis = pose.R_WO * Eigen::Vector3d::UnitX();
   const std::array<double, 3>& size = scenario_.objects[static_cast<std::size_t>(object)].size;
+  constexpr double kPi = static_cast<double>(EIGEN_PI);
   const double period = std::abs(size[0] - size[1]) < 1e-9 ? kPi / 2 : kPi;
   double turn = std::atan2(x_axis.y(), x_axis.x());
   turn -= period * std::round(turn / period);

@@ -49,7 +49,7 @@ void MujocoWorld::BeginTimestep(int tau) {
   activity_ = "disturbance";
   const std::string during = "a disturbance before timestep " + std::to_string(tau);
   if (fault.object_push > 0) {
-    PushObject(fault.object_push * push, 2.0 * 3.14159265358979323846 * angle);
+    PushObject(fault.object_push * push, 2.0 * static_cast<double>(EIGEN_PI) * angle);
     CheckPhysics(during + " (object push)");
   }
   if (fault.robot >= 0 && fault.joint_offset > 0 && !skills_->Holding(fault.robot)) {
