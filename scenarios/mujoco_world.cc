@@ -377,28 +377,29 @@ sim::SkillResult MujocoWorld::PickObject(int r, const sim::WorldSnapshot& snapsh
 }
 
 std::optional<std::string> MujocoWorld::LostObject() const {
+  // the observer's own decision: an object no hand holds that it sees at no point (fallen off
+  // the table, or beyond the recovery radius of every point)
   const sim::WorldSnapshot snapshot = simulation_->Observe();
-  const double radius = scenario_.grid.ObjectRadius();
+  const sim::GridObservation seen =
+      sim::Discretize(snapshot, scenario_.grid.points, hand_info_, observer_, nullptr);
   for (std::size_t o = 0; o < snapshot.objects.size(); ++o) {
     bool held = false;
     for (const sim::HandSnapshot& hand : snapshot.hands) {
       held = held || hand.held_object == static_cast<int>(o);
     }
-    if (held) continue;
+    if (held || seen.objects[o]) continue;
     const Eigen::Vector3d& p = snapshot.objects[o].p_WO;
     char where[160];
     if (p.z() < scenario_.grid.table_z - observer_.fall_margin) {
       std::snprintf(where, sizeof(where), " fell off the table (at x %.3f, y %.3f, z %.3f m)",
                     p.x(), p.y(), p.z());
-      return scenario_.objects[o].name + where;
-    }
-    if (!sim::NearestGridPoint(scenario_.grid.points, p.x(), p.y(), radius)) {
+    } else {
       std::snprintf(where, sizeof(where),
                     " lies at x %.3f, y %.3f m, farther than the recovery radius %.3f m from "
                     "every grid point",
-                    p.x(), p.y(), radius);
-      return scenario_.objects[o].name + where;
+                    p.x(), p.y(), scenario_.grid.ObjectRadius());
     }
+    return scenario_.objects[o].name + where;
   }
   return std::nullopt;
 }
