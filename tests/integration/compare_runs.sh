@@ -6,7 +6,8 @@
 # equal byte for byte once the wall-clock columns are blanked, found by header name:
 #   episodes.csv wall_time_s, decisions.csv latency_us, summary.csv median_decision_us
 # (ECAIF_WALL_CLOCK_COLUMNS, space separated, overrides the list). scenario.yaml must be equal
-# too, and figures/ must hold the same file names. manifest.json is not compared (times,
+# too (every scenario folder's, for a suite folder of `ecaif bench`), and every figures/ folder
+# must hold the same file names. manifest.json is not compared (times,
 # arguments, shard). Exits 0 when equal, 1 with a diff excerpt on stderr otherwise, 2 on bad use.
 #
 # The CSV files quote fields that contain commas ("Move(UR5e,P7)"), so fields are split with
@@ -57,21 +58,33 @@ while IFS= read -r f; do
   fi
 done < <(list_csv "$expected")
 
-if [ -f "$expected/scenario.yaml" ] || [ -f "$actual/scenario.yaml" ]; then
-  if ! cmp -s "$expected/scenario.yaml" "$actual/scenario.yaml"; then
-    fail "scenario.yaml differs:"
-    diff "$expected/scenario.yaml" "$actual/scenario.yaml" 2>&1 | head -20 | sed 's/^/  /' >&2 || true
-  fi
+# scenario.yaml: the run folder's, or every scenario folder's of a suite folder
+list_scenarios() { (cd "$1" && find . -name scenario.yaml -type f | LC_ALL=C sort); }
+if ! diff <(list_scenarios "$expected") <(list_scenarios "$actual") >"$scratch/scenarios.diff"; then
+  fail "the scenario.yaml files differ between $expected and $actual:"
+  sed 's/^/  /' "$scratch/scenarios.diff" | head -20 >&2
 fi
+while IFS= read -r f; do
+  [ -f "$actual/$f" ] || continue
+  if ! cmp -s "$expected/$f" "$actual/$f"; then
+    fail "${f#./} differs:"
+    diff "$expected/$f" "$actual/$f" 2>&1 | head -20 | sed 's/^/  /' >&2 || true
+  fi
+done < <(list_scenarios "$expected")
 
-list_figures() { if [ -d "$1/figures" ]; then (cd "$1" && find figures -type f | LC_ALL=C sort); fi; }
+# the figures/ folders (a suite folder has one per scenario folder too): the same file names
+list_figures() { (cd "$1" && find . -path '*/figures/*' -type f | LC_ALL=C sort); }
 if ! diff <(list_figures "$expected") <(list_figures "$actual") >"$scratch/figures.diff"; then
   fail "figures/ holds different files:"
   sed 's/^/  /' "$scratch/figures.diff" | head -20 >&2
 fi
 
 if [ "$status" -eq 0 ]; then
-  rows=$(( $(gawk "END { print NR }" "$expected/episodes.csv" 2>/dev/null || echo 1) - 1 ))
-  echo "compare_runs: equal: $compared CSV files ($rows episodes), scenario.yaml, figures/ names"
+  # episodes: the rows of every episodes.csv (one per scenario folder of a suite)
+  rows=0
+  while IFS= read -r f; do
+    rows=$((rows + $(gawk 'END { print NR }' "$expected/$f") - 1))
+  done < <(cd "$expected" && find . -name episodes.csv -type f)
+  echo "compare_runs: equal: $compared CSV files ($rows episodes), $(list_scenarios "$expected" | wc -l) scenario.yaml, $(list_figures "$expected" | wc -l) figures"
 fi
 exit "$status"

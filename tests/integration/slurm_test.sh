@@ -193,7 +193,23 @@ say "Slurm $(sinfo -V | cut -d' ' -f2) up in $tmp: node localhost$node, ports $c
 now() { date +%s.%N; }
 seconds() { gawk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
 job_state() { scontrol show job "$1" -o 2>/dev/null | grep -o 'JobState=[A-Z_]*' | sort -u | cut -d= -f2 | tr '\n' ' '; }
-manifest_status() { { grep -Eo '"status" *: *"[a-z]+"' "$1/manifest.json" 2>/dev/null || true; } | head -n 1 | cut -d'"' -f4; }
+# the status of a run folder: its manifest.json's, or for a suite folder its suite.json's
+manifest_status() {
+  local record="$1/manifest.json"
+  [ ! -f "$1/suite.json" ] || record="$1/suite.json"
+  { grep -Eo '"status" *: *"[a-z]+"' "$record" 2>/dev/null || true; } | head -n 1 | cut -d'"' -f4
+}
+# partial_episodes FOLDER: the episodes written so far to the episodes.csv.partial files of a
+# run folder or of the scenario folders of a suite folder (0 when there is none)
+partial_episodes() {
+  local f total=0 lines
+  for f in "$1"/episodes.csv.partial "$1"/*/episodes.csv.partial; do
+    [ -f "$f" ] || continue
+    lines="$(wc -l <"$f")"
+    [ "$lines" -le 1 ] || total=$((total + lines - 1))
+  done
+  echo "$total"
+}
 
 # submit RUN ARGS...: scripts/slurm/submit $shards RUN ARGS from the repository root; sets
 # $array and $merge to the job ids and $submitted to what it printed
@@ -283,15 +299,15 @@ run_batch() {
 # limit would); the merge must then be cancelled (afterok), and the same submit command must run
 # only shard 2 again, complete it with `ecaif bench --resume`, and merge
 run_resume() {
-  local name="$1" start first_array partial waited=0
+  local name="$1" start first_array waited=0
   shift
   local run="$tmp/runs/$name"
   say "$name: ecaif bench $* as $shards shards under Slurm; shard 2 cancelled mid-run, then resubmitted"
   start="$(now)"
   submit "$run" "$@" || return 1
   first_array="$array"
-  partial="$run/shard-2/episodes.csv.partial"
-  until [ -f "$partial" ] && [ "$(wc -l <"$partial")" -ge 3 ]; do
+  # under way: two episodes in a partial file, or (a suite) a scenario of the shard finished
+  until [ "$(partial_episodes "$run/shard-2")" -ge 2 ] || compgen -G "$run/shard-2/*/episodes.csv" >/dev/null; do
     if [ "$(manifest_status "$run/shard-2")" = complete ] || [ "$waited" -gt $((timeout * 10)) ]; then
       echo "slurm_test: $name: shard 2 finished (or never started) before it could be cancelled" >&2
       return 1
@@ -303,7 +319,7 @@ run_resume() {
   wait_for "$merge" CANCELLED "$name" || return 1
   [ "$(manifest_status "$run/shard-2")" = running ] ||
     { echo "slurm_test: $name: shard 2 is '$(manifest_status "$run/shard-2")' after scancel, expected running" >&2; return 1; }
-  say "$name: shard 2 cancelled with $(($(wc -l <"$partial") - 1)) episodes on disk; merge $merge cancelled; resubmitting"
+  say "$name: shard 2 cancelled with $(partial_episodes "$run/shard-2") episodes on disk; merge $merge cancelled; resubmitting"
   submit "$run" "$@" || return 1
   grep -q "^array [0-9]* shards 2 of $shards\$" <<<"$submitted" ||
     { echo "slurm_test: $name: the resubmission did not submit shard 2 alone" >&2; return 1; }
