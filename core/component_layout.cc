@@ -505,6 +505,123 @@ std::vector<Eigen::VectorXd> LayoutPredictObservations(const ComponentLayout& la
   return qo;
 }
 
+// Returns true when a_m is square with one constant in every row and a diagonal remainder (an
+// identity, or a noisy identity with the rest spread evenly over the other values): then every
+// outcome value that no state of a support has in component m has one probability.
+bool HasUniformOffDiagonal(const ComponentLayout& layout, std::size_t m) {
+  const Eigen::VectorXd& diagonal = layout.remainder_diagonal[m];
+  const Eigen::VectorXd& constant = layout.row_constant[m];
+  return diagonal.size() == layout.sizes[m] && constant.size() == diagonal.size() &&
+         (constant.array() == constant[0]).all();
+}
+
+// The outcome classes of a sparse belief when every a_m has a uniform off-diagonal: per
+// modality m, the distinct values of component m among the support states (class 0 ..
+// values[m].size() - 1, in order of first appearance) and one class more for every other
+// outcome value, which all have the same predicted probability. There are
+// prod_m (values[m].size() + 1) classes instead of prod_m num_obs[m] outcomes.
+struct OutcomeClasses {
+  std::vector<std::vector<int>> values;  // [m]: the support's distinct values of component m
+  std::vector<std::vector<int>> slot;    // [m][value]: its class, or -1
+};
+
+// Fills `classes` from the states of `joint` above `threshold`; returns the number of classes.
+double CountOutcomeClasses(const ComponentLayout& layout, const JointSupport& joint,
+                           double threshold, OutcomeClasses& classes) {
+  const std::size_t num_modalities = layout.sizes.size();
+  classes.values.resize(num_modalities);
+  classes.slot.resize(num_modalities);
+  for (std::size_t m = 0; m < num_modalities; ++m) {
+    classes.values[m].clear();
+    classes.slot[m].assign(static_cast<std::size_t>(layout.sizes[m]), -1);
+  }
+  for (const auto& [s, q] : joint) {
+    if (!(q > threshold)) continue;
+    for (std::size_t m = 0; m < num_modalities; ++m) {
+      const int k = layout.values[static_cast<std::size_t>(s) * num_modalities + m];
+      int& slot = classes.slot[m][static_cast<std::size_t>(k)];
+      if (slot < 0) {
+        slot = static_cast<int>(classes.values[m].size());
+        classes.values[m].push_back(k);
+      }
+    }
+  }
+  double count = 1.0;
+  for (const std::vector<int>& values : classes.values) {
+    count *= static_cast<double>(values.size() + 1);
+  }
+  return count;
+}
+
+// Returns sum_o q(o) log(q(o) + 1e-16) of the predicted joint outcome of the states of `joint`
+// above `threshold`, over the outcome classes of `classes` (CountOutcomeClasses; every a_m
+// HasUniformOffDiagonal): the belief as a tensor over the support's values, contracted along
+// each axis m with a_m restricted to those values plus one row for all the other outcome
+// values, each class's term counted as many times as it has outcomes.
+double ClassNegativeEntropy(const ComponentLayout& layout, const JointSupport& joint,
+                            double threshold, const OutcomeClasses& classes) {
+  const std::size_t num_modalities = layout.sizes.size();
+  std::vector<Eigen::Index> dims(num_modalities);
+  for (std::size_t m = 0; m < num_modalities; ++m) {
+    dims[m] = static_cast<Eigen::Index>(classes.values[m].size());
+  }
+  Eigen::Index size = 1;
+  for (Eigen::Index d : dims) size *= d;
+  Eigen::VectorXd* tensor = &ZeroScratch(0, size);
+  for (const auto& [s, q] : joint) {
+    if (!(q > threshold)) continue;
+    Eigen::Index index = 0;
+    for (std::size_t m = 0; m < num_modalities; ++m) {
+      const int k = layout.values[static_cast<std::size_t>(s) * num_modalities + m];
+      index = index * dims[m] + classes.slot[m][static_cast<std::size_t>(k)];
+    }
+    (*tensor)[index] = q;
+  }
+  Eigen::VectorXd* next = &ZeroScratch(1, 0);
+  for (std::size_t m = 0; m < num_modalities; ++m) {
+    Eigen::Index pre = 1;
+    for (std::size_t j = 0; j < m; ++j) pre *= dims[j];
+    Eigen::Index post = 1;
+    for (std::size_t j = m + 1; j < num_modalities; ++j) post *= dims[j];
+    const Eigen::Index c = dims[m];
+    const double constant = layout.row_constant[m][0];
+    const Eigen::VectorXd& diagonal = layout.remainder_diagonal[m];
+    next->resize(pre * (c + 1) * post);
+    for (Eigen::Index p = 0; p < pre; ++p) {
+      const double* x = tensor->data() + p * c * post;
+      double* y = next->data() + p * (c + 1) * post;
+      for (Eigen::Index r = 0; r < post; ++r) {
+        double total = 0.0;
+        for (Eigen::Index k = 0; k < c; ++k) total += x[k * post + r];
+        for (Eigen::Index o = 0; o < c; ++o) {
+          y[o * post + r] = constant * total + diagonal[classes.values[m][o]] * x[o * post + r];
+        }
+        y[c * post + r] = constant * total;
+      }
+    }
+    dims[m] = c + 1;
+    std::swap(tensor, next);
+  }
+  // each class's multiplicity: 1 per named value, num_obs - |values| for the other class
+  double negative_entropy = 0.0;
+  std::vector<Eigen::Index> digit(num_modalities, 0);
+  for (Eigen::Index i = 0; i < tensor->size(); ++i) {
+    double multiplicity = 1.0;
+    for (std::size_t m = 0; m < num_modalities; ++m) {
+      if (digit[m] + 1 == dims[m]) {
+        multiplicity *= static_cast<double>(layout.sizes[m] - (dims[m] - 1));
+      }
+    }
+    const double q = (*tensor)[i];
+    if (q > 0.0 && multiplicity > 0.0) negative_entropy += multiplicity * q * std::log(q + kLogEpsilon);
+    for (std::size_t m = num_modalities; m-- > 0;) {
+      if (++digit[m] < dims[m]) break;
+      digit[m] = 0;
+    }
+  }
+  return negative_entropy;
+}
+
 double LayoutStatesInfoGain(const ComponentLayout& layout, const JointSupport& joint) {
   const double threshold = InfoGainThreshold();
   const std::size_t num_modalities = layout.sizes.size();
@@ -531,6 +648,27 @@ double LayoutStatesInfoGain(const ComponentLayout& layout, const JointSupport& j
     for (int d : dims) size *= static_cast<double>(d);
     contract += size * AxisCost(layout, m);
     dims[m] = static_cast<int>(layout.likelihood[m].rows());
+  }
+
+  // the same work counting a logarithm as 8 operations, against the outcome classes' (when
+  // every a_m has a uniform off-diagonal): a few supports' values name few classes
+  double outcomes = 1.0;
+  for (std::size_t m = 0; m < num_modalities; ++m) {
+    outcomes *= static_cast<double>(layout.likelihood[m].rows());
+  }
+  const double direct_work = direct + 8.0 * static_cast<double>(support) * per_state;
+  const double contract_work = contract + 8.0 * outcomes;
+  bool uniform = true;
+  for (std::size_t m = 0; m < num_modalities && uniform; ++m) {
+    uniform = HasUniformOffDiagonal(layout, m);
+  }
+  if (uniform) {
+    thread_local OutcomeClasses classes;
+    const double count = CountOutcomeClasses(layout, joint, threshold, classes);
+    const double class_work = static_cast<double>(support * num_modalities) + 10.0 * count;
+    if (class_work < std::min(direct_work, contract_work)) {
+      return expected_log_likelihood - ClassNegativeEntropy(layout, joint, threshold, classes);
+    }
   }
 
   double outcome_negative_entropy = 0.0;

@@ -30,8 +30,27 @@ PolicyPosterior InferPolicies(const GenerativeModel& model, const Belief& qs,
     throw std::invalid_argument("prune_mass is " + std::to_string(options.prune_mass) +
                                 ", expected a value in [0, 1)");
   }
-  if (options.kind == PlannerKind::kEnumerate) return InferPoliciesEnumerate(model, qs, options);
-  return InferPoliciesTree(model, qs, options);
+  if (options.prune_mass > 0.0 && CutLeavesDense(qs, options.prune_mass)) {
+    // the cut would save nothing: plan exactly (the tree's dense walk takes such beliefs)
+    PlannerOptions exact = options;
+    exact.prune_mass = 0.0;
+    return InferPolicies(model, qs, exact);
+  }
+  PolicyPosterior posterior = options.kind == PlannerKind::kEnumerate
+                                  ? InferPoliciesEnumerate(model, qs, options)
+                                  : InferPoliciesTree(model, qs, options);
+  posterior.cut = options.prune_mass > 0.0;
+  return posterior;
+}
+
+bool CutLeavesDense(const Belief& qs, double prune_mass) {
+  if (qs.size() != 1 || qs[0].size() == 0) return false;
+  std::vector<std::pair<int, double>> entries;
+  for (Eigen::Index s = 0; s < qs[0].size(); ++s) {
+    if (qs[0][s] != 0.0) entries.emplace_back(static_cast<int>(s), qs[0][s]);
+  }
+  return PruneToMass(std::move(entries), prune_mass).size() * 8 >=
+         static_cast<std::size_t>(qs[0].size());
 }
 
 std::vector<std::pair<int, double>> PruneToMass(std::vector<std::pair<int, double>> entries,

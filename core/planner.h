@@ -60,7 +60,9 @@ struct PlannerOptions {
   // smallest set of states holding at least 1 - prune_mass of the factor's mass (largest
   // entries first, lower state first on ties) and rescaled to that mass, so dense beliefs cost
   // what their few likely states cost. G and q_pi then differ from the exact planner's; both
-  // planners cut the same way. The scenario setting is agent.prune_mass.
+  // planners cut the same way. The scenario setting is agent.prune_mass. A cut that would
+  // leave a one-factor current belief with an eighth of its states or more (CutLeavesDense)
+  // saves nothing, so such a decision is planned exactly (PolicyPosterior::cut false).
   double prune_mass = 0.0;
 };
 
@@ -87,6 +89,8 @@ struct PolicyPosterior {
   // grid, prune_mass 0, one factor with deterministic transitions, a component layout and a
   // root holding at least an eighth of the states; see core/planners/tree.cc).
   bool dense_walk = false;
+  // True when the approximate mode cut the beliefs (prune_mass > 0 and not CutLeavesDense).
+  bool cut = false;
 };
 
 // Infers the policy posterior from the current belief `qs` with the planner options.kind.
@@ -96,6 +100,11 @@ struct PolicyPosterior {
 // or a materialisable tree (the tree planner then falls back to enumeration).
 PolicyPosterior InferPolicies(const GenerativeModel& model, const Belief& qs,
                               const PlannerOptions& options);
+
+// Returns true when `qs` has one factor and cutting it by prune_mass (PruneToMass of its
+// nonzero entries) would keep at least an eighth of its states: a dense belief, which the cut
+// would not make cheaper to plan from.
+bool CutLeavesDense(const Belief& qs, double prune_mass);
 
 // Returns `entries` ((state, probability) pairs of one factor, in increasing state order) cut to
 // the smallest set holding at least 1 - prune_mass of their total (largest first, lower state

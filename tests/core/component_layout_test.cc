@@ -4,6 +4,7 @@
 // posteriors with both planners; and the layout's checks of A.
 
 #include <cmath>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -187,6 +188,49 @@ TEST(ComponentLayoutTest, ThresholdIsPymdps) {
   // a state at exactly the threshold is left out, so `below` is the one-state gain
   EXPECT_EQ(StatesInfoGain(fast, below),
             StatesInfoGain(fast, JointSupport{{0, 1.0 - 2 * threshold}}));
+}
+
+TEST(ComponentLayoutTest, OutcomeClassesEqualGeneralPath) {
+  // noisy identities with the rest spread evenly (and an exact identity): a sparse belief names
+  // few values per component, so the fast path scores it by outcome classes; supports from one
+  // state to 40, some entries under exp(-16), must give the general path's gain
+  std::mt19937_64 rng(12);
+  const std::vector<int> sizes = {7, 6, 5};
+  GenerativeModel general = StructuredModel(
+      sizes, sizes, {Likelihood::kDense, Likelihood::kDense, Likelihood::kDense}, false, rng);
+  // a_m: 1 - noise[m] on the true value, noise[m] spread evenly over the others (the builders'
+  // noisy identity, every off-diagonal entry the same number); the last an exact identity
+  const std::vector<double> noise = {0.05, 0.2, 0.0};
+  for (std::size_t m = 0; m < sizes.size(); ++m) {
+    const int n = sizes[m];
+    Eigen::MatrixXd a(n, 210);
+    for (int s = 0; s < 210; ++s) {
+      const int k = StateTuple(sizes, static_cast<std::size_t>(s))[m];
+      for (int o = 0; o < n; ++o) a(o, s) = o == k ? 1.0 - noise[m] : noise[m] / (n - 1);
+    }
+    general.A[m] = ToSparse(a);
+  }
+  ValidateModel(general);
+  GenerativeModel fast = general;
+  fast.layout = MakeComponentLayout(fast, sizes);
+  std::uniform_int_distribution<Eigen::Index> state(0, 209);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  double largest = 0.0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int count = 1 + trial % 40;
+    std::map<Eigen::Index, double> q;
+    for (int i = 0; i < count; ++i) q[state(rng)] = uniform(rng) + (i == 0 ? 5.0 : 0.0);
+    double total = 0.0;
+    for (const auto& [s, x] : q) total += x;
+    JointSupport joint;
+    for (const auto& [s, x] : q) joint.emplace_back(s, x / total);
+    if (trial % 5 == 0 && joint.size() > 1) joint.back().second = InfoGainThreshold() * 0.5;
+    const double expected = StatesInfoGain(general, joint);
+    const double actual = StatesInfoGain(fast, joint);
+    EXPECT_NEAR(actual, expected, 1e-12 * std::max(1.0, std::abs(expected))) << "trial " << trial;
+    largest = std::max(largest, std::abs(actual - expected));
+  }
+  RecordProperty("largest_difference", Scientific(largest));
 }
 
 TEST(ComponentLayoutTest, PoliciesEqualWithBothPlanners) {

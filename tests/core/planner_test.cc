@@ -181,6 +181,34 @@ TEST(PruneToMassTest, BothPlannersCutAlike) {
   EXPECT_GT(largest_change, 1e-4);
 }
 
+TEST(PruneToMassTest, ACutThatLeavesTheBeliefDenseIsNotMade) {
+  // one factor of 80 states: a belief spread evenly over 40 of them stays dense under a cut of
+  // 1e-3 (the decision is exact, cut false), while a cut of 0.9 keeps 4 states, under an
+  // eighth, and changes G
+  std::mt19937_64 rng(5);
+  const GenerativeModel model = RandomModel({80}, {6}, {3}, true, rng);
+  Belief qs = {Eigen::VectorXd::Zero(80)};
+  for (int s = 0; s < 40; ++s) qs[0][2 * s] = 1.0 / 40.0;
+  EXPECT_TRUE(CutLeavesDense(qs, 1e-3));
+  EXPECT_FALSE(CutLeavesDense(qs, 0.9));
+  EXPECT_FALSE(CutLeavesDense({Eigen::VectorXd::Ones(6) / 6.0, Eigen::VectorXd::Ones(3) / 3.0}, 1e-3));
+  for (const PlannerKind kind : {PlannerKind::kEnumerate, PlannerKind::kTree}) {
+    PlannerOptions options;
+    options.policy_len = 2;
+    options.kind = kind;
+    const PolicyPosterior exact = InferPolicies(model, qs, options);
+    EXPECT_FALSE(exact.cut);
+    options.prune_mass = 1e-3;
+    const PolicyPosterior uncut = InferPolicies(model, qs, options);
+    EXPECT_FALSE(uncut.cut);
+    EXPECT_EQ(uncut.G, exact.G);
+    options.prune_mass = 0.9;
+    const PolicyPosterior cut = InferPolicies(model, qs, options);
+    EXPECT_TRUE(cut.cut);
+    EXPECT_GT((cut.G - exact.G).cwiseAbs().maxCoeff(), 1e-6);
+  }
+}
+
 TEST(TreePlannerTest, DenseTailsAndDeepTreesMatchEnumeration) {
   // a permutation world over 400 states observed through one identity modality of 400 values:
   // the posterior of a uniform prior keeps a 1e-16 tail on every other state
