@@ -613,7 +613,9 @@ double ClassNegativeEntropy(const ComponentLayout& layout, const JointSupport& j
       }
     }
     const double q = (*tensor)[i];
-    if (q > 0.0 && multiplicity > 0.0) negative_entropy += multiplicity * q * std::log(q + kLogEpsilon);
+    if (q > 0.0 && multiplicity > 0.0) {
+      negative_entropy += multiplicity * q * std::log(q + kLogEpsilon);
+    }
     for (std::size_t m = num_modalities; m-- > 0;) {
       if (++digit[m] < dims[m]) break;
       digit[m] = 0;

@@ -75,8 +75,11 @@ std::vector<Eigen::VectorXd> LayoutPredictObservations(const ComponentLayout& la
 // Returns StatesInfoGain (pymdp spm_MDP_G, see expected_free_energy.h) of a sparse joint belief
 // through the layout: the states with q(s) > exp(-16) enter both terms, as in pymdp; the
 // expected log-likelihood is their q-weighted precomputed per-state term, and the predicted
-// joint outcome is either expanded per state or contracted axis by axis, whichever is cheaper.
-// Equal to the general path within rounding (about 1e-15 relative).
+// joint outcome is expanded per state, contracted axis by axis, or (when every a_m is square
+// with one constant in every row and a diagonal remainder: an identity, or a noisy identity
+// with the rest spread evenly) contracted over outcome classes, whichever is cheapest: per
+// component, the support's distinct values and one class for all other outcome values, which
+// share one probability. Equal to the general path within rounding (about 1e-15 relative).
 double LayoutStatesInfoGain(const ComponentLayout& layout, const JointSupport& joint);
 
 // Returns per flat joint state s the expected utility of being in s,

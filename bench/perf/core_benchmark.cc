@@ -233,12 +233,6 @@ void BM_Grid60FirstDecision(benchmark::State& state) {
   FirstDecision(state, scenario, scenario.cases.front(), planner);
 }
 
-// The approximate mode against the exact planner on every decision of an S1b episode with
-// a_noise 0.05 (the exact planner's episode; both planners see the same beliefs): the share of
-// decisions where both choose the same action, the largest amount by which the approximate
-// choice's exact action marginal falls short of the exact maximum (0 when the two choices are
-// exact ties, which deterministic argmax breaks by the last bits), and the largest difference of
-// a first-action probability (and, when policies are materialised, of q_pi and G).
 // The prune masses of BM_ApproxAgreement, by index.
 constexpr double kPruneMass[] = {1e-6, 1e-3, 1e-2, 0.05, 0.1, 0.2};
 
@@ -252,6 +246,13 @@ double Since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The approximate mode against the exact planner on every decision of the paper's six cases
+// with a_noise 0.05 (the exact planner's episodes; both planners see the same beliefs): the
+// share of decisions where both choose the same action, and where the approximate choice is
+// the same or an exact tie (kTieTolerance); the largest amount by which the approximate
+// choice's exact action marginal falls short of the exact maximum; the largest difference of a
+// first-action probability (and, when policies are materialised, of q_pi and G); the exact
+// successes; both planners' total and slowest decision times, and their ratio.
 void BM_ApproxAgreement(benchmark::State& state) {
   const int policy_len = static_cast<int>(state.range(0));
   const double prune_mass = kPruneMass[state.range(1)];
@@ -372,6 +373,7 @@ void PaperArguments(benchmark::internal::Benchmark* b) {
     if (noise == 0) b->Args({noise, 8, 0, 6});
     if (noise == 2) {
       for (int prune : {1, 2, 3}) b->Args({noise, 4, 0, prune});
+      for (int prune : {1, 2}) b->Args({noise, 8, 0, prune});
     }
   }
 }
@@ -387,6 +389,9 @@ BENCHMARK(BM_PaperEpisode)
     ->Args({4, 2, 0, 0})
     ->Args({4, 0, 1, 0})
     ->Args({4, 0, 1, 6})
+    ->Args({4, 0, 1, 2})
+    ->Args({4, 0, 1, 1})
+    ->Args({4, 2, 0, 2})
     ->ArgNames({"L", "noise", "dropped", "prune"})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);

@@ -191,7 +191,8 @@ TEST(PruneToMassTest, ACutThatLeavesTheBeliefDenseIsNotMade) {
   for (int s = 0; s < 40; ++s) qs[0][2 * s] = 1.0 / 40.0;
   EXPECT_TRUE(CutLeavesDense(qs, 1e-3));
   EXPECT_FALSE(CutLeavesDense(qs, 0.9));
-  EXPECT_FALSE(CutLeavesDense({Eigen::VectorXd::Ones(6) / 6.0, Eigen::VectorXd::Ones(3) / 3.0}, 1e-3));
+  EXPECT_FALSE(
+      CutLeavesDense({Eigen::VectorXd::Ones(6) / 6.0, Eigen::VectorXd::Ones(3) / 3.0}, 1e-3));
   for (const PlannerKind kind : {PlannerKind::kEnumerate, PlannerKind::kTree}) {
     PlannerOptions options;
     options.policy_len = 2;
