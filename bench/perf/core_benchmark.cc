@@ -15,11 +15,11 @@
 //    (15^4 states).
 //  - BM_Grid60FirstDecision/L/tail_e10: two robots and one object on a 60-point grid (216,000
 //    states), PlannerOptions::tail_tolerance = tail_e10 * 1e-10.
-//  - BM_ApproxAgreement/L/prune_index/seeds/obs_noise_pct: the approximate mode (prune_mass
-//    {1e-6, 1e-3, 1e-2, 0.05, 0.1, 0.2}[prune_index]) against the exact planner on every
-//    decision of the paper's six cases with a_noise 0.05, `seeds` seeds each, observation noise
-//    obs_noise_pct %: shares of the same action (and of the same action or an exact tie), the
-//    largest errors, and the time of both planners.
+//  - BM_ApproxAgreement/L/prune_index/seeds/obs_noise_pct/noise: the approximate mode
+//    (prune_mass {1e-6, 1e-3, 1e-2, 0.05, 0.1, 0.2}[prune_index]) against the exact planner on
+//    every decision of the paper's six cases with agent.a_noise = {0, 0.01, 0.05, 0.2}[noise],
+//    `seeds` seeds each, observation noise obs_noise_pct %: shares of the same action (and of
+//    the same action or an exact tie), the largest errors, and the time of both planners.
 
 #include <sys/resource.h>
 
@@ -247,9 +247,9 @@ double Since(std::chrono::steady_clock::time_point start) {
 }
 
 // The approximate mode against the exact planner on every decision of the paper's six cases
-// with a_noise 0.05 (the exact planner's episodes; both planners see the same beliefs): the
-// share of decisions where both choose the same action, and where the approximate choice is
-// the same or an exact tie (kTieTolerance); the largest amount by which the approximate
+// (the exact planner's episodes; both planners see the same beliefs): the share of decisions
+// where both choose the same action, and where the approximate choice is the same or an
+// exact tie (kTieTolerance); the largest amount by which the approximate
 // choice's exact action marginal falls short of the exact maximum; the largest difference of a
 // first-action probability (and, when policies are materialised, of q_pi and G); the exact
 // successes; both planners' total and slowest decision times, and their ratio.
@@ -258,7 +258,7 @@ void BM_ApproxAgreement(benchmark::State& state) {
   const double prune_mass = kPruneMass[state.range(1)];
   const int seeds = static_cast<int>(state.range(2));
   const double observation_noise = static_cast<double>(state.range(3)) / 100.0;
-  const sc::Scenario scenario = Paper(0.05, policy_len);
+  const sc::Scenario scenario = Paper(kNoise[state.range(4)], policy_len);
   sc::FaultSettings faults;
   faults.observation_noise = observation_noise;
   const int num_points = static_cast<int>(scenario.grid.points.size());
@@ -400,14 +400,16 @@ BENCHMARK(BM_TwoObjectCell)->Arg(4)->ArgName("L")->Unit(benchmark::kMillisecond)
 // every case of the paper at a_noise 0.05: one seed without faults (the symbolic world then
 // gives every seed the same episode), 20 seeds with 5% observation noise
 void AgreementArguments(benchmark::internal::Benchmark* b) {
-  for (int prune = 0; prune < 6; ++prune) b->Args({4, prune, 1, 0});
-  for (int prune : {2, 3, 4}) b->Args({4, prune, 20, 5});
-  for (int prune : {0, 2, 4}) b->Args({2, prune, 1, 0});
+  for (int prune = 0; prune < 6; ++prune) b->Args({4, prune, 1, 0, 2});
+  for (int prune : {2, 3, 4}) b->Args({4, prune, 20, 5, 2});
+  for (int prune : {0, 2, 4}) b->Args({2, prune, 1, 0, 2});
+  // a_noise 0.01, the sweep's other noisy model
+  for (int seeds : {1, 20}) b->Args({4, 2, seeds, seeds == 1 ? 0 : 5, 1});
 }
 
 BENCHMARK(BM_ApproxAgreement)
     ->Apply(AgreementArguments)
-    ->ArgNames({"L", "prune_index", "seeds", "obs_noise_pct"})
+    ->ArgNames({"L", "prune_index", "seeds", "obs_noise_pct", "noise"})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK(BM_Grid60FirstDecision)
