@@ -653,14 +653,16 @@ double LayoutStatesInfoGain(const ComponentLayout& layout, const JointSupport& j
   }
 
   // the same work counting a logarithm as 8 operations, against the outcome classes' (when
-  // every a_m has a uniform off-diagonal): a few supports' values name few classes
+  // every a_m has a uniform off-diagonal and some state has more than one outcome: with one
+  // outcome per state, expanding the states is the cheapest already): a few supports' values
+  // name few classes
   double outcomes = 1.0;
   for (std::size_t m = 0; m < num_modalities; ++m) {
     outcomes *= static_cast<double>(layout.likelihood[m].rows());
   }
   const double direct_work = direct + 8.0 * static_cast<double>(support) * per_state;
   const double contract_work = contract + 8.0 * outcomes;
-  bool uniform = true;
+  bool uniform = per_state > 1.0;
   for (std::size_t m = 0; m < num_modalities && uniform; ++m) {
     uniform = HasUniformOffDiagonal(layout, m);
   }
