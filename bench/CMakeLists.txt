@@ -11,6 +11,7 @@ add_library(ecaif_bench
   cli/report_command.cc
   cli/run_command.cc
   cli/run_options.cc
+  cli/status_command.cc
   output/build_info.cc
   output/console_reporter.cc
   output/csv.cc

@@ -11,6 +11,7 @@
 #include "bench/cli/reach_command.h"
 #include "bench/cli/report_command.h"
 #include "bench/cli/run_command.h"
+#include "bench/cli/status_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"ecaif: Environment-Centric Active Inference benchmark harness"};
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   ecaif::bench::AddReportCommand(app, exit_code);
   ecaif::bench::AddCheckCommand(app, exit_code);
   ecaif::bench::AddCompareCommand(app, exit_code);
+  ecaif::bench::AddStatusCommand(app, exit_code);
   ecaif::bench::AddDoctorCommand(app, exit_code);
   ecaif::bench::AddReachCommand(app, exit_code);
   try {

@@ -22,9 +22,9 @@
 #   ECAIF_STRICT=1 fail the task when episodes failed (ecaif exit code 1). By default such a
 #                 shard still counts as done: its failed=1 rows are results, exactly what one
 #                 process would have written, and the merge reports them.
-# K is SLURM_ARRAY_TASK_ID (1-based). A shard folder is complete when its manifest.json (a suite
-# folder of `ecaif bench`: its suite.json) says "status": "complete" (ecaif rewrites it so
-# last); "running" means the task was killed. Run
+# K is SLURM_ARRAY_TASK_ID (1-based). A shard folder is complete when `ecaif status` says so
+# (its manifest.json, or a suite folder's suite.json, records "complete" last); "running" means
+# the task was killed. Run
 # the job from the directory that relative paths in the bench arguments (e.g. --scenario)
 # refer to; sbatch keeps the submission directory.
 #SBATCH --job-name=ecaif-shard
@@ -48,14 +48,10 @@ n="${ECAIF_SHARDS:-${SLURM_ARRAY_TASK_COUNT:-}}"
 { [ "$k" -ge 1 ] && [ "$k" -le "$n" ]; } || die "array task $k is outside 1..$n (use --array=1-N)"
 
 out="$ECAIF_RUN/shard-$k"
-# ecaif keeps manifest.json in the folder while it runs ("status": "running") and rewrites it
-# with "status": "complete" last
-# (a suite folder of `ecaif bench`: suite.json, likewise)
-status_of() {
-  local record="$1/manifest.json"
-  [ ! -f "$1/suite.json" ] || record="$1/suite.json"
-  { grep -Eo '"status" *: *"[a-z]+"' "$record" 2>/dev/null || true; } | head -n 1 | cut -d'"' -f4
-}
+# ecaif records "running" in the folder (manifest.json; a suite folder of `ecaif bench`:
+# suite.json) before the first episode and "complete" last; `ecaif status` prints it (nothing
+# when there is no folder yet)
+status_of() { "$bin" status "$1" 2>/dev/null || true; }
 status="$(status_of "$out")"
 if [ "${ECAIF_FORCE:-0}" = 1 ] && [ -e "$out" ]; then
   echo "ecaif-shard: ECAIF_FORCE=1: removing $out (status '${status:-none}')"

@@ -16,6 +16,7 @@
 
 #include "bench/cli/bench_command.h"
 #include "bench/cli/check_command.h"
+#include "bench/cli/status_command.h"
 #include "bench/output/csv_table.h"
 #include "bench/output/suite_outputs.h"
 #include "scenarios/scenario.h"
@@ -140,6 +141,49 @@ TEST_F(SuiteTest, WritesOneRunFolderPerScenarioAndTheSuiteFiles) {
   EXPECT_TRUE(std::filesystem::is_regular_file(*dir_ / "figures" / "success.png"));
   EXPECT_NE(console_->find("suite: 2 scenarios, 44 episodes, 0 failed, "), std::string::npos)
       << *console_;
+}
+
+// `ecaif status`: the suite's record and each scenario folder's manifest, one word; a stopped
+// batch's "running"; a folder without a record refused with its name.
+TEST_F(SuiteTest, StatusPrintsTheRecordedStatus) {
+  const auto status_of = [](const std::filesystem::path& dir, std::string* err = nullptr) {
+    std::ostringstream out, e;
+    const int code = PrintFolderStatus(dir.string(), out, e);
+    if (err != nullptr) *err = e.str();
+    return std::to_string(code) + " " + out.str();
+  };
+  EXPECT_EQ(status_of(*dir_), "0 complete\n");
+  for (const std::string& name : ScenarioNames()) {
+    EXPECT_EQ(status_of(*dir_ / name), "0 complete\n") << name;
+  }
+  // a copy of a run folder whose manifest and suite record say the batch did not end
+  const std::filesystem::path stopped = FreshDir("ecaif_suite_status");
+  std::filesystem::create_directories(stopped / "run");
+  for (const char* file : {"manifest.json", kSuiteFile}) {
+    const std::filesystem::path from =
+        std::string(file) == "manifest.json" ? *dir_ / ScenarioNames().front() / file : *dir_ / file;
+    std::string text = ReadAll(from);
+    const std::size_t at = text.find("\"complete\"");
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, 10, "\"running\"");
+    std::ofstream(std::string(file) == "manifest.json" ? stopped / "run" / file : stopped / file)
+        << text;
+  }
+  EXPECT_EQ(status_of(stopped / "run"), "0 running\n");
+  EXPECT_EQ(status_of(stopped), "0 running\n");
+  // neither record, or a record that is not JSON: exit 2, nothing on stdout
+  const std::filesystem::path empty = FreshDir("ecaif_suite_status_empty");
+  std::filesystem::create_directories(empty);
+  std::string err;
+  EXPECT_EQ(status_of(empty, &err), "2 ");
+  EXPECT_NE(err.find(empty.string() + ": expected a run folder (manifest.json) or a suite folder"),
+            std::string::npos)
+      << err;
+  std::ofstream(empty / "manifest.json") << "{ not json";
+  EXPECT_EQ(status_of(empty, &err), "2 ");
+  EXPECT_NE(err.find((empty / "manifest.json").string() + ": expected a manifest (JSON)"),
+            std::string::npos)
+      << err;
 }
 
 TEST_F(SuiteTest, EachScenarioEqualsItsOwnRun) {

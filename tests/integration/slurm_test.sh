@@ -193,12 +193,8 @@ say "Slurm $(sinfo -V | cut -d' ' -f2) up in $tmp: node localhost$node, ports $c
 now() { date +%s.%N; }
 seconds() { gawk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
 job_state() { scontrol show job "$1" -o 2>/dev/null | grep -o 'JobState=[A-Z_]*' | sort -u | cut -d= -f2 | tr '\n' ' '; }
-# the status of a run folder: its manifest.json's, or for a suite folder its suite.json's
-manifest_status() {
-  local record="$1/manifest.json"
-  [ ! -f "$1/suite.json" ] || record="$1/suite.json"
-  { grep -Eo '"status" *: *"[a-z]+"' "$record" 2>/dev/null || true; } | head -n 1 | cut -d'"' -f4
-}
+# the status of a run or suite folder (`ecaif status`; empty when it has no record yet)
+manifest_status() { "$bin" status "$1" 2>/dev/null || true; }
 # partial_episodes FOLDER: the episodes written so far to the episodes.csv.partial files of a
 # run folder or of the scenario folders of a suite folder (0 when there is none)
 partial_episodes() {
