@@ -9,6 +9,8 @@
 //    prune 0 exact, k > 0 PlannerOptions::prune_mass = 10^-k.
 //  - BM_PaperEpisode/L/noise/dropped/prune: a whole S1b episode (T = 10) on the symbolic world,
 //    with every observation dropped when dropped = 1; counters: the slowest decision.
+//  - BM_MergedBeliefs/L/memo_exp: the first decision of S1b at a_noise 0.05 with beliefs merged
+//    on a grid of 10^-memo_exp: the distinct beliefs scored, and the first-action error.
 //  - BM_FailedMove/L: the model at rest given the same observation five times while it chooses a
 //    move each time (each prior predicts a move the observation then contradicts); per decision.
 //  - BM_TwoObjectCell/L: an S1b episode in the paper's cell with a second object at P12
@@ -362,6 +364,34 @@ void BM_ApproxAgreement(benchmark::State& state) {
   state.counters["speedup"] = approx_seconds > 0.0 ? exact_seconds / approx_seconds : 0.0;
 }
 
+// The first decision of S1b at a_noise 0.05 and policy_len L with the tree merging predicted
+// beliefs whose entries agree on a grid of 10^-memo_exp (PlannerOptions::memo_tolerance; the
+// default is 1e-12): how many distinct beliefs the tree must score at that accuracy, and how far
+// the first-action probabilities move from the default's.
+void BM_MergedBeliefs(benchmark::State& state) {
+  const sc::Scenario scenario = Paper(kNoise[2], static_cast<int>(state.range(0)));
+  const sc::Case& c = sc::FindCase(scenario, "S1b");
+  const sc::ControllerModel model = sc::BuildEcaifModel(scenario, c, 0);
+  sc::SymbolicWorld world(scenario);
+  world.Reset(c, scenario.seed);
+  const core::Observation obs = sc::ToModelObservation(model, world.Observe());
+  core::AgentOptions options = sc::MakeAgentOptions(scenario.agent);
+  core::Rng rng(0);
+  const core::Decision reference = core::Decide(model.model, options, {}, obs, rng);
+  options.planner.memo_tolerance = std::pow(10.0, -static_cast<double>(state.range(1)));
+  core::Decision decision;
+  for (auto _ : state) {
+    decision = core::Decide(model.model, options, {}, obs, rng);
+    benchmark::DoNotOptimize(decision.action);
+  }
+  const Eigen::VectorXd q = decision.policies.first_action_log_q.array().exp();
+  const Eigen::VectorXd q_reference = reference.policies.first_action_log_q.array().exp();
+  state.counters["nodes"] = static_cast<double>(decision.policies.nodes_evaluated);
+  state.counters["max_first_action_q_error"] = (q - q_reference).cwiseAbs().maxCoeff();
+  state.counters["same_action"] = decision.action == reference.action ? 1.0 : 0.0;
+  state.counters["peak_MB"] = PeakResidentMegabytes();
+}
+
 // Exact tree at every horizon (policy_len 8 only without noise: with it the distinct beliefs
 // number in the millions), enumeration at 1 and 2, the approximate mode at 4.
 void PaperArguments(benchmark::internal::Benchmark* b) {
@@ -393,6 +423,11 @@ BENCHMARK(BM_PaperEpisode)
     ->Args({4, 0, 1, 1})
     ->Args({4, 2, 0, 2})
     ->ArgNames({"L", "noise", "dropped", "prune"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(BM_MergedBeliefs)
+    ->ArgsProduct({{4}, {12, 9, 6, 4, 3}})
+    ->ArgNames({"L", "memo_exp"})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK(BM_FailedMove)->Arg(4)->Arg(8)->ArgName("L")->Unit(benchmark::kMillisecond);
