@@ -39,6 +39,7 @@ die() { echo "ecaif-shard: $*" >&2; exit 2; }
 [ -n "${ECAIF_RUN:-}" ] || die "ECAIF_RUN (the run folder) is not set"
 bin="${ECAIF_BIN:-ecaif}"
 command -v "$bin" >/dev/null || die "ecaif binary '$bin' not found (set ECAIF_BIN)"
+"$bin" status --help >/dev/null 2>&1 || die "$bin has no 'status' subcommand; build a newer ecaif"
 
 cmd="${ECAIF_COMMAND:-bench}"
 case "$cmd" in bench | run) ;; *) die "ECAIF_COMMAND='$cmd': expected bench or run" ;; esac
