@@ -32,6 +32,7 @@
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -103,13 +104,21 @@ std::string WideCell(int columns) {
   return y.str();
 }
 
+// Returns controller 0's EC-AIF model of case `c` of `scenario` and its first observation (the
+// symbolic world reset with the scenario's seed).
+std::pair<sc::ControllerModel, core::Observation> FirstStep(const sc::Scenario& scenario,
+                                                            const sc::Case& c) {
+  sc::ControllerModel model = sc::BuildEcaifModel(scenario, c, 0);
+  sc::SymbolicWorld world(scenario);
+  world.Reset(c, scenario.seed);
+  core::Observation obs = sc::ToModelObservation(model, world.Observe());
+  return {std::move(model), std::move(obs)};
+}
+
 // The first decision of case `c` of `scenario` by controller 0, timed per iteration.
 void FirstDecision(benchmark::State& state, const sc::Scenario& scenario, const sc::Case& c,
                    const core::PlannerOptions& planner) {
-  const sc::ControllerModel model = sc::BuildEcaifModel(scenario, c, 0);
-  sc::SymbolicWorld world(scenario);
-  world.Reset(c, scenario.seed);
-  const core::Observation obs = sc::ToModelObservation(model, world.Observe());
+  const auto [model, obs] = FirstStep(scenario, c);
   core::AgentOptions options = sc::MakeAgentOptions(scenario.agent);
   options.planner.kind = planner.kind;
   options.planner.prune_mass = planner.prune_mass;
@@ -189,10 +198,7 @@ void BM_PaperEpisode(benchmark::State& state) {
 void BM_FailedMove(benchmark::State& state) {
   const sc::Scenario scenario = Paper(0.0, static_cast<int>(state.range(0)));
   const sc::Case& c = sc::FindCase(scenario, "S1b");
-  const sc::ControllerModel model = sc::BuildEcaifModel(scenario, c, 0);
-  sc::SymbolicWorld world(scenario);
-  world.Reset(c, scenario.seed);
-  const core::Observation obs = sc::ToModelObservation(model, world.Observe());
+  const auto [model, obs] = FirstStep(scenario, c);
   const core::AgentOptions options = sc::MakeAgentOptions(scenario.agent);
   core::Rng rng(0);
   for (auto _ : state) {
@@ -371,10 +377,7 @@ void BM_ApproxAgreement(benchmark::State& state) {
 void BM_MergedBeliefs(benchmark::State& state) {
   const sc::Scenario scenario = Paper(kNoise[2], static_cast<int>(state.range(0)));
   const sc::Case& c = sc::FindCase(scenario, "S1b");
-  const sc::ControllerModel model = sc::BuildEcaifModel(scenario, c, 0);
-  sc::SymbolicWorld world(scenario);
-  world.Reset(c, scenario.seed);
-  const core::Observation obs = sc::ToModelObservation(model, world.Observe());
+  const auto [model, obs] = FirstStep(scenario, c);
   core::AgentOptions options = sc::MakeAgentOptions(scenario.agent);
   core::Rng rng(0);
   const core::Decision reference = core::Decide(model.model, options, {}, obs, rng);

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -159,15 +160,15 @@ TEST_F(SuiteTest, StatusPrintsTheRecordedStatus) {
   // a copy of a run folder whose manifest and suite record say the batch did not end
   const std::filesystem::path stopped = FreshDir("ecaif_suite_status");
   std::filesystem::create_directories(stopped / "run");
-  for (const char* file : {"manifest.json", kSuiteFile}) {
-    const std::filesystem::path from =
-        std::string(file) == "manifest.json" ? *dir_ / ScenarioNames().front() / file : *dir_ / file;
+  const std::vector<std::pair<std::filesystem::path, std::filesystem::path>> copies = {
+      {*dir_ / ScenarioNames().front() / "manifest.json", stopped / "run" / "manifest.json"},
+      {*dir_ / kSuiteFile, stopped / kSuiteFile}};
+  for (const auto& [from, to] : copies) {
     std::string text = ReadAll(from);
     const std::size_t at = text.find("\"complete\"");
     ASSERT_NE(at, std::string::npos) << from;
     text.replace(at, 10, "\"running\"");
-    std::ofstream(std::string(file) == "manifest.json" ? stopped / "run" / file : stopped / file)
-        << text;
+    std::ofstream(to) << text;
   }
   EXPECT_EQ(status_of(stopped / "run"), "0 running\n");
   EXPECT_EQ(status_of(stopped), "0 running\n");

@@ -194,7 +194,7 @@ now() { date +%s.%N; }
 seconds() { gawk -v a="$1" -v b="$2" 'BEGIN { printf "%.1f", b - a }'; }
 job_state() { scontrol show job "$1" -o 2>/dev/null | grep -o 'JobState=[A-Z_]*' | sort -u | cut -d= -f2 | tr '\n' ' '; }
 # the status of a run or suite folder (`ecaif status`; empty when it has no record yet)
-manifest_status() { "$bin" status "$1" 2>/dev/null || true; }
+folder_status() { "$bin" status "$1" 2>/dev/null || true; }
 # partial_episodes FOLDER: the episodes written so far to the episodes.csv.partial files of a
 # run folder or of the scenario folders of a suite folder (0 when there is none)
 partial_episodes() {
@@ -304,7 +304,7 @@ run_resume() {
   first_array="$array"
   # under way: two episodes in a partial file, or (a suite) a scenario of the shard finished
   until [ "$(partial_episodes "$run/shard-2")" -ge 2 ] || compgen -G "$run/shard-2/*/episodes.csv" >/dev/null; do
-    if [ "$(manifest_status "$run/shard-2")" = complete ] || [ "$waited" -gt $((timeout * 10)) ]; then
+    if [ "$(folder_status "$run/shard-2")" = complete ] || [ "$waited" -gt $((timeout * 10)) ]; then
       echo "slurm_test: $name: shard 2 finished (or never started) before it could be cancelled" >&2
       return 1
     fi
@@ -313,8 +313,8 @@ run_resume() {
   done
   scancel "${first_array}_2"
   wait_for "$merge" CANCELLED "$name" || return 1
-  [ "$(manifest_status "$run/shard-2")" = running ] ||
-    { echo "slurm_test: $name: shard 2 is '$(manifest_status "$run/shard-2")' after scancel, expected running" >&2; return 1; }
+  [ "$(folder_status "$run/shard-2")" = running ] ||
+    { echo "slurm_test: $name: shard 2 is '$(folder_status "$run/shard-2")' after scancel, expected running" >&2; return 1; }
   say "$name: shard 2 cancelled with $(partial_episodes "$run/shard-2") episodes on disk; merge $merge cancelled; resubmitting"
   submit "$run" "$@" || return 1
   grep -q "^array [0-9]* shards 2 of $shards\$" <<<"$submitted" ||
