@@ -69,7 +69,7 @@ FailureCause CauseOfFailure(const Scenario& scenario, const World& world,
   // the observation as the agents' models can read it: without displaced-object values an
   // off-centre object is seen at its point
   WorldObservation observation = world.Observe();
-  if (!scenario.agent.displaced_objects) observation.objects_off_centre.clear();
+  if (!ModelsDisplacedObjects(scenario)) observation.objects_off_centre.clear();
   const std::optional<DiscreteState> seen = StateOfObservation(observation);
   if (seen && Succeeds(scenario, *seen, targets)) return FailureCause::kFalseSuccess;
   if (failed_grasps_in_a_row >= 2) return FailureCause::kGraspFailedRepeatedly;

@@ -100,14 +100,14 @@ void SetPreference(const Scenario& s, const std::vector<int>& targets, Controlle
 }
 
 // The states that follow `next` and their probabilities: `next` alone, or with
-// agent.displaced_objects each object resting centred on a point (held by no hand) becoming
-// off-centre there with probability agent.displacement_probability, independently (an
-// unintended change the models expect, so that seeing one is not an impossible observation).
+// displaced-object values (ModelsDisplacedObjects) each object resting centred on a point (held by
+// no hand) becoming off-centre there with probability agent.displacement_probability, independently
+// (an unintended change the models expect, so that seeing one is not an impossible observation).
 std::vector<std::pair<DiscreteState, double>> WithDisplacements(const Scenario& s,
                                                                 const DiscreteState& next) {
   std::vector<std::pair<DiscreteState, double>> out = {{next, 1.0}};
   const double q = s.agent.displacement_probability;
-  if (!s.agent.displaced_objects || q <= 0.0) return out;
+  if (!ModelsDisplacedObjects(s) || q <= 0.0) return out;
   for (std::size_t o = 0; o < next.objects.size(); ++o) {
     const int where = next.objects[o];
     if (where == kNoPoint || IsOffCentre(where)) continue;
@@ -206,7 +206,6 @@ void CheckRobot(const Scenario& s, int robot, const char* who) {
   }
 }
 
-
 }  // namespace
 
 std::vector<int> CasePostures(const Case& c, int robot) {
@@ -249,9 +248,9 @@ bool IsBaseline(AgentKind kind) {
 namespace {
 
 // the values of an object component: `points` (grid indices, maybe kNoPoint), then with
-// agent.displaced_objects an off-centre value per grid point among them
+// displaced-object values (ModelsDisplacedObjects) an off-centre value per grid point among them
 std::vector<int> ObjectValues(const Scenario& s, std::vector<int> points) {
-  if (!s.agent.displaced_objects) return points;
+  if (!ModelsDisplacedObjects(s)) return points;
   const std::size_t n = points.size();
   for (std::size_t i = 0; i < n; ++i) {
     if (points[i] != kNoPoint) points.push_back(OffCentre(points[i]));

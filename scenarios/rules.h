@@ -20,7 +20,8 @@ inline constexpr int kNoPoint = -1;
 // An object's `where` may also be a point with the object *off-centre* there: lying within the
 // recovery radius of the point but outside the case's success tolerance (a fault displaced it;
 // docs/semantics.md, "Displaced objects"). Such a value is OffCentre(point), a negative code
-// below kNoPoint; only objects take it, and only models with agent.displaced_objects.
+// below kNoPoint; only objects take it, and only models with displaced-object values
+// (ModelsDisplacedObjects).
 constexpr int OffCentre(int point) { return -2 - point; }
 // True for an OffCentre value.
 constexpr bool IsOffCentre(int value) { return value <= -2; }
@@ -74,8 +75,8 @@ bool Succeeds(const Scenario& scenario, const DiscreteState& state,
 //  2. another present robot's hand is at the point, or the point lies in the keep-out that
 //     another present robot's posture casts on r: nothing changes (kBlocked);
 //  3. r holds an object (an off-centre object is never held): when another object lies at
-//     the point, centred or not, nothing changes (kBlocked: a point takes one object); else every object at r's hand is carried to the point and
-//     released, r's hand returns home (kPlaced);
+//     the point, centred or not, nothing changes (kBlocked: a point takes one object); else every
+//     object at r's hand is carried to the point and released, r's hand returns home (kPlaced);
 //  4. an object is at the point (centred or off-centre): r's hand goes there and grasps it, so
 //     that it is centred under the hand (kGrasped);
 //  5. otherwise nothing lasting changes (kMoved).

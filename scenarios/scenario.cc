@@ -309,6 +309,24 @@ int FindObject(const Scenario& scenario, std::string_view name) {
   return -1;
 }
 
+bool FaultsDisplaceObjects(const Scenario& scenario) {
+  const FaultSettings& f = scenario.faults;
+  return f.grasp_slip.probability > 0.0 ||
+         (f.disturbance.probability > 0.0 && f.disturbance.object_push > 0.0);
+}
+
+bool ModelsDisplacedObjects(const Scenario& scenario) {
+  switch (scenario.agent.displaced_objects) {
+    case DisplacedObjects::kOn:
+      return true;
+    case DisplacedObjects::kOff:
+      return false;
+    case DisplacedObjects::kAuto:
+      break;
+  }
+  return FaultsDisplaceObjects(scenario);
+}
+
 std::vector<int> FinalTargets(const Case& c) {
   std::vector<int> targets = c.targets;
   for (const Event& e : c.events) {

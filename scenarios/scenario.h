@@ -199,6 +199,10 @@ enum class BaselineSchedule {
   kEveryRobot,  // each robot's model decides and its move is applied, in robot order
 };
 
+// Whether the models carry displaced-object values (AgentSettings::displaced_objects): the
+// file's `auto` (the default), `false` or `true`.
+enum class DisplacedObjects { kAuto, kOff, kOn };
+
 // The agents' settings, shared by every controller. The defaults reproduce the paper
 // (docs/method.md: pymdp's defaults and policy_len 4).
 struct AgentSettings {
@@ -223,13 +227,14 @@ struct AgentSettings {
   // The planners' approximate mode (core::PlannerOptions::prune_mass): each belief cut to the
   // smallest support holding 1 - prune_mass of its mass; 0 (the default) is exact. In [0, 1).
   double prune_mass = 0.0;
-  // When true, every model's object `where` also has an off-centre value per point
-  // (OffCentre, scenarios/rules.h): an object a fault left near a point but outside the case's
-  // success tolerance is then seen as displaced, not as placed, and the agents pick it up again
-  // (docs/semantics.md, "Displaced objects"). Doubles each object's values; false (the default)
-  // keeps the paper's models.
-  bool displaced_objects = false;
-  // With displaced_objects: the probability, per timestep, that the models give an object
+  // Whether every model's object `where` also has an off-centre value per point (OffCentre,
+  // scenarios/rules.h): an object a fault left near a point but outside the case's success
+  // tolerance is then seen as displaced, not as placed, and the agents pick it up again
+  // (docs/semantics.md, "Displaced objects"). It doubles each object's values. kAuto (the
+  // default) turns it on exactly when the faults can displace an object, so that fault-free
+  // runs keep the paper's models; ModelsDisplacedObjects resolves it.
+  DisplacedObjects displaced_objects = DisplacedObjects::kAuto;
+  // With displaced-object values: the probability, per timestep, that the models give an object
   // resting centred on a point (held by no hand) of becoming off-centre there, an unintended
   // change they expect, so that seeing one is not an impossible observation. In [0, 1).
   double displacement_probability = 0.01;
@@ -365,6 +370,15 @@ int FindRobot(const Scenario& scenario, std::string_view name);
 
 // Returns the index of the object named `name`, or -1.
 int FindObject(const Scenario& scenario, std::string_view name);
+
+// Returns whether the faults of `scenario` can leave an object off-centre at a point: grasp
+// slips (faults.grasp_slip.probability > 0), or disturbances that push the object
+// (faults.disturbance.probability and object_push > 0). Observation faults move nothing.
+bool FaultsDisplaceObjects(const Scenario& scenario);
+
+// Returns whether the models of `scenario` carry displaced-object values: agent.displaced_objects
+// true, or auto (the default) and FaultsDisplaceObjects.
+bool ModelsDisplacedObjects(const Scenario& scenario);
 
 // Returns the targets of case `c` after all of its set_target events (one entry per object,
 // kNoTarget where none): what an episode that runs to T ends with.

@@ -12,6 +12,24 @@ namespace {
 
 // --- agent ------------------------------------------------------------------
 
+// auto, or true or false (agent.displaced_objects)
+Codec<DisplacedObjects> DisplacedSetting() {
+  return {[](const Context& ctx, const YAML::Node& node, const std::string& path) {
+            bool on = false;
+            if (node.IsScalar() && node.Scalar() == "auto") return DisplacedObjects::kAuto;
+            if (!node.IsScalar() || !YAML::convert<bool>::decode(node, on)) {
+              Fail(ctx, node,
+                   "expected true, false or auto for " + path + ", found " + Found(node));
+            }
+            return on ? DisplacedObjects::kOn : DisplacedObjects::kOff;
+          },
+          [](YAML::Emitter& out, const DisplacedObjects& v) {
+            out << (v == DisplacedObjects::kAuto ? "auto"
+                    : v == DisplacedObjects::kOn ? "true"
+                                                 : "false");
+          }};
+}
+
 const Fields<AgentSettings>& AgentFields() {
   using A = AgentSettings;
   static const Fields<A> fields = {
@@ -54,12 +72,15 @@ const Fields<AgentSettings>& AgentFields() {
       // before it
       Member("prune_mass", Need::kOptional, &A::prune_mass, RealIn(0.0, false, 1.0, true))
           .When([](const A& a, const Scenario&) { return a.prune_mass > 0; }),
-      // and the displaced-object values only when on
-      Member("displaced_objects", Need::kOptional, &A::displaced_objects, Boolean())
-          .When([](const A& a, const Scenario&) { return a.displaced_objects; }),
+      // the displaced-object setting only when it is not auto, and its probability only when
+      // the models have those values
+      Member("displaced_objects", Need::kOptional, &A::displaced_objects, DisplacedSetting())
+          .When([](const A& a, const Scenario&) {
+            return a.displaced_objects != DisplacedObjects::kAuto;
+          }),
       Member("displacement_probability", Need::kOptional, &A::displacement_probability,
              RealIn(0.0, false, 1.0, true))
-          .When([](const A& a, const Scenario&) { return a.displaced_objects; }),
+          .When([](const A&, const Scenario& s) { return ModelsDisplacedObjects(s); }),
       // likewise the baseline's schedule only when it is not the paper's
       Custom<A>(
           "baseline_schedule", Need::kOptional,

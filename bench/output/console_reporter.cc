@@ -65,8 +65,12 @@ void ConsoleReporter::Episode(const EpisodeReport& report) {
   for (const DecisionRecord& d : report.result.decisions) {
     if (d.sent) trace += (trace.empty() ? "" : ", ") + PaperAction(s, d.action);
   }
-  out_ << (e.success ? "success" : "no success") << " after " << e.timesteps
-       << " timesteps; actions: " << (trace.empty() ? "(none)" : trace)
+  out_ << (e.success ? "success" : "no success") << " after " << e.timesteps << " timesteps";
+  if (!e.success) {
+    out_ << " (" << scenarios::FailureCauseName(e.failure_cause)
+         << (e.failure_detail.empty() ? "" : ": " + e.failure_detail) << ")";
+  }
+  out_ << "; actions: " << (trace.empty() ? "(none)" : trace)
        << "; object route: " << scenarios::RoutesText(s, e.object_routes) << "\n";
   if (detail_ != ConsoleDetail::kDecisions) return;
   for (const DecisionRecord& d : report.result.decisions) {

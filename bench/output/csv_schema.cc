@@ -8,7 +8,7 @@ namespace ecaif::bench {
 const char kEpisodesCsvHeader[] =
     "condition,case,agent,seed,success,timesteps,sim_time_s,wall_time_s,failures,object_route,"
     "final_target,slips,disturbances,noisy_observations,dropped_observations,failed,"
-    "error_message,failure_cause";
+    "error_message,failure_cause,failure_detail";
 const char kDecisionsCsvHeader[] =
     "condition,case,agent,seed,timestep,controller,action,sent,probability,G,latency_us,outcome";
 const char kPlacementsCsvHeader[] = "condition,case,agent,where,count";
@@ -61,9 +61,8 @@ std::string EpisodeRow(const Scenario& s, const std::string& condition, const Ep
          std::to_string(e.slips) + "," + std::to_string(e.disturbances) + "," +
          std::to_string(e.noisy_observations) + "," + std::to_string(e.dropped_observations) + "," +
          (failed ? "1" : "0") + "," + CsvField(OneLine(error)) + "," +
-         scenarios::FailureCauseName(failed ? scenarios::FailureCause::kError
-                                            : e.failure_cause) +
-         "\n";
+         scenarios::FailureCauseName(failed ? scenarios::FailureCause::kError : e.failure_cause) +
+         "," + (failed ? "" : CsvField(OneLine(e.failure_detail))) + "\n";
 }
 
 }  // namespace ecaif::bench

@@ -10,7 +10,7 @@
 
 namespace ecaif::bench {
 
-// The header of episodes.csv, without the newline; ends with failed,error_message.
+// The header of episodes.csv, without the newline.
 // condition is the batch condition's name (Condition::name: "default" without a sweep);
 // success is 0/1; timesteps as scenarios::EpisodeRecord; sim_time_s and wall_time_s in
 // seconds; failures counts sent actions whose outcome was "failed"; object_route the labels
@@ -21,7 +21,8 @@ namespace ecaif::bench {
 // off; noisy and dropped count observed values); failed 1 when the episode threw
 // (error_message says why, on one line; the route and final_target are then empty);
 // failure_cause why the episode did not succeed (scenarios::FailureCauseName: none,
-// object_lost, false_success, grasp_failed_repeatedly, timeout, or error when it threw).
+// object_lost, false_success, grasp_failed_repeatedly, timeout, or error when it threw);
+// failure_detail the world's sentence on where a lost object lies (empty for the other causes).
 extern const char kEpisodesCsvHeader[];
 // The header of decisions.csv, without the newline. condition, case, agent and seed name the
 // episode; action is Move(UR5e,P7) / Stop(COBOTTA)

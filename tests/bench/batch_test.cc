@@ -267,10 +267,10 @@ TEST(BatchTest, AThrowingEpisodeIsAFailedRowAndTheBatchGoesOn) {
   EXPECT_TRUE(std::regex_search(
       episodes,
       std::regex(
-          "\ndefault,S1a,ecaif,0,1,2,0,[^,]+,0,P7 -> P12,P12,0,0,0,0,0,,none\n"
+          "\ndefault,S1a,ecaif,0,1,2,0,[^,]+,0,P7 -> P12,P12,0,0,0,0,0,,none,\n"
           "default,S1a,ecaif,1,0,0,0,[^,]+,0,,,0,0,0,0,1,\"simulated fault, \"\"seed\"\" 1\","
-          "error\n"
-          "default,S1a,ecaif,2,1,2,0,[^,]+,0,P7 -> P12,P12,0,0,0,0,0,,none\n$")))
+          "error,\n"
+          "default,S1a,ecaif,2,1,2,0,[^,]+,0,P7 -> P12,P12,0,0,0,0,0,,none,\n$")))
       << episodes;
   // the summary counts the failed episode as a run without success
   EXPECT_NE(ReadAll(dir / "summary.csv").find("\ndefault,S1a,ecaif,3,2,0.666667,"),

@@ -82,11 +82,11 @@ TEST_F(RunFolderTest, EpisodesCsv) {
   EXPECT_EQ(std::string(kEpisodesCsvHeader),
             "condition,case,agent,seed,success,timesteps,sim_time_s,wall_time_s,failures,"
             "object_route,final_target,slips,disturbances,noisy_observations,"
-            "dropped_observations,failed,error_message,failure_cause");
+            "dropped_observations,failed,error_message,failure_cause,failure_detail");
   ExpectRows(ReadAll(dir_ / "episodes.csv"), kEpisodesCsvHeader,
              "default," + kCase + "," + kAgent + ",[0-9]+,[01],[0-9]+," + kNumber + "," + kNumber +
                  ",[0-9]+," + kLabel + "( -> " + kLabel + ")*," + kLabel + ",0,0,0,0,0,," +
-                 "(none|timeout)",
+                 "(none|timeout),",
              "episodes.csv");
 }
 

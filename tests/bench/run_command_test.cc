@@ -62,8 +62,8 @@ TEST(RunCommandTest, WritesTracesAndCsvFiles) {
   EXPECT_TRUE(std::regex_search(
       episodes,
       std::regex("^" + std::string(kEpisodesCsvHeader) + "\n" + "default,S1b,ecaif,0,1,4,0," +
-                 number + ",0,P7 -> Int -> P5,P5,0,0,0,0,0,,none\n" +
-                 "default,S1b,aif,0,0,10,0," + number + ",0,P7,P5,0,0,0,0,0,,timeout\n$")))
+                 number + ",0,P7 -> Int -> P5,P5,0,0,0,0,0,,none,\n" +
+                 "default,S1b,aif,0,0,10,0," + number + ",0,P7,P5,0,0,0,0,0,,timeout,\n$")))
       << episodes;
   // the resolved scenario goes with the results
   EXPECT_NE(
@@ -108,7 +108,20 @@ TEST(RunCommandTest, CsvQuotesFieldsWithCommas) {
   r.episode.case_name = "S1a";
   const scenarios::Scenario s = scenarios::LoadScenario(kPaper);
   const std::string row = EpisodeRow(s, "default", r, "bad, \"thing\"");
-  EXPECT_TRUE(std::regex_search(row, std::regex(",1,\"bad, \"\"thing\"\"\",error\n$"))) << row;
+  EXPECT_TRUE(std::regex_search(row, std::regex(",1,\"bad, \"\"thing\"\"\",error,\n$"))) << row;
+}
+
+TEST(RunCommandTest, ALostObjectRowSaysWhereTheObjectLies) {
+  scenarios::EpisodeResult r;
+  r.episode.case_name = "S1b";
+  r.episode.failure_cause = scenarios::FailureCause::kObjectLost;
+  r.episode.failure_detail = "object lies at x 0.100, y 0.200 m, farther than 0.140 m";
+  const scenarios::Scenario s = scenarios::LoadScenario(kPaper);
+  const std::string row = EpisodeRow(s, "default", r, "");
+  EXPECT_TRUE(std::regex_search(
+      row, std::regex(",0,,object_lost,\"object lies at x 0.100, y 0.200 m, farther than "
+                      "0.140 m\"\n$")))
+      << row;
 }
 
 }  // namespace

@@ -243,11 +243,11 @@ class FaultyWorld final : public World {
     return std::string("object fell off the table");
   }
 
-  int lose_after = -1;          // applied actions after which the object is lost; -1: never
-  bool grasps_fail = false;     // every grasp at the object's point closes on nothing
-  bool never_success = false;   // the judge never counts success
-  int displace_after = -1;      // applied actions after which the object lies off-centre, until
-                                // it is picked up again; -1: never
+  int lose_after = -1;         // applied actions after which the object is lost; -1: never
+  bool grasps_fail = false;    // every grasp at the object's point closes on nothing
+  bool never_success = false;  // the judge never counts success
+  int displace_after = -1;     // applied actions after which the object lies off-centre, until
+                               // it is picked up again; -1: never
   bool displaced = false;
   int applied = 0;
 
@@ -343,7 +343,7 @@ TEST(DisplacedObjectTest, AnObjectLeftOffCentreAtItsTargetIsPickedUpAndPlacedAga
   EXPECT_EQ(SentTrace(unexpected, late),
             (Trace{"UR5e->P7", "UR5e->P12", "UR5e->P1", "UR5e->P12", "UR5e->P12"}));
 
-  s.agent.displaced_objects = false;
+  s.agent.displaced_objects = DisplacedObjects::kOff;
   FaultyWorld blind(s);
   blind.displace_after = 2;
   const EpisodeResult idle = RunFaulty(s, "S1a", blind);
@@ -367,6 +367,29 @@ TEST(DisplacedObjectTest, TheModelsGetAnOffCentreValuePerPoint) {
   WorldObservation obs{{1, 3}, {4}, {0, 0}, {true}};
   const core::Observation o = ToModelObservation(cm, obs);
   EXPECT_EQ(o[2], 15 + 4);
+}
+
+TEST(DisplacedObjectTest, AutoGivesTheValuesExactlyWhenTheFaultsCanDisplaceAnObject) {
+  // the number of joint states of S1b's EC-AIF model under `overrides`
+  const auto states = [](const std::vector<std::string>& overrides) {
+    const Scenario s = LoadScenario(kPaper, overrides);
+    return BuildEcaifModel(s, FindCase(s, "S1b"), 0).model.num_states[0];
+  };
+  const int plain = 15 * 15 * 15;
+  const int displaced = 15 * 15 * 30;
+  EXPECT_EQ(states({}), plain);  // fault-free: the paper's models
+  EXPECT_EQ(states({"faults.grasp_slip.probability=0.1"}), displaced);
+  EXPECT_EQ(states({"faults.disturbance.probability=0.2", "faults.disturbance.object_push=0.03"}),
+            displaced);
+  // faults that move no object leave the models as they are
+  EXPECT_EQ(states({"faults.disturbance.probability=0.2", "faults.disturbance.robot=COBOTTA",
+                    "faults.disturbance.joint_offset=0.1"}),
+            plain);
+  EXPECT_EQ(states({"faults.observation_noise=0.05", "faults.dropped_observations=0.05"}), plain);
+  EXPECT_EQ(states({"faults.disturbance.object_push=0.03"}), plain);  // probability 0: off
+  // the file's choice wins over auto either way
+  EXPECT_EQ(states({"faults.grasp_slip.probability=0.1", "agent.displaced_objects=false"}), plain);
+  EXPECT_EQ(states({"agent.displaced_objects=true"}), displaced);
 }
 
 TEST(FailureCauseTest, TheBaselineThatCannotReachTheTargetTimesOut) {

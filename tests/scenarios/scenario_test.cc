@@ -77,7 +77,8 @@ TEST(ScenarioTest, LoadsThePaperScenario) {
   const Robot& cobotta = s.robots[1];
   EXPECT_EQ(ur5e.name, "UR5e");
   EXPECT_EQ(ur5e.home, FindPoint(s.grid, "UO"));
-  // docs/semantics.md, the paper's cell: UR5e reaches P1, UO, P6, P7, P8, P11, P12, P13, Int, P9, P14, stored in grid order
+  // docs/semantics.md, the paper's cell: UR5e reaches P1, UO, P6, P7, P8, P11, P12, P13, Int, P9,
+  // P14, stored in grid order
   std::vector<std::string> reach;
   for (int p : ur5e.reach) reach.push_back(PointLabel(s.grid, p));
   EXPECT_EQ(reach, (std::vector<std::string>{"P1", "UO", "Int", "P6", "P7", "P8", "P9", "P11",
@@ -201,8 +202,7 @@ TEST(ScenarioTest, AFileThatExtendsAnotherMayReplaceItsObjectsWithItsCases) {
   EXPECT_EQ(two.objects[1].name, "box2");
   EXPECT_EQ(two.robots.size(), 2u);
   const Case& o1 = FindCase(two, "O1");
-  EXPECT_EQ(o1.targets,
-            (std::vector<int>{FindPoint(two.grid, "P13"), FindPoint(two.grid, "P5")}));
+  EXPECT_EQ(o1.targets, (std::vector<int>{FindPoint(two.grid, "P13"), FindPoint(two.grid, "P5")}));
   EXPECT_EQ(FindCase(two, "O3").targets[0], kNoTarget);
   // objects replaced, cases not: the base's cases name the base's objects
   const std::string dir = ::testing::TempDir();
@@ -210,8 +210,10 @@ TEST(ScenarioTest, AFileThatExtendsAnotherMayReplaceItsObjectsWithItsCases) {
   {
     std::FILE* f = std::fopen(path.c_str(), "w");
     ASSERT_NE(f, nullptr);
-    std::fprintf(f, "format: ecaif-scenario/1\nextends: %s/scenarios/data/paper.yaml\n"
-                 "objects:\n  - {name: a, start: P7}\n", ECAIF_SOURCE_DIR);
+    std::fprintf(f,
+                 "format: ecaif-scenario/1\nextends: %s/scenarios/data/paper.yaml\n"
+                 "objects:\n  - {name: a, start: P7}\n",
+                 ECAIF_SOURCE_DIR);
     std::fclose(f);
   }
   try {
@@ -219,8 +221,9 @@ TEST(ScenarioTest, AFileThatExtendsAnotherMayReplaceItsObjectsWithItsCases) {
     FAIL() << "expected ScenarioError";
   } catch (const ScenarioError& e) {
     EXPECT_EQ(std::string(e.what()),
-              path + ":4:3: expected a list of cases in a file whose list of objects replaces "
-                     "the base's, found nothing");
+              path +
+                  ":4:3: expected a list of cases in a file whose list of objects replaces "
+                  "the base's, found nothing");
   }
 }
 
@@ -286,7 +289,8 @@ TEST(ScenarioTest, CasesNameATargetPerObject) {
   EXPECT_EQ(again.cases[0].events[1].object, 0);
   EXPECT_EQ(SaveScenario(again), SaveScenario(both));
   // an override sets one object's target and keeps the others
-  const Scenario moved = ParseScenario(TwoObjects(), "t.yaml", "/base", {"cases.K1.targets.crate=B"});
+  const Scenario moved =
+      ParseScenario(TwoObjects(), "t.yaml", "/base", {"cases.K1.targets.crate=B"});
   EXPECT_EQ(moved.cases[0].targets, (std::vector<int>{2, 1}));
 }
 
@@ -332,7 +336,8 @@ TEST(ScenarioTest, ErrorsNameFileLineColumnExpectedAndFound) {
       {"  tolerance: 0.03", "  tolerance: .inf",
        "t.yaml:4:14: expected a finite number for grid.tolerance, found '.inf'"},
       {"  tolerance: 0.03", "  tolerance: 0.03\n  colour: red",
-       "t.yaml:5:3: expected one of table_z, tolerance, recovery_radius, table, points in grid, found unknown key "
+       "t.yaml:5:3: expected one of table_z, tolerance, recovery_radius, table, points in grid, "
+       "found unknown key "
        "'colour'"},
       {"{name: C, xy: [2, 0]}", "{name: B, xy: [2, 0]}",
        "t.yaml:8:14: expected a unique point name or alias, found 'B' again"},
@@ -406,6 +411,32 @@ TEST(ScenarioTest, OverrideErrorsNameTheOverride) {
   EXPECT_EQ(ErrorOf(Tiny(), {"agent.a_noise=1"}),
             "override \"agent.a_noise=1\":1:15: expected a number in [0, 1) for agent.a_noise, "
             "found '1'");
+  EXPECT_EQ(ErrorOf(Tiny(), {"agent.displaced_objects=sometimes"}),
+            "override \"agent.displaced_objects=sometimes\":1:25: expected true, false or auto "
+            "for agent.displaced_objects, found 'sometimes'");
+}
+
+TEST(ScenarioTest, TheDisplacedObjectSettingIsSavedWhenItIsNotAuto) {
+  // auto, the default, is not written, and a fault-free file writes no probability either
+  const std::string plain = SaveScenario(LoadScenario(kPaper));
+  EXPECT_EQ(plain.find("displace"), std::string::npos) << plain;
+  // auto with slips: the models have the values, so their probability is written, and the
+  // saved file resolves to the same models
+  const Scenario slips = LoadScenario(kPaper, {"faults.grasp_slip.probability=0.1"});
+  EXPECT_EQ(slips.agent.displaced_objects, DisplacedObjects::kAuto);
+  EXPECT_TRUE(ModelsDisplacedObjects(slips));
+  const std::string text = SaveScenario(slips);
+  EXPECT_EQ(text.find("displaced_objects"), std::string::npos) << text;
+  EXPECT_NE(text.find("displacement_probability: 0.01"), std::string::npos) << text;
+  EXPECT_TRUE(ModelsDisplacedObjects(ParseScenario(text, "saved.yaml", "/")));
+  // an explicit choice is written and read back
+  for (const char* value : {"true", "false"}) {
+    const Scenario s = LoadScenario(kPaper, {"faults.grasp_slip.probability=0.1",
+                                             std::string("agent.displaced_objects=") + value});
+    const Scenario again = ParseScenario(SaveScenario(s), "saved.yaml", "/");
+    EXPECT_EQ(again.agent.displaced_objects, s.agent.displaced_objects) << value;
+    EXPECT_EQ(ModelsDisplacedObjects(again), std::string(value) == "true") << value;
+  }
 }
 
 TEST(ScenarioTest, MissingFileIsAnError) {
