@@ -292,9 +292,9 @@ void WriteSuccessChart(const std::string& title, const std::vector<RateBar>& bar
   const double group_width = bar_width * static_cast<double>(series.size()) + 24.0;
   const ChartLayout layout = LayOutGroups(bars, left, group_width);
   const double groups_width =
-      layout.panels ? layout.end_x - left - 12
-                    : group_width * static_cast<double>(std::max<std::size_t>(
-                                        layout.groups.size(), 1));
+      layout.panels
+          ? layout.end_x - left - 12
+          : group_width * static_cast<double>(std::max<std::size_t>(layout.groups.size(), 1));
   const int width = std::max(460, static_cast<int>(left + groups_width + 40));
   const int height = static_cast<int>(top + plot_height + 70 + (layout.panels ? 22 : 0));
   Canvas canvas(width, height);
@@ -314,10 +314,9 @@ void WriteSuccessChart(const std::string& title, const std::vector<RateBar>& bar
     legend_x += 110;
   }
   for (const RateBar& bar : bars) {
-    const auto g = static_cast<std::size_t>(
-        std::find(layout.groups.begin(), layout.groups.end(),
-                  std::make_pair(bar.panel, bar.group)) -
-        layout.groups.begin());
+    const auto g = static_cast<std::size_t>(std::find(layout.groups.begin(), layout.groups.end(),
+                                                      std::make_pair(bar.panel, bar.group)) -
+                                            layout.groups.begin());
     const auto s = static_cast<std::size_t>(std::find(series.begin(), series.end(), bar.series) -
                                             series.begin());
     const double x = layout.group_x[g] + bar_width * static_cast<double>(s);
@@ -375,16 +374,15 @@ void WriteOutcomeChart(const std::string& title, const std::vector<std::string>&
                        const std::vector<OutcomeBar>& bars, const std::filesystem::path& path) {
   for (const OutcomeBar& bar : bars) {
     if (bar.counts.size() != outcomes.size()) {
-      throw std::invalid_argument("WriteOutcomeChart: expected " +
-                                  std::to_string(outcomes.size()) + " counts per bar, found " +
-                                  std::to_string(bar.counts.size()));
+      throw std::invalid_argument("WriteOutcomeChart: expected " + std::to_string(outcomes.size()) +
+                                  " counts per bar, found " + std::to_string(bar.counts.size()));
     }
   }
   // the outcomes' colours: success in the first series colour, then the others, then greys
   const auto colour_of = [](std::size_t k) {
     return k < 5 ? kSeries[k] : Colour{0.35 + 0.1 * static_cast<double>(k - 5), 0.35, 0.35};
   };
-  const double left = 60.0, top = 78.0, plot_height = 240.0, bar_width = 40.0, gap = 18.0;
+  const double left = 60.0, plot_height = 240.0, bar_width = 40.0, gap = 18.0;
   double x_end = left + 12;
   std::vector<double> bar_x;
   for (std::size_t b = 0; b < bars.size(); ++b) {
@@ -393,25 +391,40 @@ void WriteOutcomeChart(const std::string& title, const std::vector<std::string>&
     x_end += bar_width;
   }
   const int width = std::max(520, static_cast<int>(x_end + 30));
-  const int height = static_cast<int>(top + plot_height + 94);
+  // the legend in rows of as many entries as fit, the plot below it
+  const double legend_step = 170.0, legend_top = 40.0;
+  const std::size_t per_row =
+      std::max<std::size_t>(1, static_cast<std::size_t>((width - left) / legend_step));
+  const std::size_t legend_rows = (outcomes.size() + per_row - 1) / per_row;
+  const double top = legend_top + 16.0 * static_cast<double>(legend_rows) + 14.0;
+  // under each bar: its label's lines, its episode count, then one line per failure outcome it
+  // has (a swatch of the outcome's colour and its count), so that a few failures among a
+  // hundred episodes can be read off
+  std::size_t label_lines = 0, count_lines = 0;
+  for (const OutcomeBar& bar : bars) {
+    label_lines = std::max<std::size_t>(
+        label_lines,
+        1 + static_cast<std::size_t>(std::count(bar.label.begin(), bar.label.end(), '\n')));
+    count_lines = std::max<std::size_t>(
+        count_lines, static_cast<std::size_t>(std::count_if(
+                         bar.counts.begin() + 1, bar.counts.end(), [](int n) { return n > 0; })));
+  }
+  const double group_y =
+      top + plot_height + 30 + 11.0 * static_cast<double>(label_lines + count_lines);
+  const int height = static_cast<int>(group_y + 42);
   Canvas canvas(width, height);
   cairo_t* cr = canvas.cr();
   canvas.SetColour(kInk);
   canvas.Title(title, width / 2.0, 22, 16, width - 16.0);
   PercentAxis(canvas, left, top, plot_height, width);
-  // legend, in two rows when long
-  double legend_x = left, legend_y = 40;
   for (std::size_t k = 0; k < outcomes.size(); ++k) {
-    if (legend_x + 170 > width) {
-      legend_x = left;
-      legend_y += 16;
-    }
+    const double legend_x = left + legend_step * static_cast<double>(k % per_row);
+    const double legend_y = legend_top + 16.0 * static_cast<double>(k / per_row);
     canvas.SetColour(colour_of(k));
     cairo_rectangle(cr, legend_x, legend_y - 6, 12, 12);
     cairo_fill(cr);
     canvas.SetColour(kInk);
     canvas.Text(outcomes[k], legend_x + 16, legend_y, 11);
-    legend_x += 170;
   }
   for (std::size_t b = 0; b < bars.size(); ++b) {
     int total = 0;
@@ -429,23 +442,30 @@ void WriteOutcomeChart(const std::string& title, const std::vector<std::string>&
     double line_y = top + plot_height + 12;
     for (std::size_t from = 0; from <= bars[b].label.size();) {
       const std::size_t end = std::min(bars[b].label.find('\n', from), bars[b].label.size());
-      canvas.Text(bars[b].label.substr(from, end - from), bar_x[b] + bar_width / 2, line_y, 9,
-                  0.5);
+      canvas.Text(bars[b].label.substr(from, end - from), bar_x[b] + bar_width / 2, line_y, 9, 0.5);
       line_y += 11;
       from = end + 1;
     }
     canvas.Text(std::to_string(total), bar_x[b] + bar_width / 2, line_y, 9, 0.5);
+    for (std::size_t k = 1; k < outcomes.size(); ++k) {
+      if (bars[b].counts[k] <= 0) continue;
+      line_y += 11;
+      canvas.SetColour(colour_of(k));
+      cairo_rectangle(cr, bar_x[b] + 6, line_y - 4, 7, 7);
+      cairo_fill(cr);
+      canvas.SetColour(kInk);
+      canvas.Text(std::to_string(bars[b].counts[k]), bar_x[b] + bar_width - 6, line_y, 9, 1.0);
+    }
   }
   // group names under their bars
   for (std::size_t b = 0; b < bars.size();) {
     std::size_t e = b;
     while (e < bars.size() && bars[e].group == bars[b].group) ++e;
-    canvas.Text(bars[b].group, (bar_x[b] + bar_x[e - 1] + bar_width) / 2,
-                top + plot_height + 52, 12, 0.5, true);
+    canvas.Text(bars[b].group, (bar_x[b] + bar_x[e - 1] + bar_width) / 2, group_y, 12, 0.5, true);
     b = e;
   }
-  canvas.Text("share of episodes per outcome (episodes under each bar)", width / 2.0,
-              height - 14, 12, 0.5);
+  canvas.Text("share of episodes per outcome; below a bar: its episodes, its failures by cause",
+              width / 2.0, height - 14, 11, 0.5);
   canvas.Save(path);
 }
 
