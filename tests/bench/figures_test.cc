@@ -135,6 +135,29 @@ TEST(FiguresTest, HeatmapColoursEachCellByItsShareOfTheMostVisitedOne) {
   ExpectColour(PixelAt(dir / "heatmap.png", 40 + 12, 56 + 12), {255, 255, 255}, "P1, share 0");
 }
 
+TEST(FiguresTest, OutcomeChartNamesEachBarsFailuresByCause) {
+  const std::filesystem::path dir = testing::TempDir() + "/ecaif_outcome_chart";
+  std::filesystem::create_directories(dir);
+  const std::vector<std::string> outcomes = {
+      "success", "object_lost", "false_success", "grasp_failed_repeatedly", "timeout", "error"};
+  // EC-AIF with 2 lost objects in 100 episodes, the baseline with none
+  WriteOutcomeChart("outcomes", outcomes,
+                    {{"S1a", "EC-AIF", {98, 2, 0, 0, 0, 0}}, {"S1a", "AIF", {100, 0, 0, 0, 0, 0}}},
+                    dir / "outcomes.png");
+  // bars 40 px wide from x 72; the legend's 6 entries in 3 rows put the plot at y 102 to 342;
+  // below each bar its label (y 354), its episodes (365) and a swatch per failure cause from
+  // y 372
+  ExpectColour(PixelAt(dir / "outcomes.png", 72 + 20, 200), {214, 94, 0}, "EC-AIF, success");
+  ExpectColour(PixelAt(dir / "outcomes.png", 72 + 9, 375), {0, 115, 179},
+               "EC-AIF, its object_lost swatch");
+  ExpectColour(PixelAt(dir / "outcomes.png", 112 + 9, 375), {255, 255, 255},
+               "AIF: no failures, no swatch");
+  // a bar whose counts do not match the outcomes is refused, not drawn
+  EXPECT_THROW(WriteOutcomeChart("bad", outcomes, {{"S1a", "EC-AIF", {98, 2}}}, dir / "bad.png"),
+               std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad.png"));
+}
+
 TEST(FiguresTest, HeatmapTraceAndChartAreDrawn) {
   const std::filesystem::path dir = testing::TempDir() + "/ecaif_figures";
   std::filesystem::create_directories(dir);
