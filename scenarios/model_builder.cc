@@ -124,6 +124,40 @@ std::vector<std::pair<DiscreteState, double>> WithDisplacements(const Scenario& 
   return out;
 }
 
+// The states a transition `t` from `before` may end in, and their probabilities: t.next alone,
+// or, when t is a carry (kPlaced) and the models have displaced-object values, with
+// agent.drop_probability the carried object dropped on the way instead: at any grid point,
+// centred or displaced, evenly (a point the component has no value for counts as the object
+// outside, when it has that value). The hands are as in t.next (a hand that lost its object
+// returns to rest). Another unintended change the models expect, so that seeing a dropped object
+// is not an impossible observation.
+std::vector<std::pair<DiscreteState, double>> WithDrops(const Scenario& s,
+                                                        const ControllerModel& cm,
+                                                        const DiscreteState& before,
+                                                        const Transition& t) {
+  std::vector<std::pair<DiscreteState, double>> out = {{t.next, 1.0}};
+  const double drop = s.agent.drop_probability;
+  if (t.outcome != Outcome::kPlaced || drop <= 0.0 || !ModelsDisplacedObjects(s)) return out;
+  std::size_t carried = before.objects.size();
+  for (std::size_t o = 0; o < before.objects.size(); ++o) {
+    if (before.objects[o] != t.next.objects[o]) carried = o;
+  }
+  if (carried == before.objects.size()) return out;  // set down where it lay: nothing to drop
+  const int points = static_cast<int>(s.grid.points.size());
+  const double each = drop / (2.0 * points);
+  out[0].second = 1.0 - drop;
+  for (int p = 0; p < points; ++p) {
+    for (const int value : {p, OffCentre(p)}) {
+      DiscreteState dropped = t.next;
+      dropped.objects[carried] = value;
+      if (JointIndex(cm, dropped) < 0) dropped.objects[carried] = kNoPoint;
+      if (JointIndex(cm, dropped) < 0) continue;
+      out.emplace_back(std::move(dropped), each);
+    }
+  }
+  return out;
+}
+
 // fills A, B, C, D and the names from the components and controls
 void Assemble(const Scenario& s, const Case& c, ControllerModel* cm) {
   core::GenerativeModel& model = cm->model;
@@ -178,10 +212,12 @@ void Assemble(const Scenario& s, const Case& c, ControllerModel* cm) {
     triplets.reserve(static_cast<std::size_t>(n));
     for (long flat = 0; flat < n; ++flat) {
       const Transition t = ApplyRules(s, states[flat], action);
-      for (const auto& [next_state, p] : WithDisplacements(s, t.next)) {
-        const long next = JointIndex(*cm, next_state);
-        ECAIF_DEMAND(next >= 0);
-        triplets.emplace_back(next, flat, p);
+      for (const auto& [after, p_after] : WithDrops(s, *cm, states[flat], t)) {
+        for (const auto& [next_state, p] : WithDisplacements(s, after)) {
+          const long next = JointIndex(*cm, next_state);
+          ECAIF_DEMAND(next >= 0);
+          triplets.emplace_back(next, flat, p_after * p);  // duplicates are summed
+        }
       }
     }
     core::SparseMatrix B(n, n);

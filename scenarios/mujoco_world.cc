@@ -18,7 +18,6 @@
 
 namespace ecaif::scenarios {
 
-
 namespace {
 
 // MuJoCo's messages on one line, or what the status says when MuJoCo wrote none
@@ -202,8 +201,8 @@ void MujocoWorld::Reset(const Case& c, std::uint64_t seed) {
 
 WorldObservation MujocoWorld::Observe() const {
   const sim::WorldSnapshot snapshot = simulation_->Observe();
-  const sim::GridObservation grid = sim::Discretize(
-      snapshot, scenario_.grid.points, hand_info_, observer_, nullptr);
+  const sim::GridObservation grid =
+      sim::Discretize(snapshot, scenario_.grid.points, hand_info_, observer_, nullptr);
   WorldObservation obs;
   for (const RobotBinding& binding : robots_) obs.hands.push_back(grid.hands[binding.skill_index]);
   obs.objects = grid.objects;
@@ -273,7 +272,10 @@ ActionResult MujocoWorld::ApplyAction(const RobotAction& action) {
   }
   const std::string name = ActionName(scenario_, action);
   if (home_object >= 0) {
-    if (action.point == robot.home) {
+    // left at home: a centred object stays as it lies; a displaced one is picked up where it
+    // lies and placed again, centred (rule 3)
+    if (action.point == robot.home &&
+        !seen.objects_off_centre[static_cast<std::size_t>(home_object)]) {
       return {Outcome::kPlaced, robot.name + " leaves the object at its home " + label, held};
     }
     const sim::SkillResult pick = PickObject(r, snapshot, home_object, NextSeed());
@@ -289,21 +291,21 @@ ActionResult MujocoWorld::ApplyAction(const RobotAction& action) {
   const Eigen::Vector2d p_W(point.xy[0], point.xy[1]);
   // a pick aims at the object seen at the point, where it lies
   const int target_object = carrying ? -1 : ObjectSeenAt(seen, action.point);
-  const sim::SkillResult skill =
-      carrying ? skills_->Place(r, p_W, NextSeed(), NextSlip())
-      : target_object >= 0 ? PickObject(r, snapshot, target_object, NextSeed())
-                           : skills_->Pick(r, p_W, NextSeed());
+  const sim::SkillResult skill = carrying ? skills_->Place(r, p_W, NextSeed(), NextSlip())
+                                 : target_object >= 0
+                                     ? PickObject(r, snapshot, target_object, NextSeed())
+                                     : skills_->Pick(r, p_W, NextSeed());
   last_skills_.push_back(skill);
   CheckPhysics(name);
   const std::string verb = robot.name + (carrying ? " placing at " : " picking at ") + label;
   const bool moved = skill.sim_time > 0.0 || home_object >= 0;
   switch (skill.outcome) {
     case sim::SkillOutcome::kOk:
-      return carrying ? ActionResult{Outcome::kPlaced,
-                                     robot.name + " placed the object at " + label, held}
-                      : ActionResult{Outcome::kGrasped,
-                                     robot.name + " grasped the object at " + label,
-                                     skills_->HeldObject(r)};
+      return carrying
+                 ? ActionResult{Outcome::kPlaced, robot.name + " placed the object at " + label,
+                                held}
+                 : ActionResult{Outcome::kGrasped, robot.name + " grasped the object at " + label,
+                                skills_->HeldObject(r)};
     case sim::SkillOutcome::kNothingToGrasp:
       return {Outcome::kMoved,
               robot.name + " found nothing to grasp at " + label + " and returned to rest"};
@@ -346,7 +348,30 @@ ActionResult MujocoWorld::FailedPart(int r, const std::string& name, const std::
                 : std::string("; return to rest: ") + sim::SkillOutcomeName(back.outcome) + " (" +
                       back.detail + ")";
   }
+  if (skill.outcome != sim::SkillOutcome::kUnstable) {
+    SettleObjects();
+    CheckPhysics(name + " (the objects coming to rest)");
+  }
   return {Outcome::kFailed, text};
+}
+
+void MujocoWorld::SettleObjects() {
+  const mjModel& m = simulation_->model();
+  const double dt = m.opt.timestep;
+  const int chunk = std::max(1, static_cast<int>(std::round(0.01 / dt)));
+  for (double waited = 0.0; waited < options_.drop_settle_time; waited += chunk * dt) {
+    const mjData& d = simulation_->data();
+    bool at_rest = true;
+    for (const sim::ObjectLayout& object : simulation_->layout().objects) {
+      const int dof = m.jnt_dofadr[m.body_jntadr[object.body]];
+      const Eigen::Map<const Eigen::Vector3d> linear(d.qvel + dof);
+      const Eigen::Map<const Eigen::Vector3d> angular(d.qvel + dof + 3);
+      at_rest = at_rest && linear.norm() < options_.rest_speed &&
+                angular.norm() < 10.0 * options_.rest_speed;
+    }
+    if (at_rest) return;
+    if (simulation_->Step(chunk) == sim::SimStatus::kUnstable) return;
+  }
 }
 
 int MujocoWorld::ObjectSeenAt(const sim::GridObservation& seen, int point) const {
@@ -414,8 +439,8 @@ void MujocoWorld::SetPosture(int robot, int posture) {
   const Eigen::VectorXd& q = robots_[robot].posture_q[posture];
   last_posture_result_ = sim::SkillResult{};
   if (q.size() == 0) return;
-  activity_ = scenario_.robots[robot].name + " posture " +
-              scenario_.robots[robot].postures[posture].name;
+  activity_ =
+      scenario_.robots[robot].name + " posture " + scenario_.robots[robot].postures[posture].name;
   nominal_rest_[robot] = q;
   last_posture_result_ = skills_->SetRestPosture(robots_[robot].skill_index, q, NextSeed());
   CheckPhysics(scenario_.robots[robot].name + " posture " +

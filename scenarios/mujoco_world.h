@@ -68,6 +68,12 @@ struct MujocoWorldOptions {
   double push_kd = 20.0;
   double push_time = 0.5;
   double push_settle_time = 0.3;
+  // After a move that failed part way (a lost grasp drops the object), the physics runs on
+  // until every object is at rest (linear speed below rest_speed m/s and angular speed below
+  // 10 x rest_speed rad/s) or for at most drop_settle_time s, so that the next observation sees
+  // where a dropped object came to rest, not where it was in the air.
+  double drop_settle_time = 2.0;
+  double rest_speed = 0.005;
 };
 
 class MujocoWorld final : public World {
@@ -208,9 +214,14 @@ class MujocoWorld final : public World {
   };
 
   // The end of an action whose skill failed part way: kFailed with `verb`, the skill's outcome
-  // and detail; a robot `r` (skill index) then holding nothing tries to return to rest.
+  // and detail; a robot `r` (skill index) then holding nothing tries to return to rest, and the
+  // objects come to rest (SettleObjects).
   ActionResult FailedPart(int r, const std::string& name, const std::string& verb,
                           const sim::SkillResult& skill);
+  // Steps the physics, the arms servoing where they are, until every object is at rest or
+  // options_.drop_settle_time has passed (MujocoWorldOptions::rest_speed); stops early on an
+  // unstable step, which the caller's CheckPhysics reports.
+  void SettleObjects();
   // Index of an object no hand holds that `seen` shows at grid point `point`, or -1.
   int ObjectSeenAt(const sim::GridObservation& seen, int point) const;
   // Robot r (skill index) picks object `object` where `snapshot` shows it: the hand over its
@@ -233,8 +244,7 @@ class MujocoWorld final : public World {
   // kOk.
   void CheckPhysics(const std::string& during) const;
   // True when object `object` of `snapshot` rests released at `point` (IsSuccess's test).
-  bool ObjectRestsAt(const sim::WorldSnapshot& snapshot, int object,
-                     const GridPoint& point) const;
+  bool ObjectRestsAt(const sim::WorldSnapshot& snapshot, int object, const GridPoint& point) const;
   // The grasp slip of the next carry, drawn from the slip stream (two draws per carry).
   std::optional<sim::GripSlip> NextSlip();
   // Pushes the object towards p_W + distance * (cos angle, sin angle) (MujocoWorldOptions::

@@ -45,10 +45,11 @@ DiscreteState InitialState(const Scenario& scenario, const Case& c) {
 bool Holds(const DiscreteState& state, int robot) {
   const int hand = state.hands[static_cast<std::size_t>(robot)];
   if (hand == kNoPoint) return false;
-  // away from home after a grasp, or resting at home over an object that lies there (its next
-  // move picks it up on the way: no object is ever stranded on a home point)
+  // away from home after a grasp, or resting at home over an object that lies there, centred
+  // or displaced (its next move picks it up on the way: no object is ever stranded on a home
+  // point); a grasp centres the object, so away from home it is never displaced
   for (int o : state.objects) {
-    if (o == hand) return true;
+    if (PointOf(o) == hand) return true;
   }
   return false;
 }
@@ -105,19 +106,19 @@ Transition ApplyRules(const Scenario& scenario, const DiscreteState& state,
       return t;
     }
   }
-  // rule 3: carry the held object to w, release, return to rest; a point where another object
-  // lies cannot take it
+  // rule 3: carry the held object to w, release (centred), return to rest; a point where
+  // another object lies cannot take it
   if (Holds(state, action.robot)) {
     const int hand = state.hands[r];
     for (std::size_t i = 0; i < state.objects.size(); ++i) {
-      if (PointOf(state.objects[i]) == w && state.objects[i] != hand) {
+      if (PointOf(state.objects[i]) == w && PointOf(state.objects[i]) != hand) {
         t.outcome = Outcome::kBlocked;
         t.text = where + " is occupied by " + scenario.objects[i].name;
         return t;
       }
     }
     for (int& o : t.next.objects) {
-      if (o == hand) o = w;
+      if (PointOf(o) == hand) o = w;
     }
     t.next.hands[r] = robot.home;
     t.outcome = Outcome::kPlaced;

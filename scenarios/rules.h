@@ -61,7 +61,7 @@ DiscreteState InitialState(const Scenario& scenario, const Case& c);
 
 // True when robot r holds an object: its hand is at an object's point (docs/semantics.md,
 // "Holding"): away from home after a grasp, or resting at its home over an object that lies
-// there, which its next carry picks up on the way.
+// there, centred or displaced, which its next carry picks up on the way.
 bool Holds(const DiscreteState& state, int robot);
 
 // True when every object with a target (targets[i] != kNoTarget, one entry per object) is at

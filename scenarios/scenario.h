@@ -238,6 +238,10 @@ struct AgentSettings {
   // resting centred on a point (held by no hand) of becoming off-centre there, an unintended
   // change they expect, so that seeing one is not an impossible observation. In [0, 1).
   double displacement_probability = 0.01;
+  // With displaced-object values: the probability that the models give a carry of dropping its
+  // object on the way, which then lies at any grid point, centred or displaced, evenly (a
+  // grasp slip). In [0, 1).
+  double drop_probability = 0.01;
   // The schedule of the agent-centric baseline (agent kind "aif"): algorithm1 (the default,
   // the paper's) or every_robot.
   BaselineSchedule baseline_schedule = BaselineSchedule::kAlgorithm1;

@@ -81,6 +81,9 @@ const Fields<AgentSettings>& AgentFields() {
       Member("displacement_probability", Need::kOptional, &A::displacement_probability,
              RealIn(0.0, false, 1.0, true))
           .When([](const A&, const Scenario& s) { return ModelsDisplacedObjects(s); }),
+      Member("drop_probability", Need::kOptional, &A::drop_probability,
+             RealIn(0.0, false, 1.0, true))
+          .When([](const A&, const Scenario& s) { return ModelsDisplacedObjects(s); }),
       // likewise the baseline's schedule only when it is not the paper's
       Custom<A>(
           "baseline_schedule", Need::kOptional,

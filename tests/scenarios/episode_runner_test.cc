@@ -1,5 +1,6 @@
 #include "scenarios/episode_runner.h"
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <string>
@@ -7,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/inference.h"
 #include "scenarios/model_builder.h"
 #include "scenarios/scenario.h"
 #include "scenarios/symbolic_world.h"
@@ -331,11 +333,12 @@ TEST(DisplacedObjectTest, AnObjectLeftOffCentreAtItsTargetIsPickedUpAndPlacedAga
   // the models expect a displacement with agent.displacement_probability, so the observation
   // is believed at once: the agent picks the object up and places it again
   EXPECT_EQ(SentTrace(s, r), (Trace{"UR5e->P7", "UR5e->P12", "UR5e->P12", "UR5e->P12"}));
-  // with a displacement the models do not expect, the observation contradicts a prior held
-  // with certainty: the first posterior after it spreads and that timestep's move finds
-  // nothing, then the same repair follows
+  // with a displacement the models do not expect (neither at rest nor as a drop during the
+  // carry), the observation contradicts a prior held with certainty: the first posterior after
+  // it spreads and that timestep's move finds nothing, then the same repair follows
   Scenario unexpected = s;
   unexpected.agent.displacement_probability = 0.0;
+  unexpected.agent.drop_probability = 0.0;
   FaultyWorld surprised(unexpected);
   surprised.displace_after = 2;
   const EpisodeResult late = RunFaulty(unexpected, "S1a", surprised);
@@ -367,6 +370,46 @@ TEST(DisplacedObjectTest, TheModelsGetAnOffCentreValuePerPoint) {
   WorldObservation obs{{1, 3}, {4}, {0, 0}, {true}};
   const core::Observation o = ToModelObservation(cm, obs);
   EXPECT_EQ(o[2], 15 + 4);
+}
+
+TEST(DisplacedObjectTest, BothControllersBelieveACarryThatDroppedTheObjectElsewhere) {
+  // S2b seed 58 with 10 % slips: UR5e's carry from P7 to Int loses the cube, which comes to rest
+  // off-centre near P8, and UR5e returns to rest at UO. A model that holds "a carry always
+  // arrives" with certainty weighs that observation against its prediction evenly, so the two
+  // controllers can settle on different states and send nothing; a model that expects a drop
+  // (agent.drop_probability) believes the observation, in both controllers
+  const auto dropped_belief = [](const Scenario& s, int controller) {
+    const Case& c = FindCase(s, "S2b");
+    const ControllerModel cm = BuildEcaifModel(s, c, controller);
+    const int ur5e = FindRobot(s, "UR5e"), p7 = FindPoint(s.grid, "P7"),
+              p8 = FindPoint(s.grid, "P8"), in = FindPoint(s.grid, "Int");
+    DiscreteState holding = InitialState(s, c);
+    holding.hands[static_cast<std::size_t>(ur5e)] = p7;  // grasped at P7
+    DiscreteState dropped = InitialState(s, c);
+    dropped.objects[0] = OffCentre(p8);
+    const auto carry =
+        std::find_if(cm.controls.begin(), cm.controls.end(),
+                     [&](const RobotAction& a) { return a.robot == ur5e && a.point == in; }) -
+        cm.controls.begin();
+    core::Belief prior = {Eigen::VectorXd::Zero(cm.model.num_states[0])};
+    prior[0](JointIndex(cm, holding)) = 1.0;
+    const core::Belief predicted = core::PredictStates(cm.model, prior, {static_cast<int>(carry)});
+    WorldObservation seen;
+    seen.hands = {s.robots[0].home, s.robots[1].home};
+    seen.objects = {p8};
+    seen.postures = c.postures;
+    seen.objects_off_centre = {true};
+    const core::Belief posterior =
+        core::InferStates(cm.model, ToModelObservation(cm, seen), predicted);
+    return posterior[0](JointIndex(cm, dropped));
+  };
+  const Scenario slips = LoadScenario(kPaper, {"faults.grasp_slip.probability=0.1"});
+  Scenario certain = slips;
+  certain.agent.drop_probability = 0.0;
+  for (int controller : {0, 1}) {
+    EXPECT_GT(dropped_belief(slips, controller), 0.999) << controller;
+    EXPECT_LT(dropped_belief(certain, controller), 0.6) << controller;
+  }
 }
 
 TEST(DisplacedObjectTest, AutoGivesTheValuesExactlyWhenTheFaultsCanDisplaceAnObject) {

@@ -395,7 +395,8 @@ TEST(ScenarioTest, OverrideErrorsNameTheOverride) {
       ErrorOf(Tiny(), {"agent.horizon=3"}),
       "override \"agent.horizon=3\":1:1: expected one of policy_len, gamma, alpha, selection, "
       "planner, use_utility, use_states_info_gain, a_noise, c_value, prune_mass, "
-      "displaced_objects, displacement_probability, baseline_schedule in agent, found unknown "
+      "displaced_objects, displacement_probability, drop_probability, baseline_schedule in agent, "
+      "found unknown "
       "key 'horizon'");
   EXPECT_EQ(ErrorOf(Tiny(), {"cases.K1.T=2"}),
             "override \"cases.K1.T=2\":1:12: expected every event of K1 at a timestep in [1, T-1] "

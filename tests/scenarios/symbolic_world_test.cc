@@ -120,5 +120,26 @@ TEST(DisplacedRulesTest, AnOffCentreObjectIsGraspedCentredAndIsNotASuccess) {
   EXPECT_TRUE(Succeeds(s, place.next, {p12}));
 }
 
+TEST(DisplacedRulesTest, AnOffCentreObjectOnAHomePointIsHeldByTheRobotRestingThere) {
+  // a slip during COBOTTA's carry dropped the object a few centimetres off CO, COBOTTA's home,
+  // and COBOTTA rests there: it holds the object as it would hold a centred one
+  const Scenario s = LoadScenario("scenarios/data/paper.yaml");
+  const int cobotta = FindRobot(s, "COBOTTA"), co = FindPoint(s.grid, "CO"),
+            p5 = FindPoint(s.grid, "P5");
+  DiscreteState state = InitialState(s, FindCase(s, "S1b"));
+  state.objects[0] = OffCentre(co);
+  EXPECT_TRUE(Holds(state, cobotta));
+  // its carry takes the object to P5, centred there
+  const Transition carry = ApplyRules(s, state, {cobotta, p5});
+  EXPECT_EQ(carry.outcome, Outcome::kPlaced);
+  EXPECT_EQ(carry.next.objects[0], p5);
+  EXPECT_TRUE(Succeeds(s, carry.next, {p5}));
+  // a Move to its own home sets it down there again, centred: no move is wasted in a loop
+  const Transition again = ApplyRules(s, state, {cobotta, co});
+  EXPECT_EQ(again.outcome, Outcome::kPlaced);
+  EXPECT_EQ(again.next.objects[0], co);
+  EXPECT_EQ(again.next.hands[static_cast<std::size_t>(cobotta)], co);
+}
+
 }  // namespace
 }  // namespace ecaif::scenarios
