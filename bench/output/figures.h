@@ -75,8 +75,8 @@ struct OutcomeBar {
 // outcome (`outcomes` names them, in stacking order from the bottom, e.g. "success",
 // "object_lost", ...; every bar has one count per name), bars grouped by OutcomeBar::group, each
 // labelled below with its episode count and, for every outcome after the first with a nonzero
-// count, a swatch of that outcome's colour and the count. Throws std::invalid_argument when a bar's counts do not
-// match `outcomes`.
+// count, a swatch of that outcome's colour and the count. Throws std::invalid_argument when a
+// bar's counts do not match `outcomes`.
 void WriteOutcomeChart(const std::string& title, const std::vector<std::string>& outcomes,
                        const std::vector<OutcomeBar>& bars, const std::filesystem::path& path);
 
