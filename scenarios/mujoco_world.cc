@@ -363,7 +363,7 @@ void MujocoWorld::SettleObjects() {
     const mjData& d = simulation_->data();
     bool at_rest = true;
     for (const sim::ObjectLayout& object : simulation_->layout().objects) {
-      const int dof = m.jnt_dofadr[m.body_jntadr[object.body]];
+      const int dof = ObjectDofAddress(object.body);
       const Eigen::Map<const Eigen::Vector3d> linear(d.qvel + dof);
       const Eigen::Map<const Eigen::Vector3d> angular(d.qvel + dof + 3);
       at_rest = at_rest && linear.norm() < options_.rest_speed &&
@@ -372,6 +372,11 @@ void MujocoWorld::SettleObjects() {
     if (at_rest) return;
     if (simulation_->Step(chunk) == sim::SimStatus::kUnstable) return;
   }
+}
+
+int MujocoWorld::ObjectDofAddress(int body) const {
+  const mjModel& m = simulation_->model();
+  return m.jnt_dofadr[m.body_jntadr[body]];
 }
 
 int MujocoWorld::ObjectSeenAt(const sim::GridObservation& seen, int point) const {

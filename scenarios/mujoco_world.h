@@ -222,6 +222,9 @@ class MujocoWorld final : public World {
   // options_.drop_settle_time has passed (MujocoWorldOptions::rest_speed); stops early on an
   // unstable step, which the caller's CheckPhysics reports.
   void SettleObjects();
+  // Address in qvel of the free joint of the object body `body`: its linear velocity (m/s, W)
+  // is qvel[a..a+2], its angular velocity (rad/s) qvel[a+3..a+5].
+  int ObjectDofAddress(int body) const;
   // Index of an object no hand holds that `seen` shows at grid point `point`, or -1.
   int ObjectSeenAt(const sim::GridObservation& seen, int point) const;
   // Robot r (skill index) picks object `object` where `snapshot` shows it: the hand over its

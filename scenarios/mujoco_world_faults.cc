@@ -71,8 +71,8 @@ void MujocoWorld::BeginTimestep(int tau) {
     sim::SetArmConfiguration(binding.arm(), q, *scratch);
     mj_kinematics(&model, scratch.get());
     const mjtNum* tool = scratch->site_xpos + 3 * binding.arm().site_id;
-    hand_info_[static_cast<std::size_t>(fault.robot)].rest_positions.emplace_back(
-        tool[0], tool[1], tool[2]);
+    hand_info_[static_cast<std::size_t>(fault.robot)].rest_positions.emplace_back(tool[0], tool[1],
+                                                                                  tool[2]);
   }
 }
 
@@ -95,10 +95,10 @@ void MujocoWorld::PushObject(double distance, double angle) {
   const Eigen::Vector2d p0(data.qpos[object_qpos], data.qpos[object_qpos + 1]);
   const Eigen::Vector2d goal = p0 + distance * Eigen::Vector2d(std::cos(angle), std::sin(angle));
   const int push_steps = static_cast<int>(std::round(options_.push_time / dt));
+  const int object_dof = ObjectDofAddress(object_body);
   for (int k = 0; k < push_steps; ++k) {
     const Eigen::Vector2d p(data.qpos[object_qpos], data.qpos[object_qpos + 1]);
-    const Eigen::Vector2d v(data.qvel[model.jnt_dofadr[model.body_jntadr[object_body]]],
-                            data.qvel[model.jnt_dofadr[model.body_jntadr[object_body]] + 1]);
+    const Eigen::Vector2d v(data.qvel[object_dof], data.qvel[object_dof + 1]);
     const Eigen::Vector2d error = goal - p;
     Eigen::Vector2d f = mass * (options_.push_kp * error - options_.push_kd * v);
     if (error.norm() > 1e-3) f += mu * weight * error.normalized();
