@@ -53,7 +53,7 @@ add_custom_target(ecaif_git_stamp
 add_dependencies(ecaif_bench ecaif_git_stamp)
 target_include_directories(ecaif_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(ecaif_bench
-  PUBLIC ecaif_core ecaif_io ecaif_scenarios ecaif_mujoco_world nlohmann_json::nlohmann_json
+  PUBLIC ecaif_core ecaif_io ecaif_scenarios ecaif_agents ecaif_mujoco_world nlohmann_json::nlohmann_json
          CLI11::CLI11
   PRIVATE ecaif_common ecaif_options PkgConfig::CAIRO PkgConfig::LIBAV ecaif_csv ecaif_sim ecaif_ompl yaml-cpp OpenSSL::Crypto)
 

@@ -3,6 +3,7 @@
 # needs the core and yaml-cpp only: no MuJoCo, OMPL or rendering.
 add_library(ecaif_scenarios
   episode_runner.cc
+  model_agent.cc
   model_builder.cc
   optimal_agent.cc
   rules.cc

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "core/agent.h"
 #include "scenarios/optimal_agent.h"
 #include "scenarios/rules.h"
 
@@ -92,6 +92,8 @@ const char* FailureCauseName(FailureCause cause) {
       return "timeout";
     case FailureCause::kError:
       return "error";
+    case FailureCause::kAgentError:
+      return "agent_error";
   }
   return "unknown";
 }
@@ -118,178 +120,158 @@ WorldObservation PerturbObservation(const WorldObservation& truth, const FaultSe
   return seen;
 }
 
-CaseModels BuildCaseModels(const Scenario& scenario, const Case& c, AgentKind kind) {
-  CaseModels models;
-  models.kind = kind;
-  if (kind == AgentKind::kOptimal) return models;
-  for (std::size_t r = 0; r < scenario.robots.size(); ++r) {
-    models.controllers.push_back(BuildControllerModel(scenario, c, kind, static_cast<int>(r)));
-  }
-  return models;
-}
-
 std::string DecisionOutcomeName(const DecisionRecord& decision) {
   return decision.sent ? OutcomeName(decision.outcome) : "not_sent";
 }
 
-EpisodeResult RunEpisode(const Scenario& scenario, const Case& c, const CaseModels& models,
-                         std::uint64_t seed, World& world, const EpisodeOptions& options) {
-  const bool optimal = models.kind == AgentKind::kOptimal;
-  if (models.controllers.size() != (optimal ? 0 : scenario.robots.size())) {
-    throw std::invalid_argument("RunEpisode: expected one model per robot (" +
-                                std::to_string(optimal ? 0 : scenario.robots.size()) +
-                                ", none for the optimal agent), found " +
-                                std::to_string(models.controllers.size()));
+namespace {
+
+// The cell as the runner shows it to the agent: observations through the faults, actions sent
+// to the world and recorded with their outcomes.
+class EpisodeCell final : public AgentCell {
+ public:
+  EpisodeCell(const Scenario& scenario, World& world, bool sees_truth,
+              const EpisodeOptions& options, Clock::time_point start, std::uint64_t seed,
+              EpisodeResult* result)
+      : scenario_(scenario),
+        world_(world),
+        perturb_(!sees_truth && (scenario.faults.observation_noise > 0 ||
+                                 scenario.faults.dropped_observations > 0)),
+        options_(options),
+        start_(start),
+        streams_(seed),
+        result_(result) {}
+
+  WorldObservation Observe() override {
+    CheckDeadline(options_, start_, timestep);
+    const WorldObservation truth = world_.Observe();
+    if (!perturb_) return truth;
+    return PerturbObservation(truth, scenario_.faults,
+                              static_cast<int>(scenario_.grid.points.size()), &streams_, &counts);
   }
+
+  // sends rec's action and records its outcome, a failure, and where a placed object landed
+  ActionResult Send(DecisionRecord rec) override {
+    const RobotAction& action = rec.action;
+    if (action.robot < 0 || action.robot >= static_cast<int>(scenario_.robots.size()) ||
+        action.is_stop() || action.point >= static_cast<int>(scenario_.grid.points.size())) {
+      throw std::invalid_argument("AgentCell::Send: expected a Move of a robot of the scenario");
+    }
+    CheckDeadline(options_, start_, timestep);
+    const WorldObservation before = world_.Observe();
+    const ActionResult outcome = world_.Apply(action);
+    CheckDeadline(options_, start_, timestep);
+    rec.sent = true;
+    rec.outcome = outcome.outcome;
+    rec.outcome_text = outcome.text;
+    EpisodeRecord& ep = result_->episode;
+    if (outcome.outcome == Outcome::kFailed) ++ep.failures;
+    const bool at_object = std::find(before.objects.begin(), before.objects.end(),
+                                     std::optional<int>(action.point)) != before.objects.end();
+    const bool grasped_nothing = outcome.outcome == Outcome::kMoved ||
+                                 outcome.outcome == Outcome::kFailed ||
+                                 outcome.outcome == Outcome::kInfeasible;
+    failed_grasps_in_a_row = at_object && grasped_nothing ? failed_grasps_in_a_row + 1 : 0;
+    lost = world_.LostObject();
+    if (outcome.outcome == Outcome::kPlaced && outcome.object >= 0) {
+      // a copy: the observation is a temporary
+      const std::optional<int> where =
+          world_.Observe().objects[static_cast<std::size_t>(outcome.object)];
+      if (where) ep.placements.push_back(*where);
+    }
+    result_->decisions.push_back(std::move(rec));
+    return outcome;
+  }
+
+  void Record(DecisionRecord rec) override {
+    CheckDeadline(options_, start_, timestep);
+    rec.sent = false;
+    result_->decisions.push_back(std::move(rec));
+  }
+
+  bool episode_over() const override { return lost.has_value(); }
+
+  // the timestep being played (for the deadline's message)
+  int timestep = 0;
+  // an object no Move can reach (World::LostObject) after the last send or timestep start
+  std::optional<std::string> lost;
+  // sent moves in a row to an object's point that grasped nothing
+  int failed_grasps_in_a_row = 0;
+  // the observation faults applied so far
+  ObservationFaultCounts counts;
+
+ private:
+  const Scenario& scenario_;
+  World& world_;
+  const bool perturb_;
+  const EpisodeOptions& options_;
+  const Clock::time_point start_;
+  ObservationFaultStreams streams_;
+  EpisodeResult* result_;
+};
+
+}  // namespace
+
+EpisodeResult RunEpisode(const Scenario& scenario, const Case& c, Agent& agent, std::uint64_t seed,
+                         World& world, const EpisodeOptions& options) {
   const Clock::time_point start = Clock::now();
   EpisodeResult result;
   EpisodeRecord& ep = result.episode;
   ep.case_name = c.name;
-  ep.agent = models.kind;
+  ep.agent = agent.name();
   ep.seed = seed;
 
-  // for each controller: its own model (shared read-only until an event rewrites its C, then
-  // copied), its own beliefs; one RNG per episode
-  const std::size_t n = models.controllers.size();
-  std::vector<const ControllerModel*> controllers(n);
-  std::vector<std::optional<ControllerModel>> rewritten(n);
-  for (std::size_t i = 0; i < n; ++i) controllers[i] = &models.controllers[i];
-  std::vector<core::AgentBeliefs> beliefs(n);
-  const core::AgentOptions agent_options = MakeAgentOptions(scenario.agent);
-  core::Rng rng(seed);
-  // the observation faults draw from their own streams; off, the agents see the truth
-  const bool perturb =
-      scenario.faults.observation_noise > 0 || scenario.faults.dropped_observations > 0;
-  ObservationFaultStreams fault_streams(seed);
-  ObservationFaultCounts fault_counts;
-  const int num_points = static_cast<int>(scenario.grid.points.size());
-
+  agent.Reset(c, seed);
   world.Reset(c, seed);
+  EpisodeCell cell(scenario, world, agent.sees_true_state(), options, start, seed, &result);
   std::vector<int> targets = c.targets;
   AppendRoutes(world.Observe(), &ep.object_routes);
   ep.success = world.IsSuccess(targets);
 
   // an object no Move can reach ends the episode; two failed grasps in a row are a cause
-  std::optional<std::string> lost = world.LostObject();
-  int failed_grasps_in_a_row = 0;
-  for (int tau = 0; tau < c.T && !ep.success && !lost; ++tau) {
+  cell.lost = world.LostObject();
+  for (int tau = 0; tau < c.T && !ep.success && !cell.lost; ++tau) {
+    cell.timestep = tau;
     world.BeginTimestep(tau);
-    lost = world.LostObject();
-    if (lost) break;
+    cell.lost = world.LostObject();
+    if (cell.lost) break;
     // events of this timestep, in file order
+    TimestepStart timestep_start;
+    timestep_start.timestep = tau;
     for (const Event& e : c.events) {
       if (e.at != tau) continue;
+      timestep_start.events.push_back(e);
       if (e.kind == EventKind::kSetTarget) {
         targets[static_cast<std::size_t>(e.object)] = e.point;
-        for (std::size_t i = 0; i < n; ++i) {
-          if (!rewritten[i]) rewritten[i] = models.controllers[i];
-          SetTargets(scenario, targets, &*rewritten[i]);
-          controllers[i] = &*rewritten[i];
-        }
       } else {
         world.SetPosture(e.robot, e.posture);
       }
     }
-    // sends rec's action and records its outcome, a failure, and where a placed object landed
-    const auto send = [&](DecisionRecord& rec) {
-      const WorldObservation before = world.Observe();
-      const ActionResult outcome = world.Apply(rec.action);
-      CheckDeadline(options, start, tau);
-      rec.outcome = outcome.outcome;
-      rec.outcome_text = outcome.text;
-      if (outcome.outcome == Outcome::kFailed) ++ep.failures;
-      const bool at_object = std::find(before.objects.begin(), before.objects.end(),
-                                       std::optional<int>(rec.action.point)) !=
-                             before.objects.end();
-      const bool grasped_nothing = outcome.outcome == Outcome::kMoved ||
-                                   outcome.outcome == Outcome::kFailed ||
-                                   outcome.outcome == Outcome::kInfeasible;
-      failed_grasps_in_a_row = at_object && grasped_nothing ? failed_grasps_in_a_row + 1 : 0;
-      lost = world.LostObject();
-      if (outcome.outcome == Outcome::kPlaced && outcome.object >= 0) {
-        // a copy: the observation is a temporary
-        const std::optional<int> where =
-            world.Observe().objects[static_cast<std::size_t>(outcome.object)];
-        if (where) ep.placements.push_back(*where);
-      }
-    };
-    if (optimal) {
-      // the optimal agent plans from the true state and sends the plan's first move
-      CheckDeadline(options, start, tau);
-      const Clock::time_point t0 = Clock::now();
-      const std::optional<DiscreteState> state = StateOfObservation(world.Observe());
-      std::optional<std::vector<RobotAction>> plan;
-      if (state) plan = ShortestPlan(scenario, *state, targets);
-      DecisionRecord rec;
-      rec.timestep = tau;
-      rec.probability = 1.0;
-      rec.latency_us = 1e6 * Seconds(Clock::now() - t0);
-      rec.action = {0, -1};  // no plan from here (or off the grid): Stop
-      if (plan && !plan->empty()) {
-        rec.action = plan->front();
-        rec.controller = rec.action.robot;
-        rec.sent = true;
-        send(rec);
-      }
-      result.decisions.push_back(rec);
-    } else {
-      // observe o_tau, then the controllers in order until one moves (algorithm1), or every
-      // controller, each observing afresh after the moves before it (every_robot)
-      const bool every_robot =
-          models.kind == AgentKind::kBaselineEveryRobot ||
-          (models.kind == AgentKind::kBaseline &&
-           scenario.agent.baseline_schedule == BaselineSchedule::kEveryRobot);
-      const auto observe = [&]() {
-        const WorldObservation truth = world.Observe();
-        return perturb ? PerturbObservation(truth, scenario.faults, num_points, &fault_streams,
-                                            &fault_counts)
-                       : truth;
-      };
-      WorldObservation obs = observe();
-      bool moved = false;
-      for (std::size_t i = 0; i < n; ++i) {
-        CheckDeadline(options, start, tau);
-        if (every_robot && moved) obs = observe();
-        const ControllerModel& cm = *controllers[i];
-        const core::Observation o = ToModelObservation(cm, obs);
-        const Clock::time_point t0 = Clock::now();
-        const core::Decision d = core::Decide(cm.model, agent_options, beliefs[i], o, rng);
-        const double latency_us = 1e6 * Seconds(Clock::now() - t0);
-        // its own choice forms its next prior (pymdp Agent.action)
-        beliefs[i] = core::Remember(d, d.action);
-
-        DecisionRecord rec;
-        rec.timestep = tau;
-        rec.controller = cm.controller;
-        rec.action = cm.controls[static_cast<std::size_t>(d.action[0])];
-        rec.probability = d.policies.action_marginals[0](d.action[0]);
-        rec.G = d.policies.first_action_best_G(static_cast<Eigen::Index>(d.joint_action));
-        rec.latency_us = latency_us;
-        rec.sent = rec.action.robot == cm.controller && !rec.action.is_stop();
-        if (rec.sent) send(rec);
-        result.decisions.push_back(rec);
-        if (rec.sent) {
-          moved = true;
-          if (!every_robot || lost) break;
-        }
-      }
-    }
+    timestep_start.targets = targets;
+    agent.Act(timestep_start, cell);
     AppendRoutes(world.Observe(), &ep.object_routes);
     ep.timesteps = tau + 1;
-    ep.success = !lost && world.IsSuccess(targets);
+    ep.success = !cell.lost && world.IsSuccess(targets);
   }
   ep.final_targets = targets;
-  ep.failure_cause = CauseOfFailure(scenario, world, targets, ep.success, lost.has_value(),
-                                    failed_grasps_in_a_row);
-  if (lost) ep.failure_detail = *lost;
+  ep.failure_cause = CauseOfFailure(scenario, world, targets, ep.success, cell.lost.has_value(),
+                                    cell.failed_grasps_in_a_row);
+  if (cell.lost) ep.failure_detail = *cell.lost;
   const InjectedFaults injected = world.injected_faults();
   ep.slips = injected.slips;
   ep.disturbances = injected.disturbances;
-  ep.noisy_observations = fault_counts.noisy;
-  ep.dropped_observations = fault_counts.dropped;
+  ep.noisy_observations = cell.counts.noisy;
+  ep.dropped_observations = cell.counts.dropped;
   ep.sim_time_s = world.sim_time();
   ep.wall_time_s = Seconds(Clock::now() - start);
+  agent.Finish(ep);
   return result;
+}
+
+EpisodeResult RunEpisode(const Scenario& scenario, const Case& c, const CaseModels& models,
+                         std::uint64_t seed, World& world, const EpisodeOptions& options) {
+  const std::unique_ptr<Agent> agent = MakeBuiltinAgent(scenario, c, models);
+  return RunEpisode(scenario, c, *agent, seed, world, options);
 }
 
 std::string RouteText(const Scenario& scenario, const std::vector<int>& route) {
@@ -311,8 +293,7 @@ std::string RoutesText(const Scenario& scenario, const std::vector<std::vector<i
 
 std::string TargetsText(const Scenario& scenario, const std::vector<int>& targets) {
   if (scenario.objects.size() == 1) {
-    return targets.empty() || targets[0] == kNoTarget ? ""
-                                                      : PointLabel(scenario.grid, targets[0]);
+    return targets.empty() || targets[0] == kNoTarget ? "" : PointLabel(scenario.grid, targets[0]);
   }
   std::string text;
   for (std::size_t o = 0; o < targets.size() && o < scenario.objects.size(); ++o) {
@@ -337,8 +318,7 @@ std::vector<std::vector<int>> ParseRoutesText(const Scenario& scenario, const st
       const std::string name = colon == std::string::npos ? part : part.substr(0, colon);
       const int o = FindObject(scenario, name);
       if (colon == std::string::npos || o < 0) {
-        throw std::invalid_argument("expected OBJECT: route for each object, found '" + part +
-                                    "'");
+        throw std::invalid_argument("expected OBJECT: route for each object, found '" + part + "'");
       }
       object = static_cast<std::size_t>(o);
       part = part.substr(colon + 2);

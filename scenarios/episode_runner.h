@@ -1,35 +1,21 @@
 #pragma once
 
-// The episode runner: the paper's Algorithm 1 against a World.
+// The episode runner: one episode of a case, an agent (scenarios/agent.h) and a world.
 //
-//   for each controller: create its generative model       (BuildCaseModels, reused by episodes)
-//   observe o_0
+//   agent.Reset(case, seed); world.Reset(case, seed); observe o_0
 //   for tau = 0 .. T-1:
 //     world.BeginTimestep(tau)                              (faults between timesteps)
-//     fire the case's events at tau (set_target rewrites every model's C; set_posture goes to
-//     the world)
-//     observe o_tau; the agents see it through the observation faults (PerturbObservation)
-//     for each controller in robot order:
-//       infer states, infer policies, choose an action     (core::Decide)
-//       if the action moves this controller: send it to the world and break
-//       (Stop, or a move of another robot, sends nothing: the loop goes on)
-//     (if nothing was sent, the timestep passes with no motion)
+//     fire the case's events at tau (set_target changes the targets the agent is told;
+//     set_posture goes to the world)
+//     agent.Act(events and targets, cell)                   (the agent observes through the
+//                                                           observation faults and sends)
 //     stop when every object with a target rests released at it
 //     (and end the episode as soon as an object is lost: World::LostObject)
+//   agent.Finish(record)
 //
-// The agent-centric baseline on the every_robot schedule (AgentKind::kBaselineEveryRobot, or
-// kBaseline with agent.baseline_schedule every_robot) asks every controller each timestep and
-// applies each move, in robot order; a controller after a move observes the world afresh.
-// The optimal agent (AgentKind::kOptimal, scenarios/optimal_agent.h) has no models: each
-// timestep it plans from the world's true observation, after the events, and sends the first
-// move of a shortest plan (a decision row with probability 1 and G 0; Stop when no plan exists).
-//
-// Beliefs: every controller carries its own core::AgentBeliefs (pymdp: one Agent per robot).
-// After each of its decisions it remembers its posterior and the action it chose itself (the
-// action whose B forms its next prior, as in pymdp's infer_states); when another controller's
-// action is what happened, the next observation reveals it. A controller that did not decide at
-// a timestep (the loop broke before its turn) keeps its beliefs from its last decision.
-// docs/method.md discusses what this means when a prediction is wrong.
+// How the built-in agents act is theirs: the paper's Algorithm 1 (each controller in robot
+// order, the first that moves itself sends) in scenarios/model_agent.h, the optimal reference
+// in scenarios/optimal_agent.h.
 
 #include <cstdint>
 #include <random>
@@ -37,122 +23,23 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/model_builder.h"
+#include "scenarios/agent.h"
+#include "scenarios/model_agent.h"
 #include "scenarios/scenario.h"
 #include "scenarios/world.h"
 
 namespace ecaif::scenarios {
 
-// The models of every controller for one case and agent kind; build once, reuse across seeds.
-struct CaseModels {
-  // The blanket every model draws.
-  AgentKind kind = AgentKind::kEcaif;
-  // controllers[r]: the model of robot r (EC-AIF: identical copies; baseline: r's own model);
-  // empty for the optimal agent.
-  std::vector<ControllerModel> controllers;
-};
-
-// Builds the models of every robot of the scenario for case `c` (none for kOptimal).
-CaseModels BuildCaseModels(const Scenario& scenario, const Case& c, AgentKind kind);
-
-// One decision of one controller.
-struct DecisionRecord {
-  // Timestep tau, 0-based.
-  int timestep = 0;
-  // Robot index of the deciding controller.
-  int controller = 0;
-  // The chosen action (ActionName writes it).
-  RobotAction action;
-  // True when the action was sent to the world (it moves this controller).
-  bool sent = false;
-  // Posterior probability of the chosen action: the summed q(pi) of the policies that start
-  // with it (its action marginal).
-  double probability = 0.0;
-  // Best G (pymdp's sign: utility + information gain, higher is better) of the policies that
-  // start with the chosen action (PolicyPosterior::first_action_best_G).
-  double G = 0.0;
-  // Wall time of the decision (state inference, policy inference, selection), microseconds.
-  double latency_us = 0.0;
-  // The world's outcome when sent; when not sent, no outcome (outcome_name "not_sent").
-  Outcome outcome = Outcome::kNothing;
-  std::string outcome_text;
-};
-
-// Returns the outcome column of a decision: OutcomeName(outcome) when sent, else "not_sent".
-std::string DecisionOutcomeName(const DecisionRecord& decision);
-
-// Why an episode did not succeed (episodes.csv failure_cause; docs/method.md, "Faults and
-// recovery").
-enum class FailureCause {
-  kNone,                   // "none": the episode succeeded
-  kObjectLost,             // "object_lost": an object no Move can reach (World::LostObject);
-                           // the episode ended at once
-  kFalseSuccess,           // "false_success": T ran out while the world's observation showed
-                           // every target met, but the world did not count it (a physical
-                           // world's object seen at its target outside success_tolerance, or
-                           // not at rest)
-  kGraspFailedRepeatedly,  // "grasp_failed_repeatedly": T ran out after at least two sent
-                           // moves in a row to the point where an object lay that grasped
-                           // nothing (outcome moved, failed or infeasible)
-  kTimeout,                // "timeout": T ran out otherwise
-  kError,                  // "error": the episode threw (a WorldFault, the wall-clock limit);
-                           // set by the batch, never by RunEpisode
-};
-
-// Returns the name of a cause as episodes.csv writes it ("none", "object_lost", ...).
-const char* FailureCauseName(FailureCause cause);
-
-// Every cause, in the order of the enum (summary.csv's cause columns, the cause figure).
-inline constexpr FailureCause kAllFailureCauses[] = {
-    FailureCause::kNone,    FailureCause::kObjectLost,
-    FailureCause::kFalseSuccess, FailureCause::kGraspFailedRepeatedly,
-    FailureCause::kTimeout, FailureCause::kError};
-
-// One episode.
-struct EpisodeRecord {
-  // The case, the agent kind and the seed the episode ran with.
-  std::string case_name;
-  AgentKind agent = AgentKind::kEcaif;
-  std::uint64_t seed = 0;
-  // Every object with a (current) target rests at it, released, within T timesteps.
-  bool success = false;
-  // Timesteps run: tau + 1 of the timestep after which success was observed, T without success,
-  // 0 when the object starts at the target.
-  int timesteps = 0;
-  // World simulated time (0 in the symbolic world) and wall time of the episode, seconds.
-  double sim_time_s = 0.0;
-  double wall_time_s = 0.0;
-  // Number of sent actions whose outcome was kFailed.
-  int failures = 0;
-  // Why the episode did not succeed (kNone when it did), and for kObjectLost the world's
-  // sentence on where the object went (World::LostObject).
-  FailureCause failure_cause = FailureCause::kNone;
-  std::string failure_detail;
-  // Injected faults (scenario `faults`): grasp slips and disturbances (World::injected_faults),
-  // observed values that reported another point, and observed values that went missing; all 0
-  // with faults off.
-  int slips = 0;
-  int disturbances = 0;
-  int noisy_observations = 0;
-  int dropped_observations = 0;
-  // object_routes[i]: grid indices of object i, where it started, then every different point
-  // it was observed at after a timestep (consecutive repeats dropped), e.g. P7, Int, P5 for
-  // S1b. One route per object.
-  std::vector<std::vector<int>> object_routes;
-  // Grid index of the placed object after every kPlaced outcome, in order (the heatmap counts).
-  std::vector<int> placements;
-  // The targets at the end of the episode (after set_target events), one per object,
-  // kNoTarget where none.
-  std::vector<int> final_targets;
-};
-
 // An episode and its decisions.
 struct EpisodeResult {
   // The episode's summary.
   EpisodeRecord episode;
-  // Every decision of every controller, in the order they were made.
+  // Every decision of the agent, in the order they were made.
   std::vector<DecisionRecord> decisions;
 };
+
+// Returns the outcome column of a decision: OutcomeName(outcome) when sent, else "not_sent".
+std::string DecisionOutcomeName(const DecisionRecord& decision);
 
 // Options of one episode that are not scenario data.
 struct EpisodeOptions {
@@ -203,14 +90,18 @@ WorldObservation PerturbObservation(const WorldObservation& truth, const FaultSe
                                     int num_points, ObservationFaultStreams* streams,
                                     ObservationFaultCounts* counts);
 
-// Runs one episode of case `c` in `world` (which it resets with `seed`) with `models` (left
-// unchanged: a set_target event rewrites the C of an episode-local copy) and one core::Rng
-// seeded with `seed` for the agents' draws. World::BeginTimestep is called at the start of every
-// timestep. The agents see each observation through PerturbObservation (scenario.faults, streams
-// seeded from `seed`), while the episode record (route, placements, success) keeps the world's
-// true observations. Throws std::invalid_argument when `models` has not one model per robot,
-// EpisodeTimeout past options.wall_time_limit_s, and lets the world's exceptions (WorldFault)
-// through.
+// Runs one episode of case `c` in `world` (which it resets with `seed`) with `agent` (reset
+// with `seed` first). World::BeginTimestep is called at the start of every timestep. The agent
+// sees each observation through PerturbObservation (scenario.faults, streams seeded from
+// `seed`) unless it sees the true state, while the episode record (route, placements, success)
+// keeps the world's true observations. Throws EpisodeTimeout past options.wall_time_limit_s,
+// and lets the agent's (AgentError) and the world's exceptions (WorldFault) through.
+EpisodeResult RunEpisode(const Scenario& scenario, const Case& c, Agent& agent, std::uint64_t seed,
+                         World& world, const EpisodeOptions& options = {});
+
+// Runs one episode as above with a built-in agent made from `models` (MakeBuiltinAgent: a
+// ModelAgent, or the OptimalAgent for kind kOptimal), named AgentKindName(models.kind). Throws
+// std::invalid_argument when `models` has not one model per robot (none for kOptimal).
 EpisodeResult RunEpisode(const Scenario& scenario, const Case& c, const CaseModels& models,
                          std::uint64_t seed, World& world, const EpisodeOptions& options = {});
 

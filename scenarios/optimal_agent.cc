@@ -1,6 +1,7 @@
 #include "scenarios/optimal_agent.h"
 
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <utility>
 
@@ -66,6 +67,31 @@ std::optional<DiscreteState> StateOfObservation(const WorldObservation& observat
   }
   state.postures = observation.postures;
   return state;
+}
+
+void OptimalAgent::Reset(const Case& c, std::uint64_t seed) {
+  static_cast<void>(c);
+  static_cast<void>(seed);
+}
+
+void OptimalAgent::Act(const TimestepStart& start, AgentCell& cell) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
+  const std::optional<DiscreteState> state = StateOfObservation(cell.Observe());
+  std::optional<std::vector<RobotAction>> plan;
+  if (state) plan = ShortestPlan(scenario_, *state, start.targets);
+  DecisionRecord rec;
+  rec.timestep = start.timestep;
+  rec.probability = 1.0;
+  rec.latency_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+  rec.action = {0, -1};  // no plan from here (or off the grid): Stop
+  if (plan && !plan->empty()) {
+    rec.action = plan->front();
+    rec.controller = rec.action.robot;
+    cell.Send(rec);
+  } else {
+    cell.Record(rec);
+  }
 }
 
 }  // namespace ecaif::scenarios

@@ -8,8 +8,10 @@
 // posture as it happens, like the other agents) and after whatever the world really did.
 
 #include <optional>
+#include <string>
 #include <vector>
 
+#include "scenarios/agent.h"
 #include "scenarios/rules.h"
 #include "scenarios/scenario.h"
 #include "scenarios/world.h"
@@ -29,5 +31,23 @@ std::optional<std::vector<RobotAction>> ShortestPlan(const Scenario& scenario,
 // off-centre as OffCentre(point)), or std::nullopt when some hand or object is not on the grid
 // (no state of the rules stands for it).
 std::optional<DiscreteState> StateOfObservation(const WorldObservation& observation);
+
+// The optimal agent (agent name "optimal"): it has no models; each timestep it plans from the
+// world's true observation (it sees the true state), after the events, and sends the first move
+// of a shortest plan (a decision row with probability 1 and G 0; Stop(first robot) when no plan
+// exists, or when the state is off the grid).
+class OptimalAgent final : public Agent {
+ public:
+  // An agent for `scenario`, which must outlive it.
+  explicit OptimalAgent(const Scenario& scenario) : scenario_(scenario) {}
+
+  std::string name() const override { return "optimal"; }
+  void Reset(const Case& c, std::uint64_t seed) override;
+  void Act(const TimestepStart& start, AgentCell& cell) override;
+  bool sees_true_state() const override { return true; }
+
+ private:
+  const Scenario& scenario_;
+};
 
 }  // namespace ecaif::scenarios

@@ -7,6 +7,7 @@
 namespace ecaif::scenarios {
 
 std::string ActionName(const Scenario& scenario, const RobotAction& action) {
+  if (action.robot < 0) return "none";
   const std::string& robot = scenario.robots[static_cast<std::size_t>(action.robot)].name;
   if (action.is_stop()) return "Stop(" + robot + ")";
   return "Move(" + robot + "," + PointLabel(scenario.grid, action.point) + ")";

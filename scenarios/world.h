@@ -17,7 +17,7 @@ namespace ecaif::scenarios {
 
 // One robot action of the paper's policy space (Eq. 3): Move(robot, point) or Stop(robot).
 struct RobotAction {
-  // Robot index (Scenario::robots).
+  // Robot index (Scenario::robots); -1 only in a decision record of no action.
   int robot = 0;
   // Grid index of the Move's target point; -1 for Stop.
   int point = -1;
@@ -27,7 +27,8 @@ struct RobotAction {
 };
 
 // Returns the action as output writes it: "Move(UR5e,P7)" or "Stop(COBOTTA)", with the point's
-// label (its alias when it has one: UO, Int, CO; see PointLabel).
+// label (its alias when it has one: UO, Int, CO; see PointLabel); "none" for robot -1 (an agent
+// that chose no action).
 std::string ActionName(const Scenario& scenario, const RobotAction& action);
 
 // What happened when an action was applied.

@@ -204,7 +204,7 @@ void AddBenchCommand(CLI::App& app, int& exit_code) {
   auto request = std::make_shared<SuiteRequest>();
   auto seed = std::make_shared<std::uint64_t>(0);
   auto shard = std::make_shared<std::string>();
-  auto agent = std::make_shared<std::string>("both");
+  auto agent = std::make_shared<std::vector<std::string>>(std::vector<std::string>{"both"});
   auto scenario_files = std::make_shared<std::vector<std::string>>();
   RunRequest& run = request->run;
   BatchRequest& batch = run.batch;
@@ -218,7 +218,8 @@ void AddBenchCommand(CLI::App& app, int& exit_code) {
       "scenarios/data) x EC-AIF and the baseline x N seeds");
   command->add_option("SCENARIOS", request->paths,
                       "Scenario files or folders (a folder: its *.yaml files, sorted by file "
-                      "name); default: " + DefaultSuitePath());
+                      "name); default: " +
+                          DefaultSuitePath());
   command->add_option("--scenario", *scenario_files,
                       "A scenario file of the suite (repeatable): the same as giving it as "
                       "SCENARIOS, e.g. --scenario scenarios/data/paper.yaml runs the paper alone");
@@ -234,7 +235,7 @@ void AddBenchCommand(CLI::App& app, int& exit_code) {
                           "Worker threads, >= 1 (default: the hardware threads, " +
                               std::to_string(batch.threads) + " here)");
   command->add_option("--backend", batch.backend, "World backend: mujoco (default) or symbolic");
-  AddAgentOption(command, *agent);
+  AddAgentOptions(command, *agent, batch.agent_timeout_s);
   command->add_flag("--frames", batch.frames,
                     "Render the first seed of each case x agent as a motion sequence, "
                     "OUT/<scenario>/figures/frames_<case>_<agent>.png");
@@ -249,8 +250,7 @@ void AddBenchCommand(CLI::App& app, int& exit_code) {
   command->callback(
       [request, seed, seed_option, shard, threads_option, agent, scenario_files, &exit_code]() {
         RunRequest& run = request->run;
-        request->paths.insert(request->paths.end(), scenario_files->begin(),
-                              scenario_files->end());
+        request->paths.insert(request->paths.end(), scenario_files->begin(), scenario_files->end());
         run.batch.agents = AgentsOf(*agent);
         if (seed_option->count() > 0) run.batch.first_seed = *seed;
         run.detail = ConsoleDetail::kTotals;

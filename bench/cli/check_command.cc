@@ -67,11 +67,10 @@ void ReadCaseBands(const std::string& source, const YAML::Node& cases, const std
       Fail(source, c.second.Mark(), where_case + ": expected {ecaif: [min, max], aif: [min, max]}");
     for (const auto& a : c.second) {
       const std::string agent = a.first.as<std::string>();
-      try {
-        scenarios::ParseAgentKind(agent);
-      } catch (const std::invalid_argument&) {
+      if (agent.empty() || agent.find_first_of(" ,=\"") != std::string::npos) {
         Fail(source, a.first.Mark(),
-             where_case + ": unknown agent '" + agent + "', expected ecaif or aif");
+             where_case + ": expected an agent name (ecaif, aif or another agent's), found '" +
+                 agent + "'");
       }
       const std::string where = where_case + "." + agent;
       if (!a.second.IsSequence() || a.second.size() != 2) {
@@ -210,18 +209,20 @@ bool PerScenario(const std::vector<SuccessBand>& bands) {
 }  // namespace
 
 std::vector<CheckLine> CheckFolder(const std::filesystem::path& dir,
-                                   const std::vector<SuccessBand>& bands,
-                                   const std::string& source, const std::string& condition) {
+                                   const std::vector<SuccessBand>& bands, const std::string& source,
+                                   const std::string& condition) {
   if (!IsSuiteFolder(dir)) {
-    if (!PerScenario(bands)) return CheckSuccessRates(ReadCsvFile(dir / "summary.csv"), bands, condition);
+    if (!PerScenario(bands))
+      return CheckSuccessRates(ReadCsvFile(dir / "summary.csv"), bands, condition);
     std::vector<CheckLine> lines;
     CheckScenario(dir, ReadRunManifest(dir).scenario_name, bands, condition, lines);
     return lines;
   }
   if (!PerScenario(bands)) {
-    throw ExpectationError(source + ": expected scenarios: (bands per scenario) for the suite "
-                                    "folder " + dir.string() +
-                           ", found cases: (bands of one run folder)");
+    throw ExpectationError(source +
+                           ": expected scenarios: (bands per scenario) for the suite "
+                           "folder " +
+                           dir.string() + ", found cases: (bands of one run folder)");
   }
   const SuiteRecord suite = ReadSuiteRecord(dir);
   std::vector<CheckLine> lines;
@@ -293,8 +294,9 @@ void AddCheckCommand(CLI::App& app, int& exit_code) {
   CLI::App* command = app.add_subcommand("check",
                                          "Compare a run's success rates (DIR/summary.csv) with "
                                          "expected bands; exit 1 when one leaves its band");
-  command->add_option("DIR", *dir,
-                      "Run folder with summary.csv, or suite folder (`ecaif bench`) with suite.json")
+  command
+      ->add_option("DIR", *dir,
+                   "Run folder with summary.csv, or suite folder (`ecaif bench`) with suite.json")
       ->required();
   command->add_option("--expect", *expect, "Expected bands (YAML, e.g. bench/expected.yaml)")
       ->required();

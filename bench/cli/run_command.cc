@@ -99,8 +99,8 @@ int PrepareRunFolder(const RunRequest& request, const PreparedRun& prepared, std
   return 0;
 }
 
-int StartRun(const RunRequest& request, PreparedRun prepared, std::ostream& out,
-             std::ostream& err, std::ostream* progress, BatchTotals* totals) {
+int StartRun(const RunRequest& request, PreparedRun prepared, std::ostream& out, std::ostream& err,
+             std::ostream* progress, BatchTotals* totals) {
   const std::string prefix = "ecaif " + request.command + ": ";
   // the batch: a failing episode is a failed row, and the batch goes on
   ConsoleReporter console(out, request.detail);
@@ -137,17 +137,19 @@ int RunScenarios(const RunRequest& request, std::ostream& out, std::ostream& err
 
 void AddRunCommand(CLI::App& app, int& exit_code) {
   auto request = std::make_shared<RunRequest>();
-  auto agent = std::make_shared<std::string>("both");
+  auto agent = std::make_shared<std::vector<std::string>>(std::vector<std::string>{"both"});
   auto seed = std::make_shared<std::uint64_t>(0);
   auto verbose = std::make_shared<bool>(false);
   auto shard = std::make_shared<std::string>();
   BatchRequest& batch = request->batch;
-  CLI::App* command = app.add_subcommand(
-      "run", "Run scenario cases with EC-AIF and/or the agent-centric baseline (Algorithm 1)");
+  CLI::App* command =
+      app.add_subcommand("run",
+                         "Run scenario cases with any agents: the built-ins (EC-AIF, the baseline, "
+                         "...) or processes (--agent NAME=exec:COMMAND)");
   command->add_option("SCENARIO", batch.scenario_path,
                       "Scenario file (YAML); required unless --resume is given");
   command->add_option("--case", batch.cases, "Case(s) to run, in this order (default: all)");
-  AddAgentOption(command, *agent);
+  AddAgentOptions(command, *agent, request->batch.agent_timeout_s);
   command->add_option("--backend", batch.backend, "World backend: symbolic (default) or mujoco");
   CLI::Option* seed_option =
       command->add_option("--seed", *seed, "First seed (default: the scenario's seed)");

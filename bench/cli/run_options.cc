@@ -10,56 +10,38 @@
 
 namespace ecaif::bench {
 
-// the agents of --agent: a comma-separated list of agent names, `both` (ecaif and aif) or
-// `all` (every agent kind); CLI11 has checked each name
-std::vector<scenarios::AgentKind> AgentsOf(const std::string& agent) {
-  if (agent == "both") return {scenarios::AgentKind::kEcaif, scenarios::AgentKind::kBaseline};
-  if (agent == "all") {
-    return {std::begin(scenarios::kAllAgentKinds), std::end(scenarios::kAllAgentKinds)};
+std::vector<agents::AgentSpec> AgentsOf(const std::vector<std::string>& values) {
+  std::vector<agents::AgentSpec> specs;
+  for (const std::string& value : values) {
+    for (agents::AgentSpec& spec : agents::ParseAgentList(value)) specs.push_back(std::move(spec));
   }
-  std::vector<scenarios::AgentKind> agents;
-  std::size_t begin = 0;
-  while (begin <= agent.size()) {
-    const std::size_t end = std::min(agent.find(',', begin), agent.size());
-    agents.push_back(scenarios::ParseAgentKind(agent.substr(begin, end - begin)));
-    begin = end + 1;
-  }
-  return agents;
+  return specs;
 }
 
-// adds --agent (see AgentsOf) to `command`
-void AddAgentOption(CLI::App* command, std::string& agent) {
-  std::vector<std::string> names;
-  for (scenarios::AgentKind kind : scenarios::kAllAgentKinds) {
-    names.push_back(scenarios::AgentKindName(kind));
-  }
+void AddAgentOptions(CLI::App* command, std::vector<std::string>& agent, double& timeout_s) {
   std::string list;
-  for (const std::string& name : names) list += (list.empty() ? "" : ", ") + name;
+  for (const agents::BuiltinAgent& a : agents::BuiltinAgents()) {
+    list += (list.empty() ? "" : ", ") + std::string(a.name);
+  }
   command
       ->add_option("--agent", agent,
                    "agents, comma-separated (" + list +
-                       "), both (the default: ecaif,aif) or all; they run in that order")
-      ->check([names](const std::string& value) -> std::string {
-        if (value == "both" || value == "all") return "";
-        std::size_t begin = 0;
-        while (begin <= value.size()) {
-          const std::size_t end = std::min(value.find(',', begin), value.size());
-          const std::string name = value.substr(begin, end - begin);
-          if (std::find(names.begin(), names.end(), name) == names.end()) {
-            return "expected agent names from {" + [&] {
-              std::string all;
-              for (const std::string& n : names) all += (all.empty() ? "" : ",") + n;
-              return all;
-            }() + "}, both or all, found '" + name + "'";
-          }
-          begin = end + 1;
+                       "), both (the default: ecaif,aif), all (the built-ins), or "
+                       "NAME=exec:COMMAND, a process speaking docs/agent-protocol.md (it takes "
+                       "the rest of the value; repeatable)")
+      ->check([](const std::string& value) -> std::string {
+        try {
+          agents::ParseAgentList(value);
+        } catch (const std::invalid_argument& e) {
+          return e.what();
         }
         return "";
       });
+  command->add_option("--agent-timeout", timeout_s,
+                      "Seconds a process agent may take for each answer (default 60); past it "
+                      "the episode fails with cause agent_error");
 }
 
-// the progress line goes to a terminal stderr, and only when stdout does not share the terminal
-// with per-episode lines
 std::ostream* ProgressStream(ConsoleDetail detail) {
   if (isatty(STDERR_FILENO) == 0) return nullptr;
   if (detail != ConsoleDetail::kTotals && isatty(STDOUT_FILENO) != 0) return nullptr;

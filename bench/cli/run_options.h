@@ -15,12 +15,14 @@
 
 namespace ecaif::bench {
 
-// Returns the agents of --agent: a comma-separated list of agent names, `both` (ecaif, aif) or
-// `all` (every agent kind). Expects a value that AddAgentOption's check accepted.
-std::vector<scenarios::AgentKind> AgentsOf(const std::string& agent);
+// Returns the agents of every --agent value (agents::ParseAgentList: names separated by commas,
+// `both` (ecaif, aif), `all` (every built-in), NAME=exec:COMMAND). Expects values that
+// AddAgentOptions's check accepted.
+std::vector<agents::AgentSpec> AgentsOf(const std::vector<std::string>& values);
 
-// Adds --agent (see AgentsOf) to `command`, stored in `agent`, checked against the agent names.
-void AddAgentOption(CLI::App* command, std::string& agent);
+// Adds --agent (repeatable; see AgentsOf), stored in `agent` and checked, and --agent-timeout S
+// (a process agent's time for each answer), stored in `timeout_s`.
+void AddAgentOptions(CLI::App* command, std::vector<std::string>& agent, double& timeout_s);
 
 // Returns the stream for the progress line: stderr when it is a terminal and stdout does not
 // share the terminal with per-episode lines (`detail` other than kTotals); else null.

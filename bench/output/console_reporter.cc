@@ -43,7 +43,7 @@ void ConsoleReporter::Begin(const BatchInfo& info) {
 void ConsoleReporter::Episode(const EpisodeReport& report) {
   const Scenario& s = info_.scenario;
   const scenarios::EpisodeRecord& e = report.result.episode;
-  const std::string agent = scenarios::AgentKindName(e.agent);
+  const std::string agent = e.agent;
   const std::string& condition =
       info_.conditions[static_cast<std::size_t>(info_.episodes[report.index].condition_index)].name;
   if (tallies_.empty() || tallies_.back().condition != condition ||

@@ -1,7 +1,7 @@
 #include "bench/output/csv_schema.h"
 
 #include "bench/output/csv.h"
-#include "scenarios/model_builder.h"
+#include "scenarios/episode_runner.h"
 
 namespace ecaif::bench {
 
@@ -15,7 +15,7 @@ const char kPlacementsCsvHeader[] = "condition,case,agent,where,count";
 const char kSummaryCsvHeader[] =
     "condition,case,agent,runs,successes,success_rate,ci_low,ci_high,mean_timesteps,"
     "median_decision_us,mean_moves,moves_over_optimal,object_lost,false_success,"
-    "grasp_failed_repeatedly,timeout,error";
+    "grasp_failed_repeatedly,timeout,error,agent_error";
 
 namespace {
 
@@ -37,10 +37,9 @@ std::string DecisionRows(const Scenario& s, const std::string& condition, const 
   std::string rows;
   const scenarios::EpisodeRecord& e = r.episode;
   for (const DecisionRecord& d : r.decisions) {
-    rows += CsvField(condition) + "," + CsvField(e.case_name) + "," +
-            scenarios::AgentKindName(e.agent) + "," + std::to_string(e.seed) + "," +
-            std::to_string(d.timestep) + "," +
-            s.robots[static_cast<std::size_t>(d.controller)].name + "," +
+    rows += CsvField(condition) + "," + CsvField(e.case_name) + "," + CsvField(e.agent) + "," +
+            std::to_string(e.seed) + "," + std::to_string(d.timestep) + "," +
+            (d.controller >= 0 ? s.robots[static_cast<std::size_t>(d.controller)].name : "") + "," +
             CsvField(scenarios::ActionName(s, d.action)) + "," + (d.sent ? "1" : "0") + "," +
             CsvNumber(d.probability, 10) + "," + CsvNumber(d.G, 10) + "," +
             CsvNumber(d.latency_us, 6) + "," + scenarios::DecisionOutcomeName(d) + "\n";
@@ -52,16 +51,19 @@ std::string EpisodeRow(const Scenario& s, const std::string& condition, const Ep
                        const std::string& error) {
   const scenarios::EpisodeRecord& e = r.episode;
   const bool failed = !error.empty();
-  return CsvField(condition) + "," + CsvField(e.case_name) + "," +
-         scenarios::AgentKindName(e.agent) + "," + std::to_string(e.seed) + "," +
-         (e.success ? "1" : "0") + "," + std::to_string(e.timesteps) + "," +
-         CsvNumber(e.sim_time_s, 6) + "," + CsvNumber(e.wall_time_s, 6) + "," +
-         std::to_string(e.failures) + "," + CsvField(scenarios::RoutesText(s, e.object_routes)) +
-         "," + (failed ? "" : CsvField(scenarios::TargetsText(s, e.final_targets))) + "," +
+  return CsvField(condition) + "," + CsvField(e.case_name) + "," + CsvField(e.agent) + "," +
+         std::to_string(e.seed) + "," + (e.success ? "1" : "0") + "," +
+         std::to_string(e.timesteps) + "," + CsvNumber(e.sim_time_s, 6) + "," +
+         CsvNumber(e.wall_time_s, 6) + "," + std::to_string(e.failures) + "," +
+         CsvField(scenarios::RoutesText(s, e.object_routes)) + "," +
+         (failed ? "" : CsvField(scenarios::TargetsText(s, e.final_targets))) + "," +
          std::to_string(e.slips) + "," + std::to_string(e.disturbances) + "," +
          std::to_string(e.noisy_observations) + "," + std::to_string(e.dropped_observations) + "," +
          (failed ? "1" : "0") + "," + CsvField(OneLine(error)) + "," +
-         scenarios::FailureCauseName(failed ? scenarios::FailureCause::kError : e.failure_cause) +
+         scenarios::FailureCauseName(failed &&
+                                             e.failure_cause != scenarios::FailureCause::kAgentError
+                                         ? scenarios::FailureCause::kError
+                                         : e.failure_cause) +
          "," + (failed ? "" : CsvField(OneLine(e.failure_detail))) + "\n";
 }
 

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "agents/registry.h"
 #include "bench/output/csv.h"
 #include "bench/output/csv_schema.h"
 #include "bench/output/figures.h"
@@ -99,7 +100,7 @@ std::string RecordPlace(const CsvTable& table, std::size_t i) {
 struct Group {
   std::string condition;
   std::string case_name;
-  scenarios::AgentKind agent = scenarios::AgentKind::kEcaif;
+  std::string agent;
   const scenarios::Case* scenario_case = nullptr;
   int runs = 0;
   int successes = 0;
@@ -135,9 +136,11 @@ std::size_t CauseOfRow(const std::vector<std::string>& row, std::size_t cause_co
     for (scenarios::FailureCause cause : scenarios::kAllFailureCauses) {
       if (row[cause_column] == scenarios::FailureCauseName(cause)) return CauseIndex(cause);
     }
-    throw std::runtime_error(where + ": expected a failure_cause (none, object_lost, "
-                             "false_success, grasp_failed_repeatedly, timeout, error), found '" +
-                             row[cause_column] + "'");
+    throw std::runtime_error(
+        where +
+        ": expected a failure_cause (none, object_lost, "
+        "false_success, grasp_failed_repeatedly, timeout, error, agent_error), found '" +
+        row[cause_column] + "'");
   }
   return CauseIndex(failed    ? scenarios::FailureCause::kError
                     : success ? scenarios::FailureCause::kNone
@@ -167,12 +170,8 @@ Group NewGroup(const Scenario& s, const TraceRows& trace_rows, std::string condi
   Group g;
   g.condition = std::move(condition);
   g.case_name = case_name;
-  try {
-    g.agent = scenarios::ParseAgentKind(agent);
-  } catch (const std::invalid_argument&) {
-    throw std::runtime_error(where + ": expected an agent (ecaif, aif, aif_every_robot, optimal), "
-                             "found '" + agent + "'");
-  }
+  if (agent.empty()) throw std::runtime_error(where + ": expected an agent name, found none");
+  g.agent = agent;
   for (const scenarios::Case& c : s.cases) {
     if (c.name == case_name) g.scenario_case = &c;
   }
@@ -210,11 +209,10 @@ Groups ReadEpisodes(const Scenario& s, const TraceRows& trace_rows, const CsvTab
   const std::size_t timesteps_column = episodes.Column("timesteps");
   const std::size_t route_column = episodes.Column("object_route");
   const std::size_t failed_column = episodes.Column("failed");
-  const std::size_t cause_column =
-      std::find(episodes.header.begin(), episodes.header.end(), "failure_cause") !=
-              episodes.header.end()
-          ? episodes.Column("failure_cause")
-          : kNoColumn;
+  const std::size_t cause_column = std::find(episodes.header.begin(), episodes.header.end(),
+                                             "failure_cause") != episodes.header.end()
+                                       ? episodes.Column("failure_cause")
+                                       : kNoColumn;
   Groups groups;
   for (std::size_t i = 0; i < episodes.rows.size(); ++i) {
     const std::vector<std::string>& row = episodes.rows[i];
@@ -253,7 +251,8 @@ Groups ReadEpisodes(const Scenario& s, const TraceRows& trace_rows, const CsvTab
 // decisions.csv: the latencies per group, and the trace row of the sent action per episode and
 // timestep
 std::map<EpisodeId, std::map<int, std::vector<int>>> ReadDecisions(const TraceRows& trace_rows,
-                                                      const CsvTable& decisions, Groups& groups) {
+                                                                   const CsvTable& decisions,
+                                                                   Groups& groups) {
   const ConditionColumn condition_of(decisions);
   const std::size_t case_column = decisions.Column("case");
   const std::size_t agent_column = decisions.Column("agent");
@@ -293,8 +292,7 @@ std::map<EpisodeId, std::map<int, std::vector<int>>> ReadDecisions(const TraceRo
 // row, or "no motion"), and the moves of each successful episode to its group's counts and,
 // where the optimal agent succeeded on the same condition, case and seed, to the pair sums
 void CountTraces(const TraceRows& trace_rows,
-                 const std::map<EpisodeId, std::map<int, std::vector<int>>>& sent,
-                 Groups& groups) {
+                 const std::map<EpisodeId, std::map<int, std::vector<int>>>& sent, Groups& groups) {
   const auto moves_of = [&](const EpisodeId& key) {
     long moves = 0;
     const auto actions = sent.find(key);
@@ -302,7 +300,7 @@ void CountTraces(const TraceRows& trace_rows,
     for (const auto& [t, rows] : actions->second) moves += static_cast<long>(rows.size());
     return moves;
   };
-  const std::string optimal = scenarios::AgentKindName(scenarios::AgentKind::kOptimal);
+  const std::string optimal = "optimal";
   for (const auto& [key, run] : groups.completed) {
     Group& g = groups.list[run.group];
     const auto actions = sent.find(key);
@@ -332,7 +330,7 @@ void WriteTables(const Scenario& s, const std::vector<Group>& groups,
   std::string placements = std::string(kPlacementsCsvHeader) + "\n";
   std::string summary = std::string(kSummaryCsvHeader) + "\n";
   for (const Group& g : groups) {
-    const std::string agent = scenarios::AgentKindName(g.agent);
+    const std::string& agent = g.agent;
     const std::string names = CsvField(g.condition) + "," + CsvField(g.case_name) + "," + agent;
     for (std::size_t w = 0; w < g.placements.size(); ++w) {
       placements += names + "," + scenarios::PointLabel(s.grid, static_cast<int>(w)) + "," +
@@ -399,10 +397,9 @@ void WriteGroupFigures(const Scenario& s, const std::vector<Group>& groups,
                        const TraceRows& trace_rows, const FigureNames& names,
                        const std::filesystem::path& figures) {
   for (const Group& g : groups) {
-    const std::string stem =
-        names.FilePrefix(g.condition) + g.case_name + "_" + scenarios::AgentKindName(g.agent);
+    const std::string stem = names.FilePrefix(g.condition) + g.case_name + "_" + g.agent;
     const std::string name =
-        names.TitlePrefix(g.condition) + g.case_name + " " + AgentTitle(g.agent);
+        names.TitlePrefix(g.condition) + g.case_name + " " + agents::AgentTitle(g.agent);
     const std::string runs_text =
         std::to_string(g.completed) + (g.completed == 1 ? " run" : " runs");
     HeatmapFigure heatmap;
@@ -433,7 +430,7 @@ void WriteSuccessCharts(const std::vector<Group>& groups, const FigureNames& nam
       if (g.condition != condition) continue;
       most_runs = std::max(most_runs, g.runs);
       const Proportion p = WilsonInterval(g.successes, g.runs);
-      bars.push_back({g.case_name, AgentTitle(g.agent), p.rate, p.low, p.high, ""});
+      bars.push_back({g.case_name, agents::AgentTitle(g.agent), p.rate, p.low, p.high, ""});
     }
     WriteSuccessChart(names.TitlePrefix(condition) + "Success rate per case, " +
                           std::to_string(most_runs) + " seeds",
@@ -447,9 +444,8 @@ void WriteOutcomeCharts(const std::vector<Group>& groups, const FigureNames& nam
                         const std::filesystem::path& figures) {
   std::vector<std::string> outcomes;
   for (scenarios::FailureCause cause : scenarios::kAllFailureCauses) {
-    outcomes.push_back(cause == scenarios::FailureCause::kNone
-                           ? "success"
-                           : scenarios::FailureCauseName(cause));
+    outcomes.push_back(
+        cause == scenarios::FailureCause::kNone ? "success" : scenarios::FailureCauseName(cause));
   }
   std::vector<std::string> cases;
   for (const Group& g : groups) {
@@ -465,7 +461,7 @@ void WriteOutcomeCharts(const std::vector<Group>& groups, const FigureNames& nam
         const std::string prefix = names.FilePrefix(condition);
         bars.push_back({case_name,
                         (prefix.empty() ? "" : prefix.substr(0, prefix.size() - 1) + "\n") +
-                            AgentTitle(g.agent),
+                            agents::AgentTitle(g.agent),
                         g.causes});
       }
     }

@@ -469,18 +469,4 @@ void WriteOutcomeChart(const std::string& title, const std::vector<std::string>&
   canvas.Save(path);
 }
 
-std::string AgentTitle(scenarios::AgentKind kind) {
-  switch (kind) {
-    case scenarios::AgentKind::kEcaif:
-      return "EC-AIF";
-    case scenarios::AgentKind::kBaseline:
-      return "AIF";
-    case scenarios::AgentKind::kBaselineEveryRobot:
-      return "AIF (every robot)";
-    case scenarios::AgentKind::kOptimal:
-      return "optimal";
-  }
-  return "unknown";
-}
-
 }  // namespace ecaif::bench

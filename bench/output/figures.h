@@ -64,7 +64,7 @@ void WriteSuccessChart(const std::string& title, const std::vector<RateBar>& bar
 
 // One bar of the episode-outcome chart: how many episodes of a group ended with each outcome.
 struct OutcomeBar {
-  std::string group;   // e.g. the case, "S1b"
+  std::string group;  // e.g. the case, "S1b"
   // under the bar, one line per '\n'-separated part, e.g. "EC-AIF" or "c2\nEC-AIF" (a
   // sweep's condition, then the agent)
   std::string label;
@@ -79,9 +79,5 @@ struct OutcomeBar {
 // bar's counts do not match `outcomes`.
 void WriteOutcomeChart(const std::string& title, const std::vector<std::string>& outcomes,
                        const std::vector<OutcomeBar>& bars, const std::filesystem::path& path);
-
-// Returns how figures and titles name an agent kind: "EC-AIF", "AIF", "AIF (every robot)" or
-// "optimal".
-std::string AgentTitle(scenarios::AgentKind kind);
 
 }  // namespace ecaif::bench

@@ -50,9 +50,11 @@ void VisitRequestFields(BatchRequest& request, Visitor&& visit) {
   visit("video", Defaulted<bool>{request.video});
   visit("video_seeds", Defaulted<int>{request.video_seeds});
   visit("check_reach", Defaulted<bool>{request.check_reach});
+  visit("agent_timeout_s", Defaulted<double>{request.agent_timeout_s});
 }
 
-// Writes request fields into a JSON object: agents by name, the shard as "K/N".
+// Writes request fields into a JSON object: agents as agents::AgentSpecText (a built-in's name,
+// or NAME=exec:COMMAND), the shard as "K/N".
 struct RequestWriter {
   nlohmann::ordered_json& out;
 
@@ -60,10 +62,10 @@ struct RequestWriter {
   void operator()(const char* key, const T& value) const {
     out[key] = value;
   }
-  void operator()(const char* key, const std::vector<scenarios::AgentKind>& agents) const {
-    std::vector<std::string> names;
-    for (scenarios::AgentKind a : agents) names.push_back(scenarios::AgentKindName(a));
-    out[key] = names;
+  void operator()(const char* key, const std::vector<agents::AgentSpec>& agents) const {
+    std::vector<std::string> texts;
+    for (const agents::AgentSpec& a : agents) texts.push_back(agents::AgentSpecText(a));
+    out[key] = texts;
   }
   void operator()(const char* key, const std::optional<std::uint64_t>& seed) const {
     out[key] = seed.value_or(0);
@@ -84,13 +86,13 @@ struct RequestReader {
   void operator()(const char* key, T& value) const {
     value = in.at(key).get<T>();
   }
-  void operator()(const char* key, std::vector<scenarios::AgentKind>& agents) const {
+  void operator()(const char* key, std::vector<agents::AgentSpec>& agents) const {
     agents.clear();
-    for (const std::string& name : in.at(key).get<std::vector<std::string>>()) {
+    for (const std::string& text : in.at(key).get<std::vector<std::string>>()) {
       try {
-        agents.push_back(scenarios::ParseAgentKind(name));
-      } catch (const std::invalid_argument&) {
-        throw std::runtime_error(where + key + ": expected ecaif or aif, found '" + name + "'");
+        agents.push_back(agents::ParseAgentSpec(text));
+      } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(where + key + ": " + e.what());
       }
     }
   }

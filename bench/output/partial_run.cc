@@ -33,8 +33,8 @@ std::string RowKey(const std::string& header, const std::string& line, const std
 
 std::string EpisodeKeyText(const BatchInfo& info, const EpisodeKey& key) {
   return info.conditions[static_cast<std::size_t>(key.condition_index)].name + "|" +
-         info.cases[static_cast<std::size_t>(key.case_index)].name + "|" +
-         scenarios::AgentKindName(key.agent) + "|" + std::to_string(key.seed);
+         info.cases[static_cast<std::size_t>(key.case_index)].name + "|" + key.agent + "|" +
+         std::to_string(key.seed);
 }
 
 // the partial file of `name` in `dir`, or the final one when a kill came between the final

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "agents/registry.h"
 #include "bench/output/csv.h"
 #include "bench/output/csv_table.h"
 #include "bench/output/figures.h"
@@ -38,7 +39,7 @@ void AddBars(const std::string& name, const CsvTable& summary, std::vector<RateB
     const std::vector<std::string>& row = summary.rows[r];
     std::string title = row[agent];
     try {
-      title = AgentTitle(scenarios::ParseAgentKind(row[agent]));
+      title = agents::AgentTitle(row[agent]);
     } catch (const std::invalid_argument&) {
       throw CsvError(summary.source + ": record " + std::to_string(r + 2) +
                      ": expected an agent, found '" + row[agent] + "'");
@@ -65,8 +66,10 @@ std::string SuiteJson(const SuiteRecord& record) {
   j["arguments"] = record.arguments;
   nlohmann::ordered_json scenarios = nlohmann::ordered_json::array();
   for (const SuiteMember& m : record.members) {
-    scenarios.push_back(
-        {{"name", m.name}, {"file", m.file}, {"folder", m.folder}, {"request", RequestJson(m.request)}});
+    scenarios.push_back({{"name", m.name},
+                         {"file", m.file},
+                         {"folder", m.folder},
+                         {"request", RequestJson(m.request)}});
   }
   j["scenarios"] = scenarios;
   j["episodes"] = record.episodes;
@@ -120,8 +123,7 @@ void WriteSuiteOutputs(const std::filesystem::path& dir, const std::vector<Suite
       summary += "\n";
     } else if (table.header != header) {
       throw CsvError(table.source + ": expected the columns of " +
-                     (dir / members.front().folder / "summary.csv").string() +
-                     ", found others");
+                     (dir / members.front().folder / "summary.csv").string() + ", found others");
     }
     for (const std::vector<std::string>& row : table.rows) {
       summary += CsvField(m.name);

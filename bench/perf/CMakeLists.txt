@@ -21,3 +21,7 @@ target_link_libraries(ecaif_planning_benchmark PRIVATE ecaif_mujoco_world ecaif_
 add_executable(ecaif_physics_benchmark physics_benchmark.cc)
 target_link_libraries(ecaif_physics_benchmark PRIVATE ecaif_mujoco_world ecaif_options
                       benchmark::benchmark)
+# a process agent's decision over the protocol (docs/agent-protocol.md) vs a built-in's
+add_executable(ecaif_agents_benchmark agents_benchmark.cc)
+target_link_libraries(ecaif_agents_benchmark PRIVATE ecaif_agents ecaif_options benchmark::benchmark)
+add_dependencies(ecaif_agents_benchmark ecaif_example_random_agent)

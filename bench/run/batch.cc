@@ -26,7 +26,6 @@ namespace ecaif::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using scenarios::AgentKind;
 
 constexpr auto kProgressInterval = std::chrono::milliseconds(100);
 
@@ -102,11 +101,12 @@ std::vector<Condition> ResolveConditions(const BatchRequest& request,
 void WriteFrames(const BatchRequest& request, const scenarios::Case& c, const EpisodeKey& key,
                  const std::vector<scenarios::WorldFrame>& frames) {
   if (frames.empty()) return;
-  const std::string name = c.name + "_" + scenarios::AgentKindName(key.agent);
+  const std::string name = c.name + "_" + key.agent;
   const std::filesystem::path figures = std::filesystem::path(request.out_dir) / "figures";
   std::filesystem::create_directories(figures);
-  WriteMotionSequence(frames, figures / ("frames_" + name + ".png"),
-                      c.name + " " + AgentTitle(key.agent) + ", seed " + std::to_string(key.seed));
+  WriteMotionSequence(
+      frames, figures / ("frames_" + name + ".png"),
+      c.name + " " + agents::AgentTitle(key.agent) + ", seed " + std::to_string(key.seed));
 }
 
 // the video of the episode `key` of case `c` into out_dir/figures when it is one the request
@@ -123,10 +123,9 @@ std::unique_ptr<EpisodeVideo> StartVideo(const BatchRequest& request, const Batc
   const std::filesystem::path figures = std::filesystem::path(request.out_dir) / "figures";
   std::filesystem::create_directories(figures);
   return std::make_unique<EpisodeVideo>(
-      world,
-      figures / VideoFileName(c.name, scenarios::AgentKindName(key.agent), key.seed,
-                              request.video_seeds),
-      c.name + " " + AgentTitle(key.agent) + ", seed " + std::to_string(key.seed), kVideoFps);
+      world, figures / VideoFileName(c.name, key.agent, key.seed, request.video_seeds),
+      c.name + " " + agents::AgentTitle(key.agent) + ", seed " + std::to_string(key.seed),
+      kVideoFps);
 }
 
 }  // namespace
@@ -161,17 +160,16 @@ BatchInfo ResolveBatch(const BatchRequest& request) {
       throw BatchInputError(std::string("--case: ") + e.what());
     }
   }
-  // agents: in the order of kAllAgentKinds (EC-AIF first)
-  for (AgentKind kind : scenarios::kAllAgentKinds) {
-    const auto n = std::count(request.agents.begin(), request.agents.end(), kind);
-    if (n > 1) {
-      throw BatchInputError(std::string("--agent: ") + scenarios::AgentKindName(kind) +
-                            " is given twice");
-    }
-    if (n == 1) info.agents.push_back(kind);
+  // agents: the built-ins in registry order (EC-AIF first), then the process agents
+  try {
+    info.agents = agents::CanonicalAgentOrder(request.agents);
+  } catch (const std::invalid_argument& e) {
+    throw BatchInputError(std::string("--agent: ") + e.what());
   }
-  if (info.agents.empty())
-    throw BatchInputError("--agent: expected at least one agent, found none");
+  if (!std::isfinite(request.agent_timeout_s) || request.agent_timeout_s <= 0) {
+    throw BatchInputError("--agent-timeout: expected seconds > 0, found " +
+                          std::to_string(request.agent_timeout_s));
+  }
   if (request.backend != "symbolic" && request.backend != "mujoco") {
     throw BatchInputError("--backend: expected symbolic or mujoco, found '" + request.backend +
                           "'");
@@ -197,8 +195,9 @@ BatchInfo ResolveBatch(const BatchRequest& request) {
     throw BatchInputError("--video: rendered videos need --out DIR");
   }
   if (request.video && H264EncoderDescription().empty()) {
-    throw BatchInputError("--video: this FFmpeg has no H.264 encoder (Debian's libavcodec59 "
-                          "brings libx264)");
+    throw BatchInputError(
+        "--video: this FFmpeg has no H.264 encoder (Debian's libavcodec59 "
+        "brings libx264)");
   }
   if (request.video_seeds < 1) {
     throw BatchInputError("--video-seeds: expected an integer >= 1, found " +
@@ -233,7 +232,7 @@ BatchInfo ResolveBatch(const BatchRequest& request) {
           const std::size_t position = CanonicalPosition(shape, k, c, a, n);
           if (position % count != index) continue;
           info.episodes.push_back({position, static_cast<int>(k), static_cast<int>(c),
-                                   info.agents[a], info.first_seed + n});
+                                   static_cast<int>(a), info.agents[a].name, info.first_seed + n});
         }
       }
     }
@@ -261,19 +260,27 @@ std::string UtcTimestamp() {
 
 namespace {
 
-// every condition x case x agent's models, read-only and shared by the workers:
-// [CanonicalPosition({cases, agents, 1}, condition, case, agent, 0)]
-std::vector<scenarios::CaseModels> BuildModels(const BatchInfo& info) {
-  std::vector<scenarios::CaseModels> models;
+// every condition x agent's plan (the models of every case), read-only and shared by the
+// workers: [condition * agents + agent]
+using Plans = std::vector<std::unique_ptr<agents::AgentPlan>>;
+Plans BuildPlans(const BatchRequest& request, const BatchInfo& info) {
+  agents::ProcessAgentOptions process_options;
+  process_options.decision_timeout_s = request.agent_timeout_s;
+  Plans plans;
   for (const Condition& condition : info.conditions) {
-    for (const scenarios::Case& c : info.cases) {
-      for (AgentKind kind : info.agents) {
-        models.push_back(scenarios::BuildCaseModels(condition.scenario, c, kind));
-      }
+    for (const agents::AgentSpec& spec : info.agents) {
+      plans.push_back(agents::MakeAgentPlan(spec, condition.scenario, info.cases, process_options));
     }
   }
-  return models;
+  return plans;
 }
+
+// one worker's agents for the condition it runs (a worker never returns to an earlier condition:
+// the canonical order has conditions outermost), made from the plans when first needed
+struct WorkerAgents {
+  int condition = -1;
+  std::vector<std::unique_ptr<scenarios::Agent>> agents;
+};
 
 // conditions that differ only in agent settings share worlds: element k is the first condition
 // whose scenario, agent settings aside, equals condition k's
@@ -317,7 +324,7 @@ std::vector<Worlds> FirstWorlds(const BatchRequest& request, const BatchInfo& in
 struct BatchPlan {
   const BatchRequest& request;
   const BatchInfo& info;
-  const std::vector<scenarios::CaseModels>& models;
+  const Plans& plans;
   const std::vector<std::size_t>& world_of;
   // held while a world is built (a scene loader need not be reentrant)
   std::mutex& build_mutex;
@@ -325,17 +332,20 @@ struct BatchPlan {
 
 // runs episode `i` of the plan in the worker's `owned` worlds; an exception becomes the report's
 // error, and the world it left in any state is dropped (the next episode gets a new one)
-EpisodeReport RunListedEpisode(const BatchPlan& plan, std::size_t i, Worlds& owned) {
+EpisodeReport RunListedEpisode(const BatchPlan& plan, std::size_t i, Worlds& owned,
+                               WorkerAgents& agents) {
   const BatchRequest& request = plan.request;
   const BatchInfo& info = plan.info;
   const EpisodeKey& key = info.episodes[i];
   const auto condition_index = static_cast<std::size_t>(key.condition_index);
   const scenarios::Case& c = info.cases[static_cast<std::size_t>(key.case_index)];
-  const auto agent = static_cast<std::size_t>(
-      std::find(info.agents.begin(), info.agents.end(), key.agent) - info.agents.begin());
-  const std::size_t model_index =
-      CanonicalPosition({info.cases.size(), info.agents.size(), 1}, condition_index,
-                        static_cast<std::size_t>(key.case_index), agent, 0);
+  const auto agent_index = static_cast<std::size_t>(key.agent_index);
+  if (agents.condition != key.condition_index) {
+    agents.agents.clear();
+    agents.agents.resize(info.agents.size());
+    agents.condition = key.condition_index;
+  }
+  std::unique_ptr<scenarios::Agent>& agent = agents.agents[agent_index];
   std::unique_ptr<scenarios::World>& world = owned[plan.world_of[condition_index]];
   EpisodeReport report;
   report.index = i;
@@ -351,10 +361,16 @@ EpisodeReport RunListedEpisode(const BatchPlan& plan, std::size_t i, Worlds& own
     scenarios::EpisodeOptions options;
     options.wall_time_limit_s = request.episode_time_limit_s;
     std::unique_ptr<EpisodeVideo> video = StartVideo(request, info, c, key, *world);
-    report.result = scenarios::RunEpisode(info.conditions[condition_index].scenario, c,
-                                          plan.models[model_index], key.seed, *world, options);
+    if (!agent) {
+      agent = plan.plans[condition_index * info.agents.size() + agent_index]->MakeAgent();
+    }
+    report.result = scenarios::RunEpisode(info.conditions[condition_index].scenario, c, *agent,
+                                          key.seed, *world, options);
     if (record) WriteFrames(request, c, key, world->TakeRecordedFrames());
     if (video) video->Finish();
+  } catch (const scenarios::AgentError& e) {
+    report.error = e.what();
+    report.error_cause = scenarios::FailureCause::kAgentError;
   } catch (const std::exception& e) {
     report.error = *e.what() != '\0' ? e.what() : "unknown error";
   } catch (...) {
@@ -366,7 +382,11 @@ EpisodeReport RunListedEpisode(const BatchPlan& plan, std::size_t i, Worlds& own
     report.result.episode.agent = key.agent;
     report.result.episode.seed = key.seed;
     report.result.episode.final_targets = c.targets;
+    report.result.episode.failure_cause = report.error_cause;
+    // the world and the agent are left in any state: the next episode gets new ones (a process
+    // agent is restarted)
     world.reset();
+    agent.reset();
   }
   return report;
 }
@@ -378,7 +398,7 @@ BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& 
   // inputs, the models and one world per worker, built here one after another so that a scene
   // that does not load is bad input
   BatchInfo info = ResolveBatch(request);
-  const std::vector<scenarios::CaseModels> models = BuildModels(info);
+  const Plans plans = BuildPlans(request, info);
   const std::vector<std::size_t> world_of = SharedWorlds(info);
   std::vector<Worlds> worlds = FirstWorlds(request, info, world_of);
 
@@ -395,12 +415,14 @@ BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& 
   const std::size_t first = request.resume_done;
   std::atomic<std::size_t> next{first};
   std::atomic<bool> stop{false};
-  const BatchPlan plan{request, info, models, world_of, build_mutex};
+  const BatchPlan plan{request, info, plans, world_of, build_mutex};
   auto work = [&](Worlds owned) {
+    // the worker's agents live and end in its thread (a process agent's process with them)
+    WorkerAgents agents;
     while (!stop) {
       const std::size_t i = next++;
       if (i >= total) break;
-      EpisodeReport report = RunListedEpisode(plan, i, owned);
+      EpisodeReport report = RunListedEpisode(plan, i, owned, agents);
       {
         std::lock_guard<std::mutex> lock(mutex);
         slots[i] = std::move(report);

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "agents/registry.h"
 #include "bench/run/shard.h"
 #include "scenarios/episode_runner.h"
 #include "scenarios/model_builder.h"
@@ -53,10 +54,13 @@ struct BatchRequest {
   // Case names to run, in this order, no duplicates; empty (the default) runs every case of the
   // scenario in file order.
   std::vector<std::string> cases;
-  // Agent kinds to run, no duplicates, at least one; they always run in the order of
-  // scenarios::kAllAgentKinds (EC-AIF first), whatever the order here. Default: ecaif and aif.
-  std::vector<scenarios::AgentKind> agents = {scenarios::AgentKind::kEcaif,
-                                              scenarios::AgentKind::kBaseline};
+  // Agents to run (agents/registry.h), no name twice, at least one; they always run in
+  // agents::CanonicalAgentOrder (the built-ins in registry order, EC-AIF first, then the
+  // process agents as given), whatever the order here. Default: ecaif and aif.
+  std::vector<agents::AgentSpec> agents = {{"ecaif", ""}, {"aif", ""}};
+  // How long a process agent may take for each answer, seconds (> 0, else BatchInputError);
+  // past it the episode ends as a failed row with cause agent_error. Default 60.
+  double agent_timeout_s = 60.0;
   // World backend: "symbolic" (scenarios/symbolic_world.h, no physics) or "mujoco"
   // (scenarios/mujoco_world.h). Default symbolic.
   std::string backend = "symbolic";
@@ -132,8 +136,9 @@ struct EpisodeKey {
   int condition_index = 0;
   // Index into BatchInfo::cases.
   int case_index = 0;
-  // The agent kind.
-  scenarios::AgentKind agent = scenarios::AgentKind::kEcaif;
+  // Index into BatchInfo::agents, and that agent's name.
+  int agent_index = 0;
+  std::string agent;
   // The episode's seed.
   std::uint64_t seed = 0;
 };
@@ -142,7 +147,7 @@ struct EpisodeKey {
 struct BatchShape {
   // Cases that run (BatchInfo::cases).
   std::size_t cases = 0;
-  // Agent kinds that run (BatchInfo::agents).
+  // Agents that run (BatchInfo::agents).
   std::size_t agents = 0;
   // Seeds per case x agent (BatchRequest::seeds).
   std::size_t seeds = 0;
@@ -166,8 +171,8 @@ struct BatchInfo {
   // The cases that run, in canonical order (pointers into `scenario`'s cases are not kept:
   // copies).
   std::vector<scenarios::Case> cases;
-  // The agent kinds that run, in canonical order (EC-AIF first).
-  std::vector<scenarios::AgentKind> agents;
+  // The agents that run, in canonical order (agents::CanonicalAgentOrder).
+  std::vector<agents::AgentSpec> agents;
   // The first seed actually used.
   std::uint64_t first_seed = 0;
   // Worker threads actually started: min(request.threads, number of episodes).
@@ -190,6 +195,9 @@ struct EpisodeReport {
   scenarios::EpisodeResult result;
   // Empty, or the exception's message when the episode threw (a failed=1 row).
   std::string error;
+  // With `error`: the row's failure cause, kAgentError when the agent threw
+  // scenarios::AgentError, else kError.
+  scenarios::FailureCause error_cause = scenarios::FailureCause::kError;
 };
 
 // What reporters know after the last episode.

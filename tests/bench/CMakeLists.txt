@@ -10,6 +10,7 @@ ecaif_add_test(ecaif_bench_tests
     manifest_test.cc
     model_file_test.cc
     paired_statistics_test.cc
+    process_agent_test.cc
     reporters_test.cc
     resume_test.cc
     run_command_test.cc

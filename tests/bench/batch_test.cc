@@ -100,8 +100,7 @@ class OrderReporter final : public Reporter {
   void Begin(const BatchInfo& info) override { begun = static_cast<int>(info.episodes.size()); }
   void Episode(const EpisodeReport& report) override {
     const scenarios::EpisodeRecord& e = report.result.episode;
-    order.push_back(e.case_name + " " + scenarios::AgentKindName(e.agent) + " " +
-                    std::to_string(e.seed));
+    order.push_back(e.case_name + " " + e.agent + " " + std::to_string(e.seed));
     indices.push_back(report.index);
   }
   void End(const BatchTotals& totals) override { ended = totals.episodes; }
@@ -115,7 +114,7 @@ TEST(BatchTest, EpisodesArriveInCanonicalOrder) {
   BatchRequest request;
   request.scenario_path = kPaper;
   request.cases = {"S2b", "S1a"};
-  request.agents = {scenarios::AgentKind::kBaseline, scenarios::AgentKind::kEcaif};
+  request.agents = {{"aif", ""}, {"ecaif", ""}};
   request.seeds = 2;
   request.first_seed = 7;
   request.threads = 3;
@@ -212,7 +211,7 @@ TEST(BatchTest, FramesRenderTheFirstSeedWithoutChangingTheResults) {
   request.batch.scenario_path = kPaper;
   request.batch.backend = "mujoco";
   request.batch.cases = {"S1a"};
-  request.batch.agents = {scenarios::AgentKind::kEcaif};
+  request.batch.agents = {{"ecaif", ""}};
   request.batch.seeds = 2;
   const std::filesystem::path plain = FreshDir("ecaif_batch_frames_off");
   const std::filesystem::path framed = FreshDir("ecaif_batch_frames_on");
@@ -233,7 +232,7 @@ TEST(BatchTest, AnEpisodePastItsWallClockLimitIsAFailedRowAndTheBatchGoesOn) {
   RunRequest request;
   request.batch.scenario_path = kPaper;
   request.batch.cases = {"S1a", "S1b"};
-  request.batch.agents = {scenarios::AgentKind::kEcaif};
+  request.batch.agents = {{"ecaif", ""}};
   request.batch.episode_time_limit_s = 0.6;
   // S1a takes two actions (0.4 s, 0.2 s under the limit, enough for its decisions on a slow
   // sanitizer build), S1b four (0.8 s: past the limit from its third action on)
@@ -256,7 +255,7 @@ TEST(BatchTest, AThrowingEpisodeIsAFailedRowAndTheBatchGoesOn) {
   RunRequest request;
   request.batch.scenario_path = kPaper;
   request.batch.cases = {"S1a"};
-  request.batch.agents = {scenarios::AgentKind::kEcaif};
+  request.batch.agents = {{"ecaif", ""}};
   request.batch.seeds = 3;
   request.batch.make_world = [](const scenarios::Scenario& s) {
     return std::make_unique<ThrowingWorld>(s, 1);
@@ -356,7 +355,7 @@ TEST(BatchTest, ADeclaredReachThatPhysicsContradictsIsRefusedBeforeAnyEpisode) {
   RunRequest request;
   request.batch.scenario_path = kPaper;
   request.batch.cases = {"S1a"};
-  request.batch.agents = {scenarios::AgentKind::kEcaif};
+  request.batch.agents = {{"ecaif", ""}};
   request.batch.backend = "mujoco";
   request.batch.overrides = {
       "robots.UR5e.reach=[P1, UO, Int, P6, P7, P8, P9, P11, P12, P13, P14, P15]"};

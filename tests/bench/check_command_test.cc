@@ -55,7 +55,8 @@ TEST(CheckTest, TheRepositoryExpectationsBandEveryCaseOfEveryScenarioFile) {
   for (const std::string& file : SuiteFiles({"scenarios/data"})) {
     const scenarios::Scenario s = scenarios::LoadScenario(file);
     for (const scenarios::Case& c : s.cases) {
-      for (const char* agent : {"ecaif", "aif"}) expected.insert(s.name + "." + c.name + "." + agent);
+      for (const char* agent : {"ecaif", "aif"})
+        expected.insert(s.name + "." + c.name + "." + agent);
     }
   }
   EXPECT_EQ(banded, expected);
@@ -63,10 +64,10 @@ TEST(CheckTest, TheRepositoryExpectationsBandEveryCaseOfEveryScenarioFile) {
 }
 
 TEST(CheckTest, ReadsBandsPerScenario) {
-  const std::vector<SuccessBand> bands = LoadExpectations(WriteTemp(
-      "per_scenario.yaml",
-      "format: ecaif-expect/1\nscenarios:\n  paper: {S1a: {ecaif: [0.9, 1]}}\n"
-      "  other: {K1: {aif: [0, 0.1], ecaif: [0.95, 1.0]}}\n"));
+  const std::vector<SuccessBand> bands = LoadExpectations(
+      WriteTemp("per_scenario.yaml",
+                "format: ecaif-expect/1\nscenarios:\n  paper: {S1a: {ecaif: [0.9, 1]}}\n"
+                "  other: {K1: {aif: [0, 0.1], ecaif: [0.95, 1.0]}}\n"));
   ASSERT_EQ(bands.size(), 3u);
   EXPECT_EQ(bands[0].scenario, "paper");
   EXPECT_EQ(bands[2].scenario, "other");
@@ -87,8 +88,10 @@ TEST(CheckTest, BadExpectationFilesNameTheFileLineAndColumn) {
   const std::string path = (std::filesystem::path(testing::TempDir()) / "expect.yaml").string();
   EXPECT_EQ(message("format: ecaif-expect/1\ncases:\n  S1a: {ecaif: [0.95, 1.5]}\n"),
             path + ":3:23: S1a.ecaif: expected a success rate in [0, 1], found '1.5'");
-  EXPECT_EQ(message("format: ecaif-expect/1\ncases:\n  S1a: {robot: [0, 1]}\n"),
-            path + ":3:9: S1a: unknown agent 'robot', expected ecaif or aif");
+  EXPECT_EQ(message("format: ecaif-expect/1\ncases:\n  S1a: {\"my robot\": [0, 1]}\n"),
+            path +
+                ":3:9: S1a: expected an agent name (ecaif, aif or another agent's), found "
+                "'my robot'");
   EXPECT_EQ(message("format: ecaif-expect/1\ncases:\n  S1a: {aif: [0.9, 0.1]}\n"),
             path + ":3:14: S1a.aif: expected min <= max");
   EXPECT_EQ(message("format: ecaif-expect/1\nbands: {}\n"),

@@ -25,7 +25,7 @@ BatchRequest UnusualRequest() {
   request.scenario_path = testing_files::kPaper;
   request.overrides = {"agent.gamma=4"};
   request.cases = {"S1b", "S1a"};
-  request.agents = {scenarios::AgentKind::kBaseline};
+  request.agents = {{"aif", ""}};
   request.backend = "symbolic";
   request.first_seed = 7;
   request.seeds = 3;
@@ -94,7 +94,9 @@ TEST(ManifestTest, AnUnknownAgentIsAnErrorNotEcaif) {
     FAIL() << "expected std::runtime_error";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()), (dir / "manifest.json").string() +
-                                         ": request.agents: expected ecaif or aif, found 'kuka'");
+                                         ": request.agents: expected an agent name (ecaif, aif, "
+                                         "aif_every_robot, optimal) or NAME=exec:COMMAND, "
+                                         "found 'kuka'");
   }
 }
 

@@ -121,18 +121,18 @@ TEST_F(RunFolderTest, SummaryCsv) {
   EXPECT_EQ(std::string(kSummaryCsvHeader),
             "condition,case,agent,runs,successes,success_rate,ci_low,ci_high,mean_timesteps,"
             "median_decision_us,mean_moves,moves_over_optimal,object_lost,false_success,"
-            "grasp_failed_repeatedly,timeout,error");
+            "grasp_failed_repeatedly,timeout,error,agent_error");
   const std::string text = ReadAll(dir_ / "summary.csv");
   ExpectRows(text, kSummaryCsvHeader,
              "default," + kCase + "," + kAgent + ",2,[0-2]," + kNumber + "," + kNumber + "," +
-                 kNumber + "," + kNumber + "," + kNumber + ",(" + kNumber + ")?,,0,0,0,[0-2],0",
+                 kNumber + "," + kNumber + "," + kNumber + ",(" + kNumber + ")?,,0,0,0,[0-2],0,0",
              "summary.csv");
   // the optimal agent did not run: no ratio; the baseline never succeeded: no mean moves, and
   // both its episodes ran out of time
   EXPECT_TRUE(std::regex_search(
-      text, std::regex("\ndefault,S1b,ecaif,2,2,1,0.34238,1,4,[^,]*,4,,0,0,0,0,0\n")));
+      text, std::regex("\ndefault,S1b,ecaif,2,2,1,0.34238,1,4,[^,]*,4,,0,0,0,0,0,0\n")));
   EXPECT_TRUE(std::regex_search(
-      text, std::regex("\ndefault,S1b,aif,2,0,0,0,0.65762,10,[^,]*,,,0,0,0,2,0\n")));
+      text, std::regex("\ndefault,S1b,aif,2,0,0,0,0.65762,10,[^,]*,,,0,0,0,2,0,0\n")));
 }
 
 TEST_F(RunFolderTest, ScenarioManifestAndFigures) {

@@ -132,7 +132,7 @@ TEST(ResumeTest, ARunKilledWithSigkillIsCompletedWithTheSameFiles) {
   request.batch.scenario_path = kPaper;
   request.batch.backend = "mujoco";
   request.batch.cases = {"S1b", "S2a"};
-  request.batch.agents = {scenarios::AgentKind::kEcaif};
+  request.batch.agents = {{"ecaif", ""}};
   request.batch.seeds = 4;
   const fs::path whole = root / "whole";
   ASSERT_EQ(RunInto(request, whole, 2), 0);

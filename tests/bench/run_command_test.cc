@@ -62,8 +62,8 @@ TEST(RunCommandTest, WritesTracesAndCsvFiles) {
   EXPECT_TRUE(std::regex_search(
       episodes,
       std::regex("^" + std::string(kEpisodesCsvHeader) + "\n" + "default,S1b,ecaif,0,1,4,0," +
-                 number + ",0,P7 -> Int -> P5,P5,0,0,0,0,0,,none,\n" +
-                 "default,S1b,aif,0,0,10,0," + number + ",0,P7,P5,0,0,0,0,0,,timeout,\n$")))
+                 number + ",0,P7 -> Int -> P5,P5,0,0,0,0,0,,none,\n" + "default,S1b,aif,0,0,10,0," +
+                 number + ",0,P7,P5,0,0,0,0,0,,timeout,\n$")))
       << episodes;
   // the resolved scenario goes with the results
   EXPECT_NE(
@@ -75,7 +75,7 @@ TEST(RunCommandTest, SeedsAndOverrides) {
   RunRequest request;
   request.batch.scenario_path = kPaper;
   request.batch.cases = {"S1a"};
-  request.batch.agents = {scenarios::AgentKind::kEcaif};
+  request.batch.agents = {{"ecaif", ""}};
   request.batch.seeds = 3;
   request.batch.first_seed = 5;
   request.batch.overrides = {"agent.selection=stochastic"};

@@ -112,7 +112,7 @@ TEST_P(MergeTest, MergedSymbolicShardsEqualOneProcess) {
 TEST_P(MergeTest, MergedMujocoShardsEqualOneProcess) {
   RunRequest request = SmallRequest("mujoco", 3);
   request.batch.cases = {"S1b"};
-  request.batch.agents = {scenarios::AgentKind::kEcaif};
+  request.batch.agents = {{"ecaif", ""}};
   const std::filesystem::path one = FreshDir("ecaif_merge_one_mujoco");
   ASSERT_EQ(RunInto(request, one, 1), 0);
   const std::filesystem::path merged =
@@ -227,7 +227,7 @@ TEST(SweepTest, EveryCombinationIsAConditionOfTheOutputs) {
   std::ofstream(sweep) << "format: ecaif-sweep/1\nparameters:\n  agent.policy_len: [3, 4]\n";
   RunRequest request = SmallRequest("symbolic", 2);
   request.batch.cases = {"S1b"};
-  request.batch.agents = {scenarios::AgentKind::kEcaif};
+  request.batch.agents = {{"ecaif", ""}};
   request.batch.sweep_path = sweep.string();
   ASSERT_EQ(RunInto(request, dir / "run", 2), 0);
   // S1b needs the four-step plan: it fails at policy_len 3 and succeeds at 4

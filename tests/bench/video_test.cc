@@ -171,7 +171,7 @@ TEST(VideoCaptionTest, DrawsTextOnADarkBoxAtTheTopLeft) {
       dark += p[1] < 100;
     }
   }
-  EXPECT_GT(white, 50);  // the text
+  EXPECT_GT(white, 50);   // the text
   EXPECT_GT(dark, 1000);  // the box
   // the bottom right corner is untouched
   EXPECT_EQ(rgb[(99 * 200 + 199) * 3 + 1], 160);
@@ -203,7 +203,8 @@ class MujocoVideoTest : public sim::MujocoTest {
       return false;
     }
   }
-  scenarios::Scenario scenario_ = scenarios::LoadScenario(sim::RepoPath("scenarios/data/paper.yaml"));
+  scenarios::Scenario scenario_ =
+      scenarios::LoadScenario(sim::RepoPath("scenarios/data/paper.yaml"));
 };
 
 TEST_F(MujocoVideoTest, FramesFollowSimulatedTimeAndChangeNothing) {
@@ -246,9 +247,9 @@ TEST_F(MujocoVideoTest, FramesFollowSimulatedTimeAndChangeNothing) {
   EXPECT_EQ(frames.back().activity, "Stop(COBOTTA)");
   EXPECT_EQ(frames.back().timestep, 1);
   EXPECT_EQ(frames.back().sim_time, moved);
-  const std::vector<double> recorded(world.simulation().data().qpos,
-                                     world.simulation().data().qpos +
-                                         world.simulation().model().nq);
+  const std::vector<double> recorded(
+      world.simulation().data().qpos,
+      world.simulation().data().qpos + world.simulation().model().nq);
 
   // the same physics without the recorder
   world.set_video_recorder(0.0, nullptr);
@@ -274,7 +275,7 @@ TEST(BatchVideoTest, VideoRecordsTheFirstSeedWithoutChangingTheResults) {
   request.batch.scenario_path = testing_files::kPaper;
   request.batch.backend = "mujoco";
   request.batch.cases = {"S1a"};
-  request.batch.agents = {scenarios::AgentKind::kEcaif};
+  request.batch.agents = {{"ecaif", ""}};
   request.batch.overrides = {"cases.S1a.T=1"};  // one action: a short video
   request.batch.seeds = 2;
   request.batch.check_reach = false;  // what the video is about is the episodes
@@ -333,11 +334,14 @@ TEST(BatchVideoTest, VideoRecordsTheFirstSeedWithoutChangingTheResults) {
   // the command line: --video-seeds implies --video, and is checked before anything runs
   const std::string binary = std::string(ECAIF_BINARY_DIR) + "/bin/ecaif run ";
   const std::filesystem::path cli = FreshDir("ecaif_batch_video_cli");
-  int status = std::system((binary + testing_files::kPaper + " --video-seeds 0 --backend mujoco --out " +
-                            cli.string() + " > /dev/null 2>&1").c_str());
+  int status =
+      std::system((binary + testing_files::kPaper + " --video-seeds 0 --backend mujoco --out " +
+                   cli.string() + " > /dev/null 2>&1")
+                      .c_str());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << status;
   status = std::system((binary + testing_files::kPaper + " --video-seeds 3 --out " + cli.string() +
-                        " 2>&1 | grep -q 'video: rendered videos need --backend mujoco'").c_str());
+                        " 2>&1 | grep -q 'video: rendered videos need --backend mujoco'")
+                           .c_str());
   EXPECT_EQ(status, 0);
   EXPECT_FALSE(std::filesystem::exists(cli / "episodes.csv"));
 }

@@ -66,7 +66,7 @@ TEST(PhysicsFaultTest, TheBatchRecordsAFailedRowAndRunsTheNextEpisode) {
   request.scenario_path = kPaper;
   request.overrides = {"scene=" + UnstableScene(), "cases.S1b.target=P7"};
   request.cases = {"S1a", "S1b"};
-  request.agents = {AgentKind::kEcaif};
+  request.agents = {{"ecaif", ""}};
   request.backend = "mujoco";
   request.seeds = 1;
   request.threads = 1;
@@ -97,7 +97,7 @@ std::vector<bench::EpisodeReport> RunFaulty(int threads) {
                        "faults.disturbance={probability: 0.3, object_push: 0.02}",
                        "faults.disturbance.robot=COBOTTA", "faults.disturbance.joint_offset=0.03"};
   request.cases = {"S1b", "S2c"};
-  request.agents = {AgentKind::kEcaif};
+  request.agents = {{"ecaif", ""}};
   request.backend = "mujoco";
   request.seeds = 2;
   request.threads = threads;
