@@ -6,6 +6,7 @@ add_library(ecaif_core
   expected_free_energy.cc
   generative_model.cc
   inference.cc
+  layout_detection.cc
   maths.cc
   planner.cc
   planners/enumerate.cc

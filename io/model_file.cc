@@ -8,6 +8,7 @@
 
 #include "common/file.h"
 #include "core/component_layout.h"
+#include "core/layout_detection.h"
 
 namespace ecaif::io {
 namespace {
@@ -362,6 +363,9 @@ ModelFile ParseModelFile(const std::string& text, const std::string& source_name
     } catch (const std::invalid_argument& e) {
       reader.Fail("model.components", e.what());
     }
+  } else {
+    // without it, the layout A has, if any (core/layout_detection.h)
+    file.model.layout = core::DetectComponentLayout(file.model);
   }
 
   // agent options and policies

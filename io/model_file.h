@@ -51,7 +51,8 @@ struct ModelFile {
 // Parses `text` (the content of a file named `source_name`, used in messages). Arrays may be
 // dense {"shape", "data"} (row-major) or sparse {"shape", "nonzeros": [[i0, .., value], ...]}.
 // An optional model.components, a list of component sizes, sets the model's component layout
-// (core::MakeComponentLayout); a layout A does not have is a ModelFileError.
+// (core::MakeComponentLayout); a layout A does not have is a ModelFileError. Without it, the
+// layout is the one core::DetectComponentLayout finds in A (none when A has no such structure).
 // Validates the model (core::ValidateModel) and every observation. Throws ModelFileError.
 ModelFile ParseModelFile(const std::string& text, const std::string& source_name);
 

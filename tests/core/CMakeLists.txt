@@ -6,5 +6,6 @@ ecaif_add_test(ecaif_core_tests
     action_selection_test.cc
     inference_test.cc
     component_layout_test.cc
+    layout_detection_test.cc
     maths_test.cc
   LIBS ecaif_core ecaif_io)

@@ -38,8 +38,9 @@ class FixtureTest : public testing::TestWithParam<std::tuple<std::string, Planne
 TEST_P(FixtureTest, ReproducesPymdpStepByStep) {
   const auto& [name, planner, with_layout] = GetParam();
   io::ModelFile file = io::LoadModelFile("tests/testdata/pymdp/" + name + ".json");
-  ASSERT_EQ(file.model.layout, nullptr);
-  if (with_layout) file.model.layout = MakeComponentLayout(file.model, {15, 15, 15});
+  // the reader detects a layout in A (tests/core/layout_detection_test.cc runs the fixtures
+  // through it); here the general path, or the layout stated
+  file.model.layout = with_layout ? MakeComponentLayout(file.model, {15, 15, 15}) : nullptr;
   AgentOptions options = file.options;
   options.planner.kind = planner;
 

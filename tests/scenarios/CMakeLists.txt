@@ -5,6 +5,7 @@ ecaif_add_test(ecaif_scenarios_tests
     model_builder_test.cc
     optimal_agent_test.cc
     symbolic_world_test.cc
+    detected_layout_test.cc
     scenario_test.cc
   LIBS ecaif_scenarios ecaif_io)
 # the MuJoCo world (physics, about 20 s of simulated motion)
