@@ -17,6 +17,7 @@ option(ECAIF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(ECAIF_WITH_OSMESA "Offscreen rendering through OSMesa" ON)
 option(ECAIF_FUZZ "Build the libFuzzer targets (clang; instruments every library)" OFF)
 option(ECAIF_EIGEN_NAN_INIT "Initialise Eigen matrices with NaN (catches reads of unset entries)" OFF)
+option(ECAIF_BUILD_PYTHON "Build the Python package ecaif (off when Python 3 or pybind11 is missing)" ON)
 
 # every binary lands in build/bin
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -30,6 +31,10 @@ add_subdirectory(sim)
 add_subdirectory(io)
 add_subdirectory(scenarios)
 add_subdirectory(bench)
+# the Python package (docs/python.md), when its dependencies are found
+if(ECAIF_BUILD_PYTHON AND ECAIF_PYTHON_FOUND)
+  add_subdirectory(python)
+endif()
 
 if(ECAIF_BUILD_TESTS)
   enable_testing()

@@ -45,3 +45,20 @@ endif()
 if(ECAIF_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
+
+# The Python package (python/): Debian's python3-dev and pybind11-dev (python3-pybind11), with
+# numpy and pytest for its tests. Missing ones turn it off quietly (ECAIF_PYTHON_FOUND). The
+# Debian interpreter is preferred, since its numpy is the one scripts/setup installs.
+set(ECAIF_PYTHON_FOUND OFF)
+if(ECAIF_BUILD_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(ECAIF_PYTHON_FOUND ON)
+  endif()
+endif()

@@ -1,0 +1,12 @@
+"""ecaif: Environment-Centric Active Inference on a C++ core exact to pymdp 0.0.7.1.
+
+``from ecaif import Agent`` is a drop-in for ``from pymdp.agent import Agent`` (docs/python.md):
+the same arguments, methods and attributes, computed by ecaif's core. ``Model`` and the
+functions of ``ecaif._ecaif`` are the thin binding it calls.
+"""
+
+from . import _ecaif
+from ._ecaif import Model, load_model_file
+from .agent import Agent
+
+__all__ = ["Agent", "Model", "load_model_file"]

@@ -1,0 +1,410 @@
+// ecaif._ecaif: the thin pybind11 binding of the core (and the model-file reader) under the
+// Python package (python/ecaif/). It converts numpy arrays to the core's types and back and
+// calls the core's free functions; the pymdp-shaped Agent and its state live in Python
+// (python/ecaif/agent.py). Bad input throws std::invalid_argument in the core, which pybind11
+// raises as ValueError; io::ModelFileError is raised as ValueError too.
+
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "core/agent.h"
+#include "core/component_layout.h"
+#include "core/layout_detection.h"
+#include "core/planner.h"
+#include "io/model_file.h"
+
+namespace py = pybind11;
+
+namespace ecaif::python {
+namespace {
+
+// A dense float64 array in C order (a copy only when the input is not one already).
+using DenseArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// Returns a 1-D float64 numpy array holding a copy of `v`.
+py::array_t<double> ToArray(const Eigen::VectorXd& v) {
+  py::array_t<double> out(v.size());
+  std::copy(v.data(), v.data() + v.size(), out.mutable_data());
+  return out;
+}
+
+// Returns a list of 1-D float64 arrays, one per vector.
+py::list ToArrays(const std::vector<Eigen::VectorXd>& vectors) {
+  py::list out;
+  for (const Eigen::VectorXd& v : vectors) out.append(ToArray(v));
+  return out;
+}
+
+// Returns the vector of a 1-D array; `what` names it in the error.
+Eigen::VectorXd ToVector(const DenseArray& array, const std::string& what) {
+  if (array.ndim() != 1) {
+    throw std::invalid_argument(what + ": expected a 1-D array, found " +
+                                std::to_string(array.ndim()) + " dimensions");
+  }
+  Eigen::VectorXd v(array.shape(0));
+  std::copy(array.data(), array.data() + array.size(), v.data());
+  return v;
+}
+
+// Returns one vector per entry of `arrays` (a belief, C or D).
+std::vector<Eigen::VectorXd> ToVectors(const std::vector<DenseArray>& arrays,
+                                       const std::string& what) {
+  std::vector<Eigen::VectorXd> out;
+  for (std::size_t i = 0; i < arrays.size(); ++i) {
+    out.push_back(ToVector(arrays[i], what + "[" + std::to_string(i) + "]"));
+  }
+  return out;
+}
+
+// Returns A[m] (shape [num_obs, num_states...], C order) as the core's num_obs x joint matrix;
+// sets num_states from the first one.
+core::SparseMatrix LikelihoodMatrix(const DenseArray& a, const std::string& what) {
+  if (a.ndim() < 2) {
+    throw std::invalid_argument(what + ": expected [num_obs, num_states...], found " +
+                                std::to_string(a.ndim()) + " dimension(s)");
+  }
+  const auto rows = static_cast<std::size_t>(a.shape(0));
+  const std::size_t cols = rows == 0 ? 0 : static_cast<std::size_t>(a.size()) / rows;
+  std::vector<Eigen::Triplet<double>> triplets;
+  const double* data = a.data();
+  for (std::size_t o = 0; o < rows; ++o) {
+    for (std::size_t s = 0; s < cols; ++s) {
+      const double x = data[o * cols + s];
+      if (x != 0.0) triplets.emplace_back(static_cast<int>(o), static_cast<int>(s), x);
+    }
+  }
+  core::SparseMatrix m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
+  m.setFromTriplets(triplets.begin(), triplets.end());
+  m.makeCompressed();
+  return m;
+}
+
+// Returns B[f] (shape [n, n, num_controls], C order, entry [s', s, u]) as one n x n matrix per
+// control. The dense array is scanned once, so the paper's 3375 x 3375 x 20 B costs a pass
+// over its 1.8 GB and keeps only the nonzeros.
+std::vector<core::SparseMatrix> TransitionMatrices(const DenseArray& b, const std::string& what) {
+  if (b.ndim() != 3 || b.shape(0) != b.shape(1)) {
+    throw std::invalid_argument(what + ": expected [num_states, num_states, num_controls]");
+  }
+  const auto n = static_cast<std::size_t>(b.shape(0));
+  const auto controls = static_cast<std::size_t>(b.shape(2));
+  std::vector<std::vector<Eigen::Triplet<double>>> triplets(controls);
+  const double* data = b.data();
+  for (std::size_t next = 0; next < n; ++next) {
+    for (std::size_t s = 0; s < n; ++s) {
+      const double* row = data + (next * n + s) * controls;
+      for (std::size_t u = 0; u < controls; ++u) {
+        if (row[u] != 0.0) {
+          triplets[u].emplace_back(static_cast<int>(next), static_cast<int>(s), row[u]);
+        }
+      }
+    }
+  }
+  std::vector<core::SparseMatrix> out;
+  for (std::size_t u = 0; u < controls; ++u) {
+    core::SparseMatrix m(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+    m.setFromTriplets(triplets[u].begin(), triplets[u].end());
+    m.makeCompressed();
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+// The generative model as Python holds it: immutable once made.
+struct Model {
+  core::GenerativeModel model;
+};
+
+// Builds a validated model from pymdp-shaped arrays; with `components` the stated layout, else
+// (when `detect_layout`) the one core::DetectComponentLayout finds.
+std::shared_ptr<Model> MakeModel(const std::vector<DenseArray>& A, const std::vector<DenseArray>& B,
+                                 const std::vector<DenseArray>& C, const std::vector<DenseArray>& D,
+                                 const std::optional<DenseArray>& E,
+                                 const std::optional<std::vector<int>>& components,
+                                 bool detect_layout) {
+  auto out = std::make_shared<Model>();
+  core::GenerativeModel& model = out->model;
+  if (A.empty()) throw std::invalid_argument("A: expected at least one modality");
+  if (A[0].ndim() < 2) throw std::invalid_argument("A[0]: expected [num_obs, num_states...]");
+  for (py::ssize_t d = 1; d < A[0].ndim(); ++d) {
+    model.num_states.push_back(static_cast<int>(A[0].shape(d)));
+  }
+  for (std::size_t m = 0; m < A.size(); ++m) {
+    const std::string what = "A[" + std::to_string(m) + "]";
+    std::vector<int> sizes;
+    for (py::ssize_t d = 1; d < A[m].ndim(); ++d) sizes.push_back(static_cast<int>(A[m].shape(d)));
+    if (sizes != model.num_states) {
+      throw std::invalid_argument(what + ": expected the hidden-state sizes of A[0]");
+    }
+    model.num_obs.push_back(static_cast<int>(A[m].shape(0)));
+    model.A.push_back(LikelihoodMatrix(A[m], what));
+  }
+  if (B.size() != model.num_states.size()) {
+    throw std::invalid_argument("B: expected " + std::to_string(model.num_states.size()) +
+                                " factors (as A), found " + std::to_string(B.size()));
+  }
+  for (std::size_t f = 0; f < B.size(); ++f) {
+    const std::string what = "B[" + std::to_string(f) + "]";
+    if (B[f].ndim() != 3 || B[f].shape(0) != model.num_states[f]) {
+      throw std::invalid_argument(what + ": expected [" + std::to_string(model.num_states[f]) +
+                                  ", " + std::to_string(model.num_states[f]) + ", num_controls]");
+    }
+    model.B.push_back(TransitionMatrices(B[f], what));
+  }
+  model.C = ToVectors(C, "C");
+  model.D = ToVectors(D, "D");
+  if (E) model.E = ToVector(*E, "E");
+  core::ValidateModel(model);
+  if (components) {
+    model.layout = core::MakeComponentLayout(model, *components);
+  } else if (detect_layout) {
+    model.layout = core::DetectComponentLayout(model);
+  }
+  return out;
+}
+
+// Returns the core's observation of a Python one: an int per modality, None for missing.
+core::Observation ToObservation(const std::vector<std::optional<long>>& obs) {
+  core::Observation out;
+  for (const auto& o : obs) {
+    out.push_back(o ? static_cast<int>(*o) : core::kMissingObservation);
+  }
+  return out;
+}
+
+// Returns the planner options of the Python arguments.
+core::PlannerOptions PlannerOptionsOf(int policy_len, double gamma, bool use_utility,
+                                      bool use_states_info_gain, const std::string& planner,
+                                      std::size_t max_policies) {
+  core::PlannerOptions options;
+  options.policy_len = policy_len;
+  options.gamma = gamma;
+  options.use_utility = use_utility;
+  options.use_states_info_gain = use_states_info_gain;
+  options.kind = core::ParsePlannerKind(planner);
+  options.max_materialized_policies = max_policies;
+  return options;
+}
+
+// Returns the agent options of a model file as a dict of pymdp Agent arguments.
+py::dict AgentArguments(const core::AgentOptions& options) {
+  py::dict out;
+  out["policy_len"] = options.planner.policy_len;
+  out["gamma"] = options.planner.gamma;
+  out["alpha"] = options.alpha;
+  out["use_utility"] = options.planner.use_utility;
+  out["use_states_info_gain"] = options.planner.use_states_info_gain;
+  out["action_selection"] = std::string(core::SelectionModeName(options.selection));
+  return out;
+}
+
+// Returns one step of a model file as a dict: obs, and the reference results it holds.
+py::dict StepDict(const io::ModelFileStep& step) {
+  py::dict out;
+  py::list obs;
+  for (int o : step.obs) {
+    if (o == core::kMissingObservation) {
+      obs.append(py::none());
+    } else {
+      obs.append(o);
+    }
+  }
+  out["obs"] = obs;
+  if (step.qs) out["qs"] = ToArrays(*step.qs);
+  if (step.G) out["G"] = ToArray(*step.G);
+  if (step.q_pi) out["q_pi"] = ToArray(*step.q_pi);
+  if (step.action_marginals) out["action_marginals"] = ToArrays(*step.action_marginals);
+  if (step.action_probabilities) {
+    out["action_probabilities"] = ToArrays(*step.action_probabilities);
+  }
+  if (step.action) out["action"] = *step.action;
+  return out;
+}
+
+}  // namespace
+}  // namespace ecaif::python
+
+PYBIND11_MODULE(_ecaif, m) {
+  namespace ep = ecaif::python;
+  namespace core = ecaif::core;
+  m.doc() = "ecaif's discrete active-inference core (pymdp 0.0.7.1 numpy semantics)";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const ecaif::io::ModelFileError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+
+  py::class_<ep::Model, std::shared_ptr<ep::Model>>(
+      m, "Model",
+      "A validated generative model: A, B sparse over flat joint states, C, D, E, and the "
+      "component layout (stated, detected or none).")
+      .def(py::init(&ep::MakeModel), py::arg("A"), py::arg("B"), py::arg("C"), py::arg("D"),
+           py::arg("E") = py::none(), py::arg("components") = py::none(),
+           py::arg("detect_layout") = true,
+           "A[m]: [num_obs, num_states...]; B[f]: [n, n, num_controls]; C[m], D[f]: 1-D; E: 1-D "
+           "or None (uniform). Raises ValueError on a malformed model or a layout A does not "
+           "have.")
+      .def_property_readonly("num_states",
+                             [](const ep::Model& self) { return self.model.num_states; })
+      .def_property_readonly("num_obs", [](const ep::Model& self) { return self.model.num_obs; })
+      .def_property_readonly("num_controls",
+                             [](const ep::Model& self) { return core::NumControls(self.model); })
+      .def_property_readonly(
+          "D", [](const ep::Model& self) { return ep::ToArrays(self.model.D); },
+          "The prior over initial states, one array per factor (copies).")
+      .def_property_readonly(
+          "C", [](const ep::Model& self) { return ep::ToArrays(self.model.C); },
+          "The log-preferences, one array per modality (copies).")
+      .def_property_readonly(
+          "components",
+          [](const ep::Model& self) -> std::optional<std::vector<int>> {
+            if (!self.model.layout) return std::nullopt;
+            return self.model.layout->sizes;
+          },
+          "The component sizes of the model's layout (first slowest), or None.");
+
+  m.def(
+      "infer_states",
+      [](const ep::Model& self, const std::vector<std::optional<long>>& obs,
+         const std::vector<ep::DenseArray>& prior, int num_iter, double dF_tol) {
+        const core::Observation o = ep::ToObservation(obs);
+        core::ValidateObservation(self.model, o);
+        const core::Belief p = ep::ToVectors(prior, "prior");
+        if (p.size() != self.model.num_states.size()) {
+          throw std::invalid_argument("prior: expected one vector per factor");
+        }
+        for (std::size_t f = 0; f < p.size(); ++f) {
+          if (p[f].size() != self.model.num_states[f]) {
+            throw std::invalid_argument("prior[" + std::to_string(f) + "]: expected " +
+                                        std::to_string(self.model.num_states[f]) + " entries");
+          }
+        }
+        core::InferenceOptions options;
+        options.num_iter = num_iter;
+        options.dF_tol = dF_tol;
+        return ep::ToArrays(core::InferStates(self.model, o, p, options));
+      },
+      py::arg("model"), py::arg("obs"), py::arg("prior"), py::arg("num_iter") = 10,
+      py::arg("dF_tol") = 0.001,
+      "The posterior over states (one array per factor) of `obs` (an int per modality, None "
+      "when missing) under `prior` (one array per factor): pymdp's VANILLA inference.");
+
+  m.def(
+      "predict_states",
+      [](const ep::Model& self, const std::vector<ep::DenseArray>& qs,
+         const std::vector<int>& action) {
+        const core::Belief q = ep::ToVectors(qs, "qs");
+        const std::vector<int> controls = core::NumControls(self.model);
+        if (q.size() != controls.size() || action.size() != controls.size()) {
+          throw std::invalid_argument("qs and action: expected one entry per factor");
+        }
+        for (std::size_t f = 0; f < q.size(); ++f) {
+          if (q[f].size() != self.model.num_states[f]) {
+            throw std::invalid_argument("qs[" + std::to_string(f) + "]: expected " +
+                                        std::to_string(self.model.num_states[f]) + " entries");
+          }
+          if (action[f] < 0 || action[f] >= controls[f]) {
+            throw std::invalid_argument("action[" + std::to_string(f) + "]: expected 0.." +
+                                        std::to_string(controls[f] - 1));
+          }
+        }
+        return ep::ToArrays(core::PredictStates(self.model, q, action));
+      },
+      py::arg("model"), py::arg("qs"), py::arg("action"),
+      "qs'[f] = B[f][:, :, action[f]] qs[f]: the belief one step ahead.");
+
+  m.def(
+      "infer_policies",
+      [](const ep::Model& self, const std::vector<ep::DenseArray>& qs, int policy_len, double gamma,
+         bool use_utility, bool use_states_info_gain, const std::string& planner,
+         std::size_t max_policies) {
+        const core::Belief q = ep::ToVectors(qs, "qs");
+        if (q.size() != self.model.num_states.size()) {
+          throw std::invalid_argument("qs: expected one vector per factor");
+        }
+        for (std::size_t f = 0; f < q.size(); ++f) {
+          if (q[f].size() != self.model.num_states[f]) {
+            throw std::invalid_argument("qs[" + std::to_string(f) + "]: expected " +
+                                        std::to_string(self.model.num_states[f]) + " entries");
+          }
+        }
+        const core::PolicyPosterior posterior =
+            core::InferPolicies(self.model, q,
+                                ep::PlannerOptionsOf(policy_len, gamma, use_utility,
+                                                     use_states_info_gain, planner, max_policies));
+        py::dict out;
+        out["num_policies"] = posterior.num_policies;
+        out["materialized"] = posterior.G.size() > 0;
+        out["G"] = ep::ToArray(posterior.G);
+        out["q_pi"] = ep::ToArray(posterior.q_pi);
+        out["action_marginals"] = ep::ToArrays(posterior.action_marginals);
+        return out;
+      },
+      py::arg("model"), py::arg("qs"), py::arg("policy_len"), py::arg("gamma"),
+      py::arg("use_utility"), py::arg("use_states_info_gain"), py::arg("planner") = "tree",
+      py::arg("max_policies") = std::size_t{10'000'000},
+      "Policy inference from `qs`: a dict with num_policies, G and q_pi (per policy in "
+      "construct_policies order; empty when there are more than max_policies and the tree "
+      "planner does not materialise them, then materialized is False) and action_marginals "
+      "(per factor, always exact).");
+
+  m.def(
+      "action_probabilities",
+      [](const std::vector<ep::DenseArray>& marginals, double alpha) {
+        return ep::ToArrays(
+            core::ActionProbabilities(ep::ToVectors(marginals, "marginals"), alpha));
+      },
+      py::arg("marginals"), py::arg("alpha"),
+      "softmax(alpha log(marginal + 1e-16)) per factor: what stochastic selection samples from.");
+
+  m.def(
+      "construct_policies",
+      [](const std::vector<int>& num_controls, int policy_len, std::size_t max_policies) {
+        const std::vector<core::Policy> policies =
+            core::ConstructPolicies(num_controls, policy_len, max_policies);
+        py::list out;
+        for (const core::Policy& p : policies) {
+          py::array_t<long> a(
+              {static_cast<py::ssize_t>(p.horizon), static_cast<py::ssize_t>(p.num_factors)});
+          std::copy(p.actions.begin(), p.actions.end(), a.mutable_data());
+          out.append(std::move(a));
+        }
+        return out;
+      },
+      py::arg("num_controls"), py::arg("policy_len"), py::arg("max_policies") = 10'000'000,
+      "Every policy as a (policy_len, num_factors) int64 array, in pymdp's construct_policies "
+      "order. Raises ValueError above max_policies.");
+
+  m.def("num_policies", &core::NumPolicies, py::arg("num_controls"), py::arg("policy_len"),
+        "prod(num_controls) ** policy_len, saturating at the largest size_t.");
+
+  m.def(
+      "detect_components",
+      [](const ep::Model& self) { return core::DetectComponentSizes(self.model); },
+      py::arg("model"),
+      "The component sizes core::DetectComponentSizes finds in the model's A, or None.");
+
+  m.def(
+      "load_model_file",
+      [](const std::string& path) {
+        const ecaif::io::ModelFile file = ecaif::io::LoadModelFile(path);
+        auto model = std::make_shared<ep::Model>();
+        model->model = file.model;
+        py::list steps;
+        for (const auto& step : file.steps) steps.append(ep::StepDict(step));
+        return py::make_tuple(model, ep::AgentArguments(file.options), steps);
+      },
+      py::arg("path"),
+      "Reads a model file (docs/model-files.md): (Model, the agent's arguments as a dict, the "
+      "steps as dicts of obs and the reference results they hold). Raises ValueError.");
+}
