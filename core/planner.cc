@@ -105,7 +105,7 @@ std::vector<Eigen::VectorXd> MarginalsFromFirstActions(const std::vector<int>& n
 void FinishFromPolicies(const GenerativeModel& model, const PlannerOptions& options,
                         PolicyPosterior& posterior) {
   const std::vector<int> num_controls = NumControls(model);
-  const std::size_t num_policies = posterior.policies.size();
+  const auto num_policies = static_cast<std::size_t>(posterior.G.size());
   posterior.q_pi = Softmax(options.gamma * posterior.G + LogPolicyPrior(model, num_policies));
 
   // policies are in construct order, so the first joint action is the slowest digit
@@ -122,9 +122,15 @@ void FinishFromPolicies(const GenerativeModel& model, const PlannerOptions& opti
     first_q[first] += posterior.q_pi[pi];
     posterior.first_action_best_G[first] =
         std::max(posterior.first_action_best_G[first], posterior.G[pi]);
-    for (std::size_t f = 0; f < num_controls.size(); ++f) {
-      posterior.action_marginals[f][posterior.policies[p].at(0, static_cast<int>(f))] +=
-          posterior.q_pi[pi];
+  }
+  // each policy's q_pi goes to the controls of its first joint action, in policy order
+  Eigen::Index p = 0;
+  for (Eigen::Index first = 0; first < per_step; ++first) {
+    const std::vector<int> action = JointAction(num_controls, static_cast<std::size_t>(first));
+    for (Eigen::Index k = 0; k < per_first; ++k, ++p) {
+      for (std::size_t f = 0; f < num_controls.size(); ++f) {
+        posterior.action_marginals[f][action[f]] += posterior.q_pi[p];
+      }
     }
   }
   posterior.first_action_log_q = first_q.array().log().matrix();

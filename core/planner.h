@@ -39,6 +39,10 @@ struct PlannerOptions {
   // The tree planner fills per-policy G, q_pi and policies only while the number of policies
   // is at most this; the action marginals are always exact.
   std::size_t max_materialized_policies = 100'000;
+  // Tree planner: whether materialising G and q_pi also fills PolicyPosterior::policies. False
+  // leaves it empty (G, q_pi and the marginals are the same, in construct order), which saves
+  // an allocation per policy (e.g. 160,000 at the paper's policy_len 4).
+  bool list_policies = true;
   // Tree planner, up to this many policies: every belief entry is kept and only bitwise-equal
   // beliefs share a subtree, so G and q_pi equal enumeration's to rounding, including the
   // 1e-14-sized effects of belief tails that decide pymdp's argmax among near-ties.

@@ -191,6 +191,8 @@ core::PlannerOptions PlannerOptionsOf(int policy_len, double gamma, bool use_uti
   options.use_states_info_gain = use_states_info_gain;
   options.kind = core::ParsePlannerKind(planner);
   options.max_materialized_policies = max_policies;
+  // Python builds the policies list itself, when asked for it
+  options.list_policies = false;
   return options;
 }
 

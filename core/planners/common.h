@@ -13,7 +13,8 @@ namespace ecaif::core::planners {
 Eigen::VectorXd LogPolicyPrior(const GenerativeModel& model, std::size_t num_policies);
 
 // Fills q_pi = softmax(gamma G + ln E) and, from it, first_action_log_q, first_action_best_G
-// and the normalised action marginals of `posterior`, whose policies and G must be filled.
+// and the normalised action marginals of `posterior`, whose G must be filled, one entry per
+// policy in construct order (its policies list is not read and may be empty).
 void FinishFromPolicies(const GenerativeModel& model, const PlannerOptions& options,
                         PolicyPosterior& posterior);
 

@@ -299,19 +299,28 @@ class PolicyTree {
       const std::vector<int>& action = joint_actions_[a];
       prefix.insert(prefix.end(), action.begin(), action.end());
       if (depth == 1) {
-        Policy policy;
-        policy.horizon = options_.policy_len;
-        policy.num_factors = static_cast<int>(num_controls_.size());
-        policy.actions = prefix;
-        posterior.policies.push_back(std::move(policy));
+        if (options_.list_policies) {
+          Policy policy;
+          policy.horizon = options_.policy_len;
+          policy.num_factors = static_cast<int>(num_controls_.size());
+          policy.actions = prefix;
+          posterior.policies.push_back(std::move(policy));
+        }
         utilities_.push_back(u);
         info_gains_.push_back(ig);
       } else {
-        const std::vector<int> below = nodes_[static_cast<std::size_t>(children[a])].children;
+        // no node is added while materialising, so the reference stays valid
+        const std::vector<int>& below = nodes_[static_cast<std::size_t>(children[a])].children;
         Materialize(below, depth - 1, u, ig, prefix, posterior);
       }
       prefix.resize(prefix.size() - action.size());
     }
+  }
+
+  // Reserves room for the per-policy terms of `num_policies` policies.
+  void Reserve(std::size_t num_policies) {
+    utilities_.reserve(num_policies);
+    info_gains_.reserve(num_policies);
   }
 
   const std::vector<double>& utilities() const { return utilities_; }
@@ -605,8 +614,10 @@ PolicyPosterior InferPoliciesTree(const GenerativeModel& model, const Belief& qs
   if (materialize) {
     // every policy's G from the tree's shared prefixes, then q_pi and marginals as pymdp
     std::vector<int> prefix;
+    if (options.list_policies) posterior.policies.reserve(posterior.num_policies);
+    tree.Reserve(posterior.num_policies);
     tree.Materialize(children, options.policy_len, 0.0, 0.0, prefix, posterior);
-    const auto n = static_cast<Eigen::Index>(posterior.policies.size());
+    const auto n = static_cast<Eigen::Index>(tree.utilities().size());
     posterior.utility = Eigen::Map<const Eigen::VectorXd>(tree.utilities().data(), n);
     posterior.info_gain = Eigen::Map<const Eigen::VectorXd>(tree.info_gains().data(), n);
     posterior.G = posterior.utility + posterior.info_gain;

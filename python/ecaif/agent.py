@@ -21,10 +21,16 @@ from . import _ecaif
 # pymdp's VANILLA defaults, which its Agent uses whatever inference_params says.
 _VANILLA_PARAMS = {"num_iter": 10, "dF": 1.0, "dF_tol": 0.001}
 
-# Up to this many policies, infer_policies returns G and q_pi for every policy and the
-# ``policies`` and ``E`` attributes can be built (pymdp's sizes); above it only the action
-# marginals are computed (the tree planner does not enumerate policies).
-DEFAULT_MAX_POLICIES = 10_000_000
+# Up to this many policies (the default of the max_policies argument), infer_policies returns G
+# and q_pi for every policy; above it only the action marginals are computed (the tree planner
+# does not enumerate policies), as `ecaif infer` prints G and q_pi only up to 100,000. Writing
+# out 160,000 policies' G and q_pi (the paper's model at policy_len 4) costs more than the
+# decision: about 7 ms against 0.3 ms.
+DEFAULT_MAX_POLICIES = 100_000
+
+# The ``policies`` and ``E`` attributes, lists of one entry per policy, are built (on first use)
+# up to this many policies: the core's own bound on enumerating policies.
+POLICY_LIST_LIMIT = 10_000_000
 
 
 def _obj_array(arrays):
@@ -94,8 +100,8 @@ class Agent:
     ecaif's own keyword arguments: ``planner`` ("tree", the default, or "enumerate": the same
     numbers), ``components`` (the joint state's component sizes, core/component_layout.h; None
     finds them in A, docs/python.md) and ``max_policies`` (G and q_pi are returned up to this
-    many policies, DEFAULT_MAX_POLICIES; above it infer_policies returns (None, None) and only
-    marginal sampling works).
+    many policies, DEFAULT_MAX_POLICIES = 100,000; above it infer_policies returns (None, None)
+    and only marginal sampling works; pass a larger one to get them, as pymdp would).
     """
 
     def __init__(
@@ -214,6 +220,10 @@ class Agent:
                 raise _unsupported("E", "a prior with entries <= 0")
             if np.any(self._E != self._E[0]):
                 E_core = self._E  # a uniform E changes nothing
+                if self.num_policies > self._max_policies:
+                    raise ValueError(f"E: a non-uniform prior needs G of every policy, and "
+                                     f"{self.num_policies} policies exceed max_policies "
+                                     f"({self._max_policies})")
 
         self._model = _ecaif.Model(list(self.A), list(self.B), list(self.C), list(self.D),
                                    E_core, components)
@@ -257,23 +267,23 @@ class Agent:
     @property
     def policies(self):
         """Every policy, a (policy_len, num_factors) int64 array each, in construct_policies
-        order; built on first use. Raises ValueError above max_policies."""
+        order; built on first use. Raises ValueError above POLICY_LIST_LIMIT."""
         if self._policies is None:
-            if self.num_policies > self._max_policies:
-                raise ValueError(f"policies: {self.num_policies} policies exceed max_policies "
-                                 f"({self._max_policies})")
+            if self.num_policies > POLICY_LIST_LIMIT:
+                raise ValueError(f"policies: {self.num_policies} policies exceed "
+                                 f"{POLICY_LIST_LIMIT}, too many to list")
             self._policies = _ecaif.construct_policies(self.num_controls, self._horizon,
-                                                       self._max_policies)
+                                                       POLICY_LIST_LIMIT)
         return self._policies
 
     @property
     def E(self):
         """The prior over policies: the given E, else uniform (built on first use; raises
-        ValueError above max_policies)."""
+        ValueError above POLICY_LIST_LIMIT)."""
         if self._E is None:
-            if self.num_policies > self._max_policies:
-                raise ValueError(f"E: {self.num_policies} policies exceed max_policies "
-                                 f"({self._max_policies})")
+            if self.num_policies > POLICY_LIST_LIMIT:
+                raise ValueError(f"E: {self.num_policies} policies exceed {POLICY_LIST_LIMIT}, "
+                                 f"too many to list")
             self._E = np.full(self.num_policies, 1.0 / self.num_policies)
         return self._E
 
@@ -496,7 +506,7 @@ def _check_policies(policies, num_controls):
         raise ValueError(f"policies: expected (policy_len, {len(num_controls)}) arrays, found "
                          f"shape {first.shape}")
     horizon = int(first.shape[0])
-    expected = _ecaif.construct_policies(num_controls, horizon, DEFAULT_MAX_POLICIES)
+    expected = _ecaif.construct_policies(num_controls, horizon, POLICY_LIST_LIMIT)
     same = len(expected) == len(policies) and all(
         np.shape(p) == e.shape and np.array_equal(np.asarray(p), e)
         for p, e in zip(policies, expected))

@@ -250,10 +250,17 @@ def test_above_max_policies_only_the_marginals_are_computed():
         np.testing.assert_allclose(small.action_marginals[0], full.action_marginals[0],
                                    rtol=0, atol=1e-9)
         np.testing.assert_array_equal(small.sample_action(), full.sample_action())
+    # the lists of one entry per policy are still built, as pymdp builds them
+    assert len(small.policies) == 144 and small.E.shape == (144,)
+    # what needs every policy's q_pi or G refuses, naming max_policies
+    full_mode = ecaif.Agent(A=A, B=B, C=C, D=D, max_policies=100, sampling_mode="full",
+                            policy_len=2)
+    full_mode.infer_states(fixture["steps"][0]["obs"])
+    full_mode.infer_policies()
     with pytest.raises(ValueError, match="max_policies"):
-        small.policies
-    with pytest.raises(ValueError, match="E"):
-        small.E
+        full_mode.sample_action()
+    with pytest.raises(ValueError, match="max_policies"):
+        ecaif.Agent(A=A, B=B, max_policies=100, policy_len=2, E=np.linspace(1.0, 2.0, 144))
 
 
 def test_the_layout_is_found_in_A_or_stated():
