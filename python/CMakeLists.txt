@@ -21,3 +21,17 @@ foreach(source ${ecaif_python_sources})
   get_filename_component(name ${source} NAME)
   configure_file(${source} ${ECAIF_PYTHON_PACKAGE_DIR}/${name} COPYONLY)
 endforeach()
+
+# ecaif._env (python/env_module.cc): a scenario case as an environment for ecaif.make, on the
+# symbolic world, and on MuJoCo when the MuJoCo world library is built.
+pybind11_add_module(ecaif_python_env NO_EXTRAS env_module.cc)
+target_link_libraries(ecaif_python_env PRIVATE ecaif_scenarios ecaif_options)
+set_target_properties(ecaif_scenarios PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(TARGET ecaif_mujoco_world)
+  target_link_libraries(ecaif_python_env PRIVATE ecaif_mujoco_world)
+  target_compile_definitions(ecaif_python_env PRIVATE ECAIF_PYTHON_WITH_MUJOCO=1)
+  set_target_properties(ecaif_mujoco_world ecaif_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
+set_target_properties(ecaif_python_env PROPERTIES
+  OUTPUT_NAME _env
+  LIBRARY_OUTPUT_DIRECTORY ${ECAIF_PYTHON_PACKAGE_DIR})

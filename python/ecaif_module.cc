@@ -238,7 +238,7 @@ PYBIND11_MODULE(_ecaif, m) {
   namespace ep = ecaif::python;
   namespace core = ecaif::core;
   m.doc() = "ecaif's discrete active-inference core (pymdp 0.0.7.1 numpy semantics)";
-  py::register_exception_translator([](std::exception_ptr p) {
+  py::register_local_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const ecaif::io::ModelFileError& e) {
