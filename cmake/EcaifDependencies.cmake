@@ -48,9 +48,11 @@ endif()
 
 # The Python package (python/): Debian's python3-dev and pybind11-dev (python3-pybind11), with
 # numpy and pytest for its tests. Missing ones turn it off quietly (ECAIF_PYTHON_FOUND). The
-# Debian interpreter is preferred, since its numpy is the one scripts/setup installs.
+# Debian interpreter is preferred, since its numpy is the one scripts/setup installs. Sanitizer
+# and fuzzing builds leave it out: an instrumented extension module cannot be loaded by an
+# interpreter that does not load the sanitizer runtime first.
 set(ECAIF_PYTHON_FOUND OFF)
-if(ECAIF_BUILD_PYTHON)
+if(ECAIF_BUILD_PYTHON AND NOT ECAIF_SANITIZE AND NOT ECAIF_FUZZ)
   if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python3_EXECUTABLE /usr/bin/python3)
   endif()
