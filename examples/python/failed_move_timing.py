@@ -62,7 +62,8 @@ def main():
             cpu.append((time.process_time() - c) / 5)
             wall.append((time.perf_counter() - w) / 5)
         print(f"policy_len {policy_len}: built in {built:.2f} s (layout {agent.components}); "
-              f"per decision CPU {np.median(cpu) * 1e3:.2f} ms, wall {np.median(wall) * 1e3:.2f} ms")
+              f"per decision CPU {np.median(cpu) * 1e3:.2f} ms, "
+              f"wall {np.median(wall) * 1e3:.2f} ms")
 
 
 if __name__ == "__main__":
