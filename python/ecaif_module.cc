@@ -267,6 +267,17 @@ PYBIND11_MODULE(_ecaif, m) {
       .def_property_readonly(
           "C", [](const ep::Model& self) { return ep::ToArrays(self.model.C); },
           "The log-preferences, one array per modality (copies).")
+      .def(
+          "with_preferences",
+          [](const ep::Model& self, const std::vector<ep::DenseArray>& C) {
+            auto out = std::make_shared<ep::Model>(self);
+            out->model.C = ep::ToVectors(C, "C");
+            core::ValidateModel(out->model);
+            return out;
+          },
+          py::arg("C"),
+          "A copy of the model with the log-preferences C (one vector per modality); A, B and "
+          "the layout are shared or copied as they are. Raises ValueError on a malformed C.")
       .def_property_readonly(
           "components",
           [](const ep::Model& self) -> std::optional<std::vector<int>> {

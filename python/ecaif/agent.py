@@ -227,6 +227,7 @@ class Agent:
 
         self._model = _ecaif.Model(list(self.A), list(self.B), list(self.C), list(self.D),
                                    E_core, components)
+        self._C_used = [np.array(c) for c in self.C]
 
         # the other settings, stored as pymdp stores them
         self.gamma = gamma
@@ -337,7 +338,9 @@ class Agent:
     def infer_policies(self):
         """Returns (q_pi, G): the posterior over policies and each policy's (negative) expected
         free energy, 1-D float64 arrays in policy order, or (None, None) above max_policies.
-        Also sets q_pi, G and action_marginals (one vector per factor)."""
+        Also sets q_pi, G and action_marginals (one vector per factor). Uses the C the
+        attribute holds now, as pymdp does (a script may change its preferences)."""
+        self._sync_preferences()
         result = _ecaif.infer_policies(self._model, list(self.qs), self._horizon,
                                        float(self.gamma), bool(self.use_utility),
                                        bool(self.use_states_info_gain), self.planner,
@@ -385,6 +388,16 @@ class Agent:
 
     # --- helpers ---
 
+    def _sync_preferences(self):
+        """Gives the core model the C of the attribute when it changed since the last call."""
+        current = _arrays(self.C, "C")
+        if len(current) == len(self._C_used) and all(
+                c.shape == u.shape and np.array_equal(c, u)
+                for c, u in zip(current, self._C_used)):
+            return
+        self._model = self._model.with_preferences(current)
+        self._C_used = [np.array(c) for c in current]
+
     def _sample_marginals(self):
         """One control per factor from the normalised action marginals."""
         marginals = [m / m.sum() for m in self.action_marginals]
@@ -416,7 +429,7 @@ class Agent:
         agent options, `overrides` (Agent arguments) taking precedence, and the file's steps
         (a list of dicts: obs and the reference results the file holds). The model is read
         sparse (the model file's reader, with its layout stated or found), so a model whose
-        dense B would take gigabytes costs what its nonzeros cost; A, B, C, D are then None."""
+        dense B would take gigabytes costs what its nonzeros cost; A and B are then None."""
         model, arguments, steps = _ecaif.load_model_file(str(path))
         arguments.update(overrides)
         agent = cls.__new__(cls)
@@ -433,7 +446,7 @@ class Agent:
         _check_choice("action_selection", arguments.get("action_selection", "deterministic"),
                       ("deterministic", "stochastic"))
         self._model = model
-        self.A = self.B = self.C = self.D = None
+        self.A = self.B = None
         self.num_obs = list(model.num_obs)
         self.num_modalities = len(self.num_obs)
         self.num_states = list(model.num_states)
@@ -466,8 +479,10 @@ class Agent:
         self.reset()
         self.action = None
         self.prev_actions = None
-        # D from the model file, as the first prior
+        # D from the model file, as the first prior, and C, as the preferences
         self.D = _obj_array(model.D)
+        self.C = _obj_array(model.C)
+        self._C_used = [np.array(c) for c in self.C]
 
 
 def _check_choice(name, value, choices):

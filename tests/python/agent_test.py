@@ -269,3 +269,22 @@ def test_the_layout_is_found_in_A_or_stated():
     assert ecaif.Agent(A=A, B=B, components=[11, 12]).components == [11, 12]
     fixture, A, B, C, D, E = load("tmaze_L2")
     assert ecaif.Agent(A=A, B=B).components is None
+
+
+def test_preferences_changed_between_steps_take_effect_as_in_pymdp():
+    # pymdp reads self.C at every infer_policies; so does ecaif.Agent
+    fixture, A, B, C, D, E = load("tmaze_L2")
+    options = agent_arguments(fixture)
+    agent = ecaif.Agent(A=A, B=B, C=C, D=D, **options)
+    obs = fixture["steps"][0]["obs"]
+    agent.infer_states(obs)
+    _, G_before = agent.infer_policies()
+    stronger = [c.copy() for c in C]
+    stronger[1] = 3.0 * stronger[1]  # reward and punishment three times as strong
+    agent.C[1] = stronger[1]
+    _, G_after = agent.infer_policies()
+    reference = ecaif.Agent(A=A, B=B, C=stronger, D=D, **options)
+    reference.infer_states(obs)
+    _, G_reference = reference.infer_policies()
+    np.testing.assert_array_equal(G_after, G_reference)
+    assert np.abs(G_after - G_before).max() > 1e-3
