@@ -5,6 +5,7 @@
 // Bad input throws std::invalid_argument (raised as ValueError).
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -193,6 +194,12 @@ class Environment {
     return ObservationList(sc::ToModelObservation(model_, world_->Observe()));
   }
 
+  // Robot `controller`'s agent-centric model's observation of the world now (its "outside"
+  // value for a point out of its reach).
+  py::list BaselineObservation(int controller) {
+    return ObservationList(sc::ToModelObservation(Baseline(controller), world_->Observe()));
+  }
+
   // The world's observation: grid labels of hands and objects (None when off the grid).
   py::dict WorldState() const {
     const sc::WorldObservation obs = world_->Observe();
@@ -236,14 +243,12 @@ class Environment {
 
   // The EC-AIF model (kind "ecaif", with the current targets) or robot `controller`'s
   // agent-centric model (kind "aif") as dense arrays.
-  py::dict Model(const std::string& kind, int controller) const {
+  py::dict Model(const std::string& kind, int controller) {
     if (kind == "ecaif") return ModelDict(scenario_, model_);
     if (kind != "aif") {
       throw std::invalid_argument("kind: expected \"ecaif\" or \"aif\", found \"" + kind + "\"");
     }
-    sc::ControllerModel baseline = sc::BuildBaselineModel(scenario_, case_, controller);
-    sc::SetTargets(scenario_, targets_, &baseline);
-    return ModelDict(scenario_, baseline);
+    return ModelDict(scenario_, Baseline(controller));
   }
 
   // The last frame rendered (MuJoCo): (H, W, 3) uint8; None before any or without rendering.
@@ -257,6 +262,18 @@ class Environment {
   bool renders() const { return renders_; }
 
  private:
+  // Robot `controller`'s agent-centric model with the current targets, built on first use.
+  // Throws std::invalid_argument for a robot out of range.
+  const sc::ControllerModel& Baseline(int controller) {
+    auto it = baselines_.find(controller);
+    if (it == baselines_.end()) {
+      it = baselines_.emplace(controller, sc::BuildBaselineModel(scenario_, case_, controller))
+               .first;
+    }
+    sc::SetTargets(scenario_, targets_, &it->second);
+    return it->second;
+  }
+
   // Keeps the newest recorded frame, if the world records them.
   void TakeFrame() {
     if (!renders_) return;
@@ -270,6 +287,7 @@ class Environment {
   std::vector<int> targets_;
   std::unique_ptr<sc::World> world_;
   std::vector<std::string> fired_;
+  std::map<int, sc::ControllerModel> baselines_;
   std::optional<sc::WorldFrame> frame_;
   bool renders_ = false;
   int tau_ = 0;
@@ -298,6 +316,7 @@ PYBIND11_MODULE(_env, m) {
       .def("step", &ep::Environment::Step, py::arg("control"))
       .def("observation", &ep::Environment::Observation)
       .def("world_state", &ep::Environment::WorldState)
+      .def("baseline_observation", &ep::Environment::BaselineObservation, py::arg("controller"))
       .def("is_success", &ep::Environment::IsSuccess)
       .def("targets", &ep::Environment::Targets)
       .def("model", &ep::Environment::Model, py::arg("kind"), py::arg("controller"))

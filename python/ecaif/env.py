@@ -54,6 +54,18 @@ class Env:
         targets."""
         return self._env.model(kind, int(controller))
 
+    def observe(self, kind="ecaif", controller=0):
+        """Returns the observation of the world now in model `kind`'s terms: the EC-AIF model's
+        (what reset and step return) or robot `controller`'s agent-centric model's ("aif"),
+        one int per modality (None where missing). An agent-centric agent's action is sent by
+        name: ``env.step(env.action_names.index(model["control_names"][u]))``."""
+        self._check_open()
+        if kind == "ecaif":
+            return self._env.observation()
+        if kind != "aif":
+            raise ValueError(f"kind: expected 'ecaif' or 'aif', found {kind!r}")
+        return self._env.baseline_observation(int(controller))
+
     def reset(self, seed=None, options=None):
         """Starts an episode (the seed of make, or `seed`); returns (obs, info)."""
         self._check_open()

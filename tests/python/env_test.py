@@ -100,3 +100,21 @@ def test_mujoco_renders_the_cell_after_reset():
     assert frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
     assert frame.std() > 0  # not a blank image
     env.close()
+
+
+def test_a_baseline_agent_drives_the_cell_through_its_own_model():
+    env = ecaif.make(PAPER, case="S1a")
+    model = env.model("aif", controller=0)  # UR5e's agent-centric model
+    agent = ecaif.Agent(A=model["A"], B=model["B"], C=model["C"], D=model["D"], policy_len=2)
+    env.reset()
+    for _ in range(10):
+        agent.infer_states(env.observe("aif", controller=0))
+        agent.infer_policies()
+        name = model["control_names"][int(agent.sample_action()[0])]
+        _, reward, terminated, truncated, info = env.step(env.action_names.index(name))
+        if terminated or truncated:
+            break
+    # S1a's target lies in UR5e's reach, so UR5e alone places the object there
+    assert terminated and reward == 1.0
+    with pytest.raises(ValueError, match="kind"):
+        env.observe("optimal")
