@@ -268,5 +268,29 @@ TEST(PlannerPropertiesTest, RejectsBadOptions) {
   EXPECT_THROW(InferPolicies(model, model.D, options), std::invalid_argument);
 }
 
+TEST(TreePlannerTest, WithoutThePolicyListTheNumbersAreTheSame) {
+  // list_policies false leaves PolicyPosterior::policies empty; G, q_pi and the marginals (read
+  // from the policy index) are those of the listed run, bit for bit
+  std::mt19937_64 rng(23);
+  for (int trial = 0; trial < 4; ++trial) {
+    const GenerativeModel model = RandomModel({3, 2}, {3, 2}, {3, 2}, trial % 2 == 0, rng);
+    PlannerOptions options;
+    options.policy_len = 2 + trial % 2;
+    const PolicyPosterior listed = InferPolicies(model, model.D, options);
+    options.list_policies = false;
+    const PolicyPosterior unlisted = InferPolicies(model, model.D, options);
+    ASSERT_EQ(listed.policies.size(), listed.num_policies);
+    EXPECT_TRUE(unlisted.policies.empty());
+    ASSERT_EQ(unlisted.G.size(), listed.G.size());
+    EXPECT_EQ(unlisted.G, listed.G);
+    EXPECT_EQ(unlisted.q_pi, listed.q_pi);
+    ASSERT_EQ(unlisted.action_marginals.size(), listed.action_marginals.size());
+    for (std::size_t f = 0; f < listed.action_marginals.size(); ++f) {
+      EXPECT_EQ(unlisted.action_marginals[f], listed.action_marginals[f]);
+    }
+    EXPECT_EQ(unlisted.first_action_best_G, listed.first_action_best_G);
+  }
+}
+
 }  // namespace
 }  // namespace ecaif::core
