@@ -64,8 +64,8 @@ std::vector<Eigen::VectorXd> ToVectors(const std::vector<DenseArray>& arrays,
   return out;
 }
 
-// Returns A[m] (shape [num_obs, num_states...], C order) as the core's num_obs x joint matrix;
-// sets num_states from the first one.
+// Returns A[m] (shape [num_obs, num_states...], C order) as the core's num_obs x joint matrix,
+// whose columns are the flat joint states (C order).
 core::SparseMatrix LikelihoodMatrix(const DenseArray& a, const std::string& what) {
   if (a.ndim() < 2) {
     throw std::invalid_argument(what + ": expected [num_obs, num_states...], found " +
@@ -118,6 +118,9 @@ std::vector<core::SparseMatrix> TransitionMatrices(const DenseArray& b, const st
   return out;
 }
 
+// Largest number of joint hidden states a model may have (as in model files).
+constexpr std::size_t kMaxJointStates = 10'000'000;
+
 // The generative model as Python holds it: immutable once made.
 struct Model {
   core::GenerativeModel model;
@@ -136,6 +139,15 @@ std::shared_ptr<Model> MakeModel(const std::vector<DenseArray>& A, const std::ve
   if (A[0].ndim() < 2) throw std::invalid_argument("A[0]: expected [num_obs, num_states...]");
   for (py::ssize_t d = 1; d < A[0].ndim(); ++d) {
     model.num_states.push_back(static_cast<int>(A[0].shape(d)));
+  }
+  // the model-file reader's bound, which keeps every index an int
+  std::size_t joint = 1;
+  for (py::ssize_t d = 1; d < A[0].ndim(); ++d) {
+    joint *= static_cast<std::size_t>(A[0].shape(d));
+    if (joint > kMaxJointStates) {
+      throw std::invalid_argument("A[0]: expected at most " + std::to_string(kMaxJointStates) +
+                                  " joint hidden states");
+    }
   }
   for (std::size_t m = 0; m < A.size(); ++m) {
     const std::string what = "A[" + std::to_string(m) + "]";
