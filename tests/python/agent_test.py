@@ -288,3 +288,22 @@ def test_preferences_changed_between_steps_take_effect_as_in_pymdp():
     _, G_reference = reference.infer_policies()
     np.testing.assert_array_equal(G_after, G_reference)
     assert np.abs(G_after - G_before).max() > 1e-3
+
+
+def test_the_constructor_has_pymdps_parameters_in_pymdps_order():
+    import inspect
+    # pymdp 0.0.7.1's Agent.__init__ (pymdp/agent.py): names, order and defaults
+    pymdp = [("A", inspect.Parameter.empty), ("B", inspect.Parameter.empty), ("C", None),
+             ("D", None), ("E", None), ("pA", None), ("pB", None), ("pD", None),
+             ("num_controls", None), ("policy_len", 1), ("inference_horizon", 1),
+             ("control_fac_idx", None), ("policies", None), ("gamma", 16.0), ("alpha", 16.0),
+             ("use_utility", True), ("use_states_info_gain", True),
+             ("use_param_info_gain", False), ("action_selection", "deterministic"),
+             ("sampling_mode", "marginal"), ("inference_algo", "VANILLA"),
+             ("inference_params", None), ("modalities_to_learn", "all"), ("lr_pA", 1.0),
+             ("factors_to_learn", "all"), ("lr_pB", 1.0), ("lr_pD", 1.0), ("use_BMA", True),
+             ("policy_sep_prior", False), ("save_belief_hist", False)]
+    parameters = list(inspect.signature(ecaif.Agent).parameters.values())
+    assert [(p.name, p.default) for p in parameters[:len(pymdp)]] == pymdp
+    # ecaif's own come after, keyword-only
+    assert all(p.kind == inspect.Parameter.KEYWORD_ONLY for p in parameters[len(pymdp):])
