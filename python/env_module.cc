@@ -251,6 +251,20 @@ class Environment {
     return ModelDict(scenario_, Baseline(controller));
   }
 
+  // The log-preferences C of the EC-AIF model (kind "ecaif") or of robot `controller`'s
+  // agent-centric model ("aif") for the current targets: one array per modality.
+  py::list Preferences(const std::string& kind, int controller) {
+    const sc::ControllerModel* model = &model_;
+    if (kind == "aif") {
+      model = &Baseline(controller);
+    } else if (kind != "ecaif") {
+      throw std::invalid_argument("kind: expected \"ecaif\" or \"aif\", found \"" + kind + "\"");
+    }
+    py::list out;
+    for (const auto& c : model->model.C) out.append(py::array_t<double>(c.size(), c.data()));
+    return out;
+  }
+
   // The last frame rendered (MuJoCo): (H, W, 3) uint8; None before any or without rendering.
   py::object Render() const {
     if (!frame_) return py::none();
@@ -320,6 +334,7 @@ PYBIND11_MODULE(_env, m) {
       .def("is_success", &ep::Environment::IsSuccess)
       .def("targets", &ep::Environment::Targets)
       .def("model", &ep::Environment::Model, py::arg("kind"), py::arg("controller"))
+      .def("preferences", &ep::Environment::Preferences, py::arg("kind"), py::arg("controller"))
       .def("render", &ep::Environment::Render)
       .def_property_readonly("timestep", &ep::Environment::timestep)
       .def_property_readonly("case_name", &ep::Environment::case_name)

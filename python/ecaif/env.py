@@ -7,10 +7,10 @@ Actions are the controls of the case's EC-AIF model (``action_names[u]``, e.g.
 value of each component, None when the world cannot see it), so an ``ecaif.Agent`` built on
 ``env.model("ecaif")`` drives the environment directly. The worlds are the project's
 (scenarios/symbolic_world.h, scenarios/mujoco_world.h); the episode follows the case: its
-events fire before the observation of their timestep (a set_target event also rewrites the
-preferences of ``env.model(...)``, which an agent built before it does not see), the reward is
-1.0 on a step after which every targeted object rests on its target, which also terminates the
-episode, and the episode is truncated after the case's T steps.
+events fire before the observation of their timestep (a set_target event rewrites the
+preferences, ``env.preferences()``, which an agent built before it takes as ``agent.C``), the
+reward is 1.0 on a step after which every targeted object rests on its target, which also
+terminates the episode, and the episode is truncated after the case's T steps.
 """
 
 import pathlib
@@ -53,6 +53,13 @@ class Env:
         whose controls are that robot's only). The preferences are those of the current
         targets."""
         return self._env.model(kind, int(controller))
+
+    def preferences(self, kind="ecaif", controller=0):
+        """Returns the log-preferences C of model `kind` ("ecaif" or "aif" for robot
+        `controller`) for the current targets, one float64 array per modality: after a
+        set_target event, ``agent.C = env.preferences()`` gives an agent the new target."""
+        self._check_open()
+        return self._env.preferences(kind, int(controller))
 
     def observe(self, kind="ecaif", controller=0):
         """Returns the observation of the world now in model `kind`'s terms: the EC-AIF model's

@@ -118,3 +118,24 @@ def test_a_baseline_agent_drives_the_cell_through_its_own_model():
     assert terminated and reward == 1.0
     with pytest.raises(ValueError, match="kind"):
         env.observe("optimal")
+
+
+def test_a_set_target_event_reaches_an_agent_through_its_preferences():
+    # S1c: target P12, changed to P5 after the first timestep
+    env = ecaif.make(PAPER, case="S1c")
+    model = env.model("ecaif")
+    agent = ecaif.Agent(A=model["A"], B=model["B"], C=model["C"], D=model["D"], policy_len=4)
+    obs, info = env.reset()
+    assert info["targets"] == ["P12"]
+    events = []
+    for _ in range(10):
+        agent.infer_states(obs)
+        agent.infer_policies()
+        obs, reward, terminated, truncated, info = env.step(agent.sample_action())
+        if info["events"]:
+            events += info["events"]
+            agent.C = env.preferences()
+        if terminated or truncated:
+            break
+    assert events == ["set_target object P5"] and info["targets"] == ["P5"]
+    assert terminated and info["objects"]["object"] == "P5"
