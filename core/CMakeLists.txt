@@ -9,6 +9,8 @@ add_library(ecaif_core
   maths.cc
   planner.cc
   planners/enumerate.cc
+  planners/sophisticated.cc
+  planners/sophisticated_reference.cc
   planners/tree.cc
   policies.cc
 )

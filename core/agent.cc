@@ -15,7 +15,9 @@ Decision Decide(const GenerativeModel& model, const AgentOptions& options,
   Decision decision;
   decision.prior = EmpiricalPrior(model, beliefs);
   decision.qs = InferStates(model, obs, decision.prior, options.inference);
-  decision.policies = InferPolicies(model, decision.qs, options.planner);
+  PlannerOptions planner = options.planner;
+  planner.si.inference = options.inference;  // sophisticated inference infers as the agent does
+  decision.policies = InferPolicies(model, decision.qs, planner);
   decision.action_probabilities =
       ActionProbabilities(decision.policies.action_marginals, options.alpha);
   decision.action = SelectAction(decision.policies.action_marginals, options.selection,

@@ -45,7 +45,10 @@ struct Decision {
 };
 
 // Runs one decision on `obs` and returns it; the caller stores qs and action into its
-// AgentBeliefs (see Remember). Draws from `rng` only in stochastic mode.
+// AgentBeliefs (see Remember). Draws from `rng` only in stochastic mode. With a sophisticated
+// planner kind (options.planner.kind, e.g. a model file's agent.sophisticated), the policies
+// come from sophisticated inference (core/sophisticated.h), whose searched outcomes are inferred
+// with options.inference.
 Decision Decide(const GenerativeModel& model, const AgentOptions& options,
                 const AgentBeliefs& beliefs, const Observation& obs, Rng& rng);
 

@@ -7,17 +7,35 @@
 
 #include "core/maths.h"
 #include "core/planners/common.h"
+#include "core/sophisticated.h"
 
 namespace ecaif::core {
 
 std::string PlannerName(PlannerKind kind) {
-  return kind == PlannerKind::kEnumerate ? "enumerate" : "tree";
+  switch (kind) {
+    case PlannerKind::kEnumerate:
+      return "enumerate";
+    case PlannerKind::kTree:
+      return "tree";
+    case PlannerKind::kSophisticatedPymdp:
+      return "si_pymdp";
+    case PlannerKind::kSophisticated:
+      return "si";
+  }
+  return "tree";
 }
 
 PlannerKind ParsePlannerKind(const std::string& name) {
   if (name == "enumerate") return PlannerKind::kEnumerate;
   if (name == "tree") return PlannerKind::kTree;
-  throw std::invalid_argument("planner is '" + name + "', expected 'enumerate' or 'tree'");
+  if (name == "si_pymdp") return PlannerKind::kSophisticatedPymdp;
+  if (name == "si") return PlannerKind::kSophisticated;
+  throw std::invalid_argument("planner is '" + name +
+                              "', expected 'enumerate', 'tree', 'si_pymdp' or 'si'");
+}
+
+bool IsSophisticated(PlannerKind kind) {
+  return kind == PlannerKind::kSophisticatedPymdp || kind == PlannerKind::kSophisticated;
 }
 
 PolicyPosterior InferPolicies(const GenerativeModel& model, const Belief& qs,
@@ -26,6 +44,7 @@ PolicyPosterior InferPolicies(const GenerativeModel& model, const Belief& qs,
     throw std::invalid_argument("policy_len is " + std::to_string(options.policy_len) +
                                 ", expected >= 1");
   }
+  if (IsSophisticated(options.kind)) return InferPoliciesSophisticated(model, qs, options);
   if (!(options.prune_mass >= 0.0 && options.prune_mass < 1.0)) {
     throw std::invalid_argument("prune_mass is " + std::to_string(options.prune_mass) +
                                 ", expected a value in [0, 1)");

@@ -7,6 +7,9 @@
 //  - kTree (core/planners/tree.cc): the policy tree evaluated once per shared prefix, with
 //    memoised subtrees whose predicted beliefs coincide, and log-sum-exp accumulation of the
 //    marginals; deep horizons without enumerating leaves.
+// Two more plan by sophisticated inference, a search over actions and the outcomes they may
+// bring (core/sophisticated.h): kSophisticatedPymdp, pymdp.legacy 1.0.2's, and kSophisticated,
+// the same search with the agent's gamma and a policy window relative to the best action.
 
 #include <cstddef>
 #include <string>
@@ -14,17 +17,49 @@
 #include <vector>
 
 #include "core/generative_model.h"
+#include "core/inference.h"
 #include "core/policies.h"
 
 namespace ecaif::core {
 
-enum class PlannerKind { kEnumerate, kTree };
+enum class PlannerKind { kEnumerate, kTree, kSophisticatedPymdp, kSophisticated };
 
-// Returns "enumerate" or "tree".
+// Returns "enumerate", "tree", "si_pymdp" or "si".
 std::string PlannerName(PlannerKind kind);
 
-// Parses "enumerate" or "tree"; throws std::invalid_argument otherwise.
+// Parses "enumerate", "tree", "si_pymdp" or "si"; throws std::invalid_argument otherwise.
 PlannerKind ParsePlannerKind(const std::string& name);
+
+// Returns true for the sophisticated-inference planners (kSophisticatedPymdp, kSophisticated).
+bool IsSophisticated(PlannerKind kind);
+
+// The settings of sophisticated inference (core/sophisticated.h), with pymdp.legacy's names and
+// defaults (Agent's si_* arguments). Used only by the two sophisticated planners.
+struct SophisticatedOptions {
+  // Depth of the search in steps (pymdp si_horizon), >= 1: every node scores each one-step
+  // policy; nodes at depth < horizon - 1 also search the outcomes of the policies they keep.
+  int horizon = 3;
+  // kSophisticatedPymdp: a policy is searched when its q (softmax of the node's one-step G at
+  // gamma 1) is >= this absolute threshold (pymdp si_policy_prune_threshold), in [0, 1].
+  double policy_prune_threshold = 1.0 / 16.0;
+  // Both: a joint outcome is searched when the product of its per-modality predicted
+  // probabilities is >= this (pymdp si_state_prune_threshold), in [0, 1]. The skipped mass is
+  // not renormalised.
+  double state_prune_threshold = 1.0 / 16.0;
+  // Both: subtracted from the G of a policy that is not searched at a node of depth
+  // < horizon - 1 (pymdp si_prune_penalty), >= 0.
+  double prune_penalty = 512.0;
+  // kSophisticated: a policy is searched when its q (softmax of the node's one-step G at the
+  // agent's gamma) is >= max q / window, so the best policy always is; >= 1 (infinity keeps
+  // every policy).
+  double window = 16.0;
+  // The state inference of each searched outcome (pymdp passes the agent's inference_params;
+  // core::Decide sets this from AgentOptions::inference).
+  InferenceOptions inference;
+  // Run the reference recursion (core/planners/sophisticated_reference.cc: dense beliefs, every
+  // outcome enumerated, no memo) instead of the fast search; equal within 1e-9.
+  bool reference = false;
+};
 
 struct PlannerOptions {
   // Planning horizon in steps (pymdp policy_len), >= 1.
@@ -64,6 +99,8 @@ struct PlannerOptions {
   // leave a one-factor current belief with an eighth of its states or more (CutLeavesDense)
   // saves nothing, so such a decision is planned exactly (PolicyPosterior::cut false).
   double prune_mass = 0.0;
+  // The sophisticated planners' settings (kind kSophisticatedPymdp or kSophisticated only).
+  SophisticatedOptions si;
 };
 
 // The result of policy inference for one decision.
@@ -82,7 +119,8 @@ struct PolicyPosterior {
   Eigen::VectorXd first_action_log_q;
   // action_marginals[f][u]: summed q(pi) of the policies whose first action for factor f is u.
   std::vector<Eigen::VectorXd> action_marginals;
-  // Tree planner statistics: distinct predicted beliefs evaluated, memo hits.
+  // Tree planner statistics: distinct predicted beliefs evaluated, memo hits. Sophisticated
+  // planners: nodes (beliefs at a depth) scored, and nodes found in the memo instead.
   std::size_t nodes_evaluated = 0;
   std::size_t memo_hits = 0;
   // Tree planner: true when the dense walk evaluated the tree (beliefs on the memo_tolerance
@@ -97,7 +135,8 @@ struct PolicyPosterior {
 // Throws std::invalid_argument on inconsistent sizes (E of the wrong length, policy_len < 1,
 // prune_mass outside [0, 1))
 // and when kEnumerate would exceed 10 million policies. A non-uniform E requires kEnumerate
-// or a materialisable tree (the tree planner then falls back to enumeration).
+// or a materialisable tree (the tree planner then falls back to enumeration). The
+// sophisticated kinds run InferPoliciesSophisticated (core/sophisticated.h; policy_len 1).
 PolicyPosterior InferPolicies(const GenerativeModel& model, const Belief& qs,
                               const PlannerOptions& options);
 

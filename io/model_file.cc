@@ -254,6 +254,49 @@ void ReadTransitions(const Reader& reader, const json& list, core::GenerativeMod
   }
 }
 
+// Reads pymdp.legacy's sophisticated-inference keys of the file's "agent" object into
+// `options` (docs/model-files.md): sophisticated, si_horizon, si_policy_prune_threshold,
+// si_state_prune_threshold, si_prune_penalty, and this project's si_window. sophisticated true
+// selects the kSophisticatedPymdp planner, which needs policy_len 1.
+void ReadSophisticated(const Reader& reader, const json& agent, core::AgentOptions& options) {
+  const auto get = [&](const char* key) -> const json* {
+    const auto it = agent.find(key);
+    return it == agent.end() ? nullptr : &*it;
+  };
+  core::SophisticatedOptions& si = options.planner.si;
+  if (const json* v = get("si_horizon")) {
+    si.horizon = static_cast<int>(reader.Integer(*v, "agent.si_horizon"));
+    if (si.horizon < 1) reader.Fail("agent.si_horizon", "expected >= 1, found ", si.horizon);
+  }
+  const auto probability = [&](const char* key, double& target) {
+    if (const json* v = get(key)) {
+      target = reader.Number(*v, std::string("agent.") + key);
+      if (!(target >= 0.0 && target <= 1.0)) {
+        reader.Fail(std::string("agent.") + key, "expected a value in [0, 1], found ", target);
+      }
+    }
+  };
+  probability("si_policy_prune_threshold", si.policy_prune_threshold);
+  probability("si_state_prune_threshold", si.state_prune_threshold);
+  if (const json* v = get("si_prune_penalty")) {
+    si.prune_penalty = reader.Number(*v, "agent.si_prune_penalty");
+    if (si.prune_penalty < 0.0)
+      reader.Fail("agent.si_prune_penalty", "expected >= 0, found ", si.prune_penalty);
+  }
+  if (const json* v = get("si_window")) {
+    si.window = reader.Number(*v, "agent.si_window");
+    if (si.window < 1.0) reader.Fail("agent.si_window", "expected >= 1, found ", si.window);
+  }
+  if (const json* v = get("sophisticated"); v && reader.Boolean(*v, "agent.sophisticated")) {
+    if (options.planner.policy_len != 1) {
+      reader.Fail("agent.policy_len", "expected 1 with agent.sophisticated (the search plans ",
+                  "one action per step to a depth of agent.si_horizon), found ",
+                  options.planner.policy_len);
+    }
+    options.planner.kind = core::PlannerKind::kSophisticatedPymdp;
+  }
+}
+
 // Fills the agent options from the file's "agent" object.
 core::AgentOptions ReadAgent(const Reader& reader, const json& agent,
                              const core::GenerativeModel& model) {
@@ -309,6 +352,7 @@ core::AgentOptions ReadAgent(const Reader& reader, const json& agent,
       }
     }
   }
+  ReadSophisticated(reader, agent, options);
   return options;
 }
 

@@ -22,14 +22,14 @@ nlohmann::json ToJson(const std::vector<Eigen::VectorXd>& vectors) {
 
 nlohmann::json RunInfer(const io::ModelFile& file, const InferRequest& request) {
   core::AgentOptions options = file.options;
-  options.planner.kind = request.planner;
+  if (request.planner) options.planner.kind = *request.planner;
   if (request.full)
     options.planner.max_materialized_policies = std::numeric_limits<std::size_t>::max();
   core::Rng rng(request.seed);
 
   nlohmann::json out;
   out["name"] = file.name;
-  out["planner"] = core::PlannerName(request.planner);
+  out["planner"] = core::PlannerName(options.planner.kind);
   out["steps"] = nlohmann::json::array();
   core::AgentBeliefs beliefs;
   for (const io::ModelFileStep& step : file.steps) {
@@ -56,19 +56,23 @@ nlohmann::json RunInfer(const io::ModelFile& file, const InferRequest& request) 
 
 void AddInferCommand(CLI::App& app, int& exit_code) {
   auto request = std::make_shared<InferRequest>();
-  auto planner = std::make_shared<std::string>("tree");
+  auto planner = std::make_shared<std::string>();
   CLI::App* command = app.add_subcommand(
       "infer", "Run a model file (ecaif-aif-fixture/1 JSON) step by step and print JSON results");
   command
       ->add_option("FILE", request->path,
                    "Model file: generative model, agent options, observations")
       ->required();
-  command->add_option("--planner", *planner, "Policy inference: tree (default) or enumerate")
-      ->check(CLI::IsMember({"tree", "enumerate"}));
+  command
+      ->add_option("--planner", *planner,
+                   "Policy inference: tree, enumerate, si_pymdp (pymdp.legacy's sophisticated "
+                   "inference) or si (sophisticated inference in depth); default: the file's "
+                   "(si_pymdp when agent.sophisticated is true, tree otherwise)")
+      ->check(CLI::IsMember({"tree", "enumerate", "si_pymdp", "si"}));
   command->add_flag("--full", request->full, "Print G and q_pi even above 100000 policies");
   command->add_option("--seed", request->seed, "Seed for stochastic action selection");
   command->callback([request, planner, &exit_code]() {
-    request->planner = core::ParsePlannerKind(*planner);
+    if (!planner->empty()) request->planner = core::ParsePlannerKind(*planner);
     try {
       const io::ModelFile file = io::LoadModelFile(request->path);
       std::cout << RunInfer(file, *request).dump() << '\n';

@@ -2,6 +2,7 @@
 
 // `ecaif infer FILE.json`: runs a model file's agent step by step and prints its results.
 
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -14,7 +15,8 @@ namespace ecaif::bench {
 // Options of one `ecaif infer` run.
 struct InferRequest {
   std::string path;  // the model file
-  core::PlannerKind planner = core::PlannerKind::kTree;
+  // The policy inference; unset: the file's (tree, or si_pymdp with agent.sophisticated).
+  std::optional<core::PlannerKind> planner;
   bool full = false;            // print q_pi and G even above 100000 policies
   unsigned long long seed = 0;  // seeds stochastic selection
 };

@@ -22,6 +22,10 @@
 //    every decision of the paper's six cases with agent.a_noise = {0, 0.01, 0.05, 0.2}[noise],
 //    `seeds` seeds each, observation noise obs_noise_pct %: shares of the same action (and of
 //    the same action or an exact tie), the largest errors, and the time of both planners.
+//  - BM_SIFirstDecision/noise/H/in_depth: the first decision of S1b by sophisticated inference
+//    (policy_len 1, si_horizon H) with agent.a_noise = {0, 0.01, 0.05, 0.2}[noise]: pymdp's
+//    search (in_depth 0, planner si_pymdp) or the search in depth (1, planner si, window 16);
+//    counters: nodes searched, memo hits, and the chosen action's marginal.
 
 #include <sys/resource.h>
 
@@ -395,6 +399,26 @@ void BM_MergedBeliefs(benchmark::State& state) {
   state.counters["peak_MB"] = PeakResidentMegabytes();
 }
 
+void BM_SIFirstDecision(benchmark::State& state) {
+  const sc::Scenario scenario = Paper(kNoise[state.range(0)], 1);
+  const auto [model, obs] = FirstStep(scenario, sc::FindCase(scenario, "S1b"));
+  core::AgentOptions options = sc::MakeAgentOptions(scenario.agent);
+  options.planner.kind = state.range(2) == 0 ? core::PlannerKind::kSophisticatedPymdp
+                                             : core::PlannerKind::kSophisticated;
+  options.planner.si.horizon = static_cast<int>(state.range(1));
+  core::Rng rng(0);
+  core::Decision decision;
+  for (auto _ : state) {
+    decision = core::Decide(model.model, options, {}, obs, rng);
+    benchmark::DoNotOptimize(decision.action);
+  }
+  state.counters["nodes"] = static_cast<double>(decision.policies.nodes_evaluated);
+  state.counters["memo_hits"] = static_cast<double>(decision.policies.memo_hits);
+  state.counters["action_q"] =
+      decision.policies.q_pi[static_cast<Eigen::Index>(decision.joint_action)];
+  state.counters["peak_MB"] = PeakResidentMegabytes();
+}
+
 // Exact tree at every horizon (policy_len 8 only without noise: with it the distinct beliefs
 // number in the millions), enumeration at 1 and 2, the approximate mode at 4.
 void PaperArguments(benchmark::internal::Benchmark* b) {
@@ -456,5 +480,17 @@ BENCHMARK(BM_Grid60FirstDecision)
     ->ArgNames({"L", "tail_e10"})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+
+BENCHMARK(BM_SIFirstDecision)
+    ->Args({2, 3, 0})
+    ->Args({0, 3, 0})
+    ->Args({2, 2, 1})
+    ->Args({2, 3, 1})
+    ->Args({2, 4, 1})
+    ->Args({2, 6, 1})
+    ->Args({0, 4, 1})
+    ->Args({0, 8, 1})
+    ->ArgNames({"noise", "H", "in_depth"})
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -7,4 +7,5 @@ ecaif_add_test(ecaif_core_tests
     inference_test.cc
     component_layout_test.cc
     maths_test.cc
+    sophisticated_test.cc
   LIBS ecaif_core ecaif_io)

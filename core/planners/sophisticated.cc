@@ -1,0 +1,428 @@
+// The fast sophisticated-inference search (core/sophisticated.h) and the pieces both searches
+// share. The recursion is the reference's; what differs is how a node is scored and how often:
+//  - a policy's predicted belief is B qs through the sparse B; with a component layout its
+//    predicted outcomes, its thresholded outcomes and its per-modality information gain come
+//    from the marginals of the layout's components (one pass over the joint belief), and an
+//    outcome's likelihood is a product of one layout entry per modality;
+//  - the joint outcomes are walked modality by modality, a branch left as soon as its partial
+//    product, times the largest probabilities the later modalities can contribute, falls below
+//    the state threshold, so the outcomes the search drops are never built;
+//  - every node's value q . G is kept in a memo keyed on its depth and its belief (a 128-bit
+//    hash of every entry's bits, or of every entry on the memo_tolerance grid in
+//    kSophisticated), so equal beliefs met again are searched once.
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "common/seed.h"
+#include "core/component_layout.h"
+#include "core/expected_free_energy.h"
+#include "core/inference.h"
+#include "core/maths.h"
+#include "core/planners/sophisticated_common.h"
+#include "core/sophisticated.h"
+
+namespace ecaif::core {
+
+double ModalityInfoGain(const GenerativeModel& model, const Eigen::VectorXd& joint, std::size_t m) {
+  const double threshold = InfoGainThreshold();
+  const SparseMatrix& a = model.A[m];
+  Eigen::VectorXd predicted = Eigen::VectorXd::Zero(model.num_obs[m]);
+  double expected_log_likelihood = 0.0;
+  bool any = false;
+  for (Eigen::Index s = 0; s < joint.size(); ++s) {
+    const double q = joint[s];
+    if (!(q > threshold)) continue;
+    any = true;
+    double negative_entropy = 0.0;
+    for (SparseMatrix::InnerIterator it(a, s); it; ++it) {
+      negative_entropy += it.value() * std::log(it.value() + threshold);
+      predicted[it.row()] += q * it.value();
+    }
+    expected_log_likelihood += q * negative_entropy;
+  }
+  if (!any) return 0.0;
+  return expected_log_likelihood - predicted.dot(LogStable(predicted));
+}
+
+namespace planners {
+
+void ValidateSophisticated(const GenerativeModel& model, const PlannerOptions& options) {
+  const SophisticatedOptions& si = options.si;
+  const auto fail = [](const std::string& message) {
+    throw std::invalid_argument("sophisticated inference: " + message);
+  };
+  if (!IsSophisticated(options.kind)) fail("planner is '" + PlannerName(options.kind) + "'");
+  if (options.policy_len != 1) {
+    fail("policy_len is " + std::to_string(options.policy_len) +
+         ", expected 1 (the search plans one action per step; its depth is si_horizon)");
+  }
+  if (si.horizon < 1) fail("si_horizon is " + std::to_string(si.horizon) + ", expected >= 1");
+  if (!(si.policy_prune_threshold >= 0.0 && si.policy_prune_threshold <= 1.0)) {
+    fail("si_policy_prune_threshold is " + std::to_string(si.policy_prune_threshold) +
+         ", expected a value in [0, 1]");
+  }
+  if (!(si.state_prune_threshold >= 0.0 && si.state_prune_threshold <= 1.0)) {
+    fail("si_state_prune_threshold is " + std::to_string(si.state_prune_threshold) +
+         ", expected a value in [0, 1]");
+  }
+  if (!(si.prune_penalty >= 0.0 && std::isfinite(si.prune_penalty))) {
+    fail("si_prune_penalty is " + std::to_string(si.prune_penalty) +
+         ", expected a finite value >= 0");
+  }
+  if (!(si.window >= 1.0)) {
+    fail("si_window is " + std::to_string(si.window) + ", expected >= 1");
+  }
+  if (model.A.size() != model.num_obs.size() || model.B.size() != model.num_states.size()) {
+    fail("the model's A or B does not match its sizes");
+  }
+}
+
+double SearchGamma(const PlannerOptions& options) {
+  return options.kind == PlannerKind::kSophisticatedPymdp ? 1.0 : options.gamma;
+}
+
+bool IsSearched(const Eigen::VectorXd& q, Eigen::Index pi, const PlannerOptions& options) {
+  if (options.kind == PlannerKind::kSophisticatedPymdp) {
+    return q[pi] >= options.si.policy_prune_threshold;
+  }
+  return q[pi] >= q.maxCoeff() / options.si.window;
+}
+
+std::vector<Action> StepActions(const GenerativeModel& model) {
+  const std::vector<int> num_controls = NumControls(model);
+  std::vector<Action> actions;
+  for (std::size_t a = 0; a < NumJointActions(num_controls); ++a) {
+    actions.push_back(JointAction(num_controls, a));
+  }
+  return actions;
+}
+
+PolicyPosterior FinishSophisticated(const GenerativeModel& model, Eigen::VectorXd G,
+                                    Eigen::VectorXd q, Eigen::VectorXd utility,
+                                    Eigen::VectorXd info_gain) {
+  const std::vector<int> num_controls = NumControls(model);
+  PolicyPosterior posterior;
+  posterior.policies = ConstructPolicies(num_controls, 1);
+  posterior.num_policies = posterior.policies.size();
+  posterior.first_action_best_G = G;
+  posterior.first_action_log_q = q.array().log().matrix();
+  posterior.action_marginals.clear();
+  for (int n : num_controls) posterior.action_marginals.push_back(Eigen::VectorXd::Zero(n));
+  for (std::size_t p = 0; p < posterior.num_policies; ++p) {
+    for (std::size_t f = 0; f < num_controls.size(); ++f) {
+      posterior.action_marginals[f][posterior.policies[p].at(0, static_cast<int>(f))] +=
+          q[static_cast<Eigen::Index>(p)];
+    }
+  }
+  for (auto& marginal : posterior.action_marginals) marginal /= marginal.sum();
+  posterior.G = std::move(G);
+  posterior.q_pi = std::move(q);
+  posterior.utility = std::move(utility);
+  posterior.info_gain = std::move(info_gain);
+  return posterior;
+}
+
+}  // namespace planners
+
+namespace {
+
+// A 128-bit memo key: two independent 64-bit hashes of a node's depth and belief.
+struct Key {
+  std::uint64_t a = 0;
+  std::uint64_t b = 0;
+  bool operator==(const Key& other) const { return a == other.a && b == other.b; }
+};
+
+struct KeyHash {
+  std::size_t operator()(const Key& key) const { return static_cast<std::size_t>(key.a); }
+};
+
+// One policy's step at a node: its predicted belief and outcomes, and its one-step terms.
+struct Step {
+  Belief qs;
+  std::vector<Eigen::VectorXd> outcomes;  // [m]: qo[m] = A[m] qs, over every state
+  double utility = 0.0;
+  double info_gain = 0.0;
+};
+
+// What the search of one node returns (see core/sophisticated.h, step 4).
+struct NodeResult {
+  Eigen::VectorXd G;
+  Eigen::VectorXd q;
+  Eigen::VectorXd utility;
+  Eigen::VectorXd info_gain;
+};
+
+class FastSearch {
+ public:
+  FastSearch(const GenerativeModel& model, const PlannerOptions& options)
+      : model_(model),
+        options_(options),
+        gamma_(planners::SearchGamma(options)),
+        grid_inverse_(options.kind == PlannerKind::kSophisticated && options.memo_tolerance > 0.0
+                          ? 1.0 / options.memo_tolerance
+                          : 0.0),
+        actions_(planners::StepActions(model)),
+        log_preferences_(LogPreferences(model)),
+        layout_(model.layout.get()) {
+    const std::size_t num_modalities = model.A.size();
+    if (layout_ != nullptr) {
+      // per modality and component value: sum_o a log(a + exp(-16)) of its likelihood column
+      for (std::size_t m = 0; m < num_modalities; ++m) {
+        const SparseMatrix& a = layout_->likelihood[m];
+        Eigen::VectorXd ell = Eigen::VectorXd::Zero(a.cols());
+        for (Eigen::Index k = 0; k < a.cols(); ++k) {
+          for (SparseMatrix::InnerIterator it(a, k); it; ++it) {
+            ell[k] += it.value() * std::log(it.value() + InfoGainThreshold());
+          }
+        }
+        value_log_likelihood_.push_back(std::move(ell));
+        marginals_.emplace_back(Eigen::VectorXd::Zero(layout_->sizes[m]));
+        kept_marginals_.emplace_back(Eigen::VectorXd::Zero(layout_->sizes[m]));
+      }
+    } else {
+      // per modality and flat joint state: the same term of A[m]'s column
+      const auto num_states = static_cast<Eigen::Index>(NumJointStates(model.num_states));
+      for (std::size_t m = 0; m < num_modalities; ++m) {
+        Eigen::VectorXd ell = Eigen::VectorXd::Zero(num_states);
+        for (Eigen::Index s = 0; s < num_states; ++s) {
+          for (SparseMatrix::InnerIterator it(model.A[m], s); it; ++it) {
+            ell[s] += it.value() * std::log(it.value() + InfoGainThreshold());
+          }
+        }
+        state_log_likelihood_.push_back(std::move(ell));
+      }
+    }
+  }
+
+  // Searches the node of belief `qs` at depth `n`: steps 1 to 4 of core/sophisticated.h.
+  NodeResult Search(const Belief& qs, int n) {
+    ++nodes_;
+    const auto num_policies = static_cast<Eigen::Index>(actions_.size());
+    NodeResult result;
+    result.G.resize(num_policies);
+    result.utility.resize(num_policies);
+    result.info_gain.resize(num_policies);
+    std::vector<Step> steps(actions_.size());
+    for (Eigen::Index pi = 0; pi < num_policies; ++pi) {
+      Step& step = steps[static_cast<std::size_t>(pi)];
+      Score(qs, actions_[static_cast<std::size_t>(pi)], step);
+      result.utility[pi] = step.utility;
+      result.info_gain[pi] = step.info_gain;
+      result.G[pi] = step.utility + step.info_gain;
+    }
+    const Eigen::VectorXd q = Softmax(gamma_ * result.G);
+    if (n < options_.si.horizon - 1) {
+      for (Eigen::Index pi = 0; pi < num_policies; ++pi) {
+        if (!planners::IsSearched(q, pi, options_)) {
+          result.G[pi] -= options_.si.prune_penalty;
+          continue;
+        }
+        result.G[pi] += SearchedValue(steps[static_cast<std::size_t>(pi)], n);
+      }
+    }
+    result.q = Softmax(gamma_ * result.G);
+    return result;
+  }
+
+  std::size_t nodes() const { return nodes_; }
+  std::size_t memo_hits() const { return memo_hits_; }
+
+ private:
+  // Fills `step` with the prediction of `qs` under `action` and its one-step terms.
+  void Score(const Belief& qs, const Action& action, Step& step) {
+    step.qs = PredictStates(model_, qs, action);
+    const Eigen::VectorXd* joint = &step.qs[0];
+    if (step.qs.size() > 1) {
+      joint_ = JointBelief(step.qs);
+      joint = &joint_;
+    }
+    const double threshold = InfoGainThreshold();
+    const std::size_t num_modalities = model_.A.size();
+    step.outcomes.resize(num_modalities);
+    step.info_gain = 0.0;
+    if (layout_ != nullptr) {
+      // the components' marginals over every state and over the states above exp(-16)
+      for (std::size_t m = 0; m < num_modalities; ++m) {
+        marginals_[m].setZero();
+        kept_marginals_[m].setZero();
+      }
+      const int* values = layout_->values.data();
+      for (Eigen::Index s = 0; s < joint->size(); ++s) {
+        const double q = (*joint)[s];
+        const int* v = values + static_cast<std::size_t>(s) * num_modalities;
+        for (std::size_t m = 0; m < num_modalities; ++m) marginals_[m][v[m]] += q;
+        if (q > threshold) {
+          for (std::size_t m = 0; m < num_modalities; ++m) kept_marginals_[m][v[m]] += q;
+        }
+      }
+      for (std::size_t m = 0; m < num_modalities; ++m) {
+        step.outcomes[m] = layout_->likelihood[m] * marginals_[m];
+        if (kept_marginals_[m].sum() == 0.0) continue;
+        const Eigen::VectorXd kept = layout_->likelihood[m] * kept_marginals_[m];
+        step.info_gain +=
+            kept_marginals_[m].dot(value_log_likelihood_[m]) - kept.dot(LogStable(kept));
+      }
+    } else {
+      for (std::size_t m = 0; m < num_modalities; ++m) {
+        const SparseMatrix& a = model_.A[m];
+        step.outcomes[m] = a * (*joint);
+        Eigen::VectorXd kept = Eigen::VectorXd::Zero(model_.num_obs[m]);
+        double expected_log_likelihood = 0.0;
+        bool any = false;
+        for (Eigen::Index s = 0; s < joint->size(); ++s) {
+          const double q = (*joint)[s];
+          if (!(q > threshold)) continue;
+          any = true;
+          expected_log_likelihood += q * state_log_likelihood_[m][s];
+          for (SparseMatrix::InnerIterator it(a, s); it; ++it) kept[it.row()] += q * it.value();
+        }
+        if (any) step.info_gain += expected_log_likelihood - kept.dot(LogStable(kept));
+      }
+    }
+    step.utility = ExpectedUtility(step.outcomes, log_preferences_);
+  }
+
+  // Returns sum over the joint outcomes k of `step` with probability p >= state_prune_threshold
+  // of p times the value (q . G) of the node after observing k, at depth n + 1.
+  double SearchedValue(const Step& step, int n) {
+    const std::size_t num_modalities = step.outcomes.size();
+    // bound[m]: the largest product the modalities m.. can contribute (at least 1 per modality,
+    // with room for rounding), so a partial product times it bounds every completion
+    std::vector<double> bound(num_modalities + 1, 1.0);
+    for (std::size_t m = num_modalities; m-- > 0;) {
+      bound[m] = bound[m + 1] * std::max(1.0, step.outcomes[m].maxCoeff()) * (1.0 + 1e-12);
+    }
+    const double threshold = options_.si.state_prune_threshold;
+    double total = 0.0;
+    Observation k(num_modalities, 0);
+    std::vector<double> partial(num_modalities + 1, 1.0);
+    // depth-first over the modalities, values in increasing order: the reference's order
+    std::size_t m = 0;
+    k[0] = -1;
+    while (true) {
+      // advance modality m to its next value that can still reach the threshold
+      const Eigen::VectorXd& qo = step.outcomes[m];
+      int value = k[m] + 1;
+      while (value < qo.size() && partial[m] * qo[value] * bound[m + 1] < threshold) ++value;
+      if (value >= qo.size()) {
+        if (m == 0) break;
+        --m;
+        continue;
+      }
+      k[m] = value;
+      partial[m + 1] = partial[m] * qo[value];
+      if (m + 1 < num_modalities) {
+        ++m;
+        k[m] = -1;
+        continue;
+      }
+      const double probability = partial[num_modalities];
+      if (probability < threshold) continue;
+      total += Value(Posterior(step.qs, k), n + 1) * probability;
+    }
+    return total;
+  }
+
+  // Returns the posterior after observing `k` (every modality) with prior `prior`, as
+  // InferStates computes it; through the layout's likelihood entries for one factor.
+  Belief Posterior(const Belief& prior, const Observation& k) {
+    if (layout_ == nullptr || prior.size() != 1) {
+      return InferStates(model_, k, prior, options_.si.inference);
+    }
+    const std::size_t num_modalities = k.size();
+    const Eigen::Index num_states = prior[0].size();
+    likelihood_.setOnes(num_states);
+    const int* values = layout_->values.data();
+    for (std::size_t m = 0; m < num_modalities; ++m) {
+      const Eigen::MatrixXd& a = layout_->dense_likelihood[m];
+      for (Eigen::Index s = 0; s < num_states; ++s) {
+        likelihood_[s] *= a(k[m], values[static_cast<std::size_t>(s) * num_modalities + m]);
+      }
+    }
+    return {Softmax(LogStable(likelihood_) + LogStable(prior[0]))};
+  }
+
+  // Returns q . G of the node of `qs` at depth `n`, from the memo when it was searched before.
+  double Value(const Belief& qs, int n) {
+    const Key key = Hash(qs, n);
+    const auto found = memo_.find(key);
+    if (found != memo_.end()) {
+      ++memo_hits_;
+      return found->second;
+    }
+    const NodeResult result = Search(qs, n);
+    const double value = result.q.dot(result.G);
+    memo_.emplace(key, value);
+    return value;
+  }
+
+  // Returns the memo key of (depth, belief): every entry's bits, or every entry rounded to the
+  // memo_tolerance grid (entries that round to 0 left out) when grid_inverse_ > 0.
+  Key Hash(const Belief& qs, int n) const {
+    std::uint64_t a = 0x243f6a8885a308d3ULL ^ static_cast<std::uint64_t>(n);
+    std::uint64_t b = 0x13198a2e03707344ULL + static_cast<std::uint64_t>(n);
+    for (std::size_t f = 0; f < qs.size(); ++f) {
+      a = (a ^ (0xfffff000ULL + f)) * 0x9e3779b97f4a7c15ULL;
+      for (Eigen::Index s = 0; s < qs[f].size(); ++s) {
+        std::uint64_t bits = 0;
+        if (grid_inverse_ > 0.0) {
+          bits = static_cast<std::uint64_t>(qs[f][s] * grid_inverse_ + 0.5);
+          if (bits == 0) continue;
+        } else {
+          const double q = qs[f][s];
+          std::memcpy(&bits, &q, sizeof bits);
+        }
+        const std::uint64_t word = bits ^ (static_cast<std::uint64_t>(s) * 0xc2b2ae3d27d4eb4fULL);
+        a = (a ^ word) * 0x9e3779b97f4a7c15ULL;
+        a ^= a >> 32;
+        b = (b + word) * 0xff51afd7ed558ccdULL;
+        b ^= b >> 29;
+      }
+    }
+    return Key{common::Splitmix64(a), common::Splitmix64(b ^ a)};
+  }
+
+  const GenerativeModel& model_;
+  const PlannerOptions& options_;
+  const double gamma_;
+  const double grid_inverse_;  // 0: bitwise keys
+  const std::vector<Action> actions_;
+  const std::vector<Eigen::VectorXd> log_preferences_;
+  const ComponentLayout* layout_;
+  std::vector<Eigen::VectorXd> value_log_likelihood_;  // layout: [m][component value]
+  std::vector<Eigen::VectorXd> state_log_likelihood_;  // no layout: [m][flat joint state]
+  std::vector<Eigen::VectorXd> marginals_;             // layout: buffers per modality
+  std::vector<Eigen::VectorXd> kept_marginals_;
+  Eigen::VectorXd joint_;
+  Eigen::VectorXd likelihood_;
+  std::unordered_map<Key, double, KeyHash> memo_;
+  std::size_t nodes_ = 0;
+  std::size_t memo_hits_ = 0;
+};
+
+}  // namespace
+
+PolicyPosterior InferPoliciesSophisticated(const GenerativeModel& model, const Belief& qs,
+                                           const PlannerOptions& options) {
+  if (options.si.reference) return InferPoliciesSophisticatedReference(model, qs, options);
+  planners::ValidateSophisticated(model, options);
+  FastSearch search(model, options);
+  NodeResult root = search.Search(qs, 0);
+  PolicyPosterior posterior =
+      planners::FinishSophisticated(model, std::move(root.G), std::move(root.q),
+                                    std::move(root.utility), std::move(root.info_gain));
+  posterior.nodes_evaluated = search.nodes();
+  posterior.memo_hits = search.memo_hits();
+  return posterior;
+}
+
+}  // namespace ecaif::core
