@@ -145,12 +145,15 @@ struct KeyHash {
   std::size_t operator()(const Key& key) const { return static_cast<std::size_t>(key.a); }
 };
 
-// One policy's step at a node: its predicted belief and outcomes, and its one-step terms.
+// One policy's step at a node: its predicted belief, its key and outcomes, its one-step terms
+// and, once computed, its searched value (the outcome-weighted values of the nodes after it).
 struct Step {
   Belief qs;
+  Key key;
   std::vector<Eigen::VectorXd> outcomes;  // [m]: qo[m] = A[m] qs, over every state
   double utility = 0.0;
   double info_gain = 0.0;
+  double searched = std::numeric_limits<double>::quiet_NaN();
 };
 
 // What the search of one node returns (see core/sophisticated.h, step 4).
@@ -186,6 +189,7 @@ class FastSearch {
         }
         value_log_likelihood_.push_back(std::move(ell));
         marginals_.emplace_back(Eigen::VectorXd::Zero(layout_->sizes[m]));
+        rows_.emplace_back(Eigen::VectorXd::Zero(layout_->sizes[m]));
         kept_marginals_.emplace_back(Eigen::VectorXd::Zero(layout_->sizes[m]));
       }
     } else {
@@ -211,10 +215,24 @@ class FastSearch {
     result.G.resize(num_policies);
     result.utility.resize(num_policies);
     result.info_gain.resize(num_policies);
-    std::vector<Step> steps(actions_.size());
+    // policies whose predicted beliefs share a key (equal bits, or equal on the grid) share
+    // their step: its terms and its searched value
+    std::vector<Step> steps;
+    std::vector<std::size_t> step_of(actions_.size());
+    std::unordered_map<Key, std::size_t, KeyHash> step_by_key;
     for (Eigen::Index pi = 0; pi < num_policies; ++pi) {
-      Step& step = steps[static_cast<std::size_t>(pi)];
-      Score(qs, actions_[static_cast<std::size_t>(pi)], step);
+      Belief predicted = PredictStates(model_, qs, actions_[static_cast<std::size_t>(pi)]);
+      const Key key = Hash(predicted, -1);
+      const auto [found, added] = step_by_key.emplace(key, steps.size());
+      if (added) {
+        steps.emplace_back();
+        Step& step = steps.back();
+        step.qs = std::move(predicted);
+        step.key = key;
+        Score(step);
+      }
+      step_of[static_cast<std::size_t>(pi)] = found->second;
+      const Step& step = steps[found->second];
       result.utility[pi] = step.utility;
       result.info_gain[pi] = step.info_gain;
       result.G[pi] = step.utility + step.info_gain;
@@ -226,7 +244,9 @@ class FastSearch {
           result.G[pi] -= options_.si.prune_penalty;
           continue;
         }
-        result.G[pi] += SearchedValue(steps[static_cast<std::size_t>(pi)], n);
+        Step& step = steps[step_of[static_cast<std::size_t>(pi)]];
+        if (std::isnan(step.searched)) step.searched = SearchedValue(step, n);
+        result.G[pi] += step.searched;
       }
     }
     result.q = Softmax(gamma_ * result.G);
@@ -237,9 +257,8 @@ class FastSearch {
   std::size_t memo_hits() const { return memo_hits_; }
 
  private:
-  // Fills `step` with the prediction of `qs` under `action` and its one-step terms.
-  void Score(const Belief& qs, const Action& action, Step& step) {
-    step.qs = PredictStates(model_, qs, action);
+  // Fills the one-step terms of `step` from its predicted belief.
+  void Score(Step& step) {
     const Eigen::VectorXd* joint = &step.qs[0];
     if (step.qs.size() > 1) {
       joint_ = JointBelief(step.qs);
@@ -327,28 +346,59 @@ class FastSearch {
       }
       const double probability = partial[num_modalities];
       if (probability < threshold) continue;
-      total += Value(Posterior(step.qs, k), n + 1) * probability;
+      total += OutcomeValue(step, k, n + 1) * probability;
     }
     return total;
   }
 
-  // Returns the posterior after observing `k` (every modality) with prior `prior`, as
-  // InferStates computes it; through the layout's likelihood entries for one factor.
+  // Returns the posterior after observing `k` (every modality) with prior `prior`: InferStates,
+  // or, for one factor with a layout, its exact one-step posterior in product form,
+  // (lik + 1e-16)(prior + 1e-16) normalised (softmax of the sum of the logs, without the logs:
+  // equal to rounding), the likelihood a product of one layout entry per modality.
   Belief Posterior(const Belief& prior, const Observation& k) {
     if (layout_ == nullptr || prior.size() != 1) {
       return InferStates(model_, k, prior, options_.si.inference);
     }
     const std::size_t num_modalities = k.size();
     const Eigen::Index num_states = prior[0].size();
-    likelihood_.setOnes(num_states);
-    const int* values = layout_->values.data();
     for (std::size_t m = 0; m < num_modalities; ++m) {
-      const Eigen::MatrixXd& a = layout_->dense_likelihood[m];
-      for (Eigen::Index s = 0; s < num_states; ++s) {
-        likelihood_[s] *= a(k[m], values[static_cast<std::size_t>(s) * num_modalities + m]);
-      }
+      rows_[m] = layout_->dense_likelihood[m].row(k[m]).transpose();
     }
-    return {Softmax(LogStable(likelihood_) + LogStable(prior[0]))};
+    Eigen::VectorXd posterior(num_states);
+    const int* values = layout_->values.data();
+    const double* q = prior[0].data();
+    double total = 0.0;
+    for (Eigen::Index s = 0; s < num_states; ++s) {
+      const int* v = values + static_cast<std::size_t>(s) * num_modalities;
+      double likelihood = 1.0;
+      for (std::size_t m = 0; m < num_modalities; ++m) likelihood *= rows_[m][v[m]];
+      const double p = (likelihood + kLogEpsilon) * (q[s] + kLogEpsilon);
+      posterior[s] = p;
+      total += p;
+    }
+    posterior /= total;
+    return {std::move(posterior)};
+  }
+
+  // Returns the value of the node after observing `k` from `step`'s predicted belief, at depth
+  // `n`: from the outcome memo (keyed on the prior's key and k) when this prior and outcome
+  // were met before, so that the posterior is not inferred again; else through Value.
+  double OutcomeValue(const Step& step, const Observation& k, int n) {
+    std::uint64_t a = step.key.a ^ (static_cast<std::uint64_t>(n) * 0x9e3779b97f4a7c15ULL);
+    std::uint64_t b = step.key.b + static_cast<std::uint64_t>(n);
+    for (int value : k) {
+      a = common::Splitmix64(a ^ static_cast<std::uint64_t>(value));
+      b = common::Splitmix64(b + static_cast<std::uint64_t>(value) * 0xc2b2ae3d27d4eb4fULL);
+    }
+    const Key key{a, b};
+    const auto found = outcome_memo_.find(key);
+    if (found != outcome_memo_.end()) {
+      ++memo_hits_;
+      return found->second;
+    }
+    const double value = Value(Posterior(step.qs, k), n);
+    outcome_memo_.emplace(key, value);
+    return value;
   }
 
   // Returns q . G of the node of `qs` at depth `n`, from the memo when it was searched before.
@@ -402,9 +452,10 @@ class FastSearch {
   std::vector<Eigen::VectorXd> state_log_likelihood_;  // no layout: [m][flat joint state]
   std::vector<Eigen::VectorXd> marginals_;             // layout: buffers per modality
   std::vector<Eigen::VectorXd> kept_marginals_;
+  std::vector<Eigen::VectorXd> rows_;  // layout: per modality, the observed row of a_m
   Eigen::VectorXd joint_;
-  Eigen::VectorXd likelihood_;
-  std::unordered_map<Key, double, KeyHash> memo_;
+  std::unordered_map<Key, double, KeyHash> memo_;          // (depth, belief) -> q . G
+  std::unordered_map<Key, double, KeyHash> outcome_memo_;  // (depth, prior, outcome) -> q . G
   std::size_t nodes_ = 0;
   std::size_t memo_hits_ = 0;
 };
