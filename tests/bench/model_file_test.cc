@@ -113,6 +113,54 @@ TEST(ModelFileTest, InferPrintsTheFixtureFieldsForEveryStep) {
   }
 }
 
+TEST(ModelFileTest, ReadsTheSophisticatedInferenceKeys) {
+  const ModelFile plain = ParseModelFile(ValidFile(), "tiny.json");
+  EXPECT_EQ(plain.options.planner.kind, core::PlannerKind::kTree);
+  const std::string si = Replace(ValidFile(), R"("policy_len": 2)",
+                                 R"("policy_len": 1, "sophisticated": true, "si_horizon": 4,
+                                    "si_policy_prune_threshold": 0.1, "si_state_prune_threshold": 0.2,
+                                    "si_prune_penalty": 100, "si_window": 8)");
+  const ModelFile file = ParseModelFile(si, "si.json");
+  EXPECT_EQ(file.options.planner.kind, core::PlannerKind::kSophisticatedPymdp);
+  EXPECT_EQ(file.options.planner.si.horizon, 4);
+  EXPECT_EQ(file.options.planner.si.policy_prune_threshold, 0.1);
+  EXPECT_EQ(file.options.planner.si.state_prune_threshold, 0.2);
+  EXPECT_EQ(file.options.planner.si.prune_penalty, 100.0);
+  EXPECT_EQ(file.options.planner.si.window, 8.0);
+
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), R"("policy_len": 2)",
+                            R"("policy_len": 2, "sophisticated": true)")),
+            "bad.json: agent.policy_len: expected 1 with agent.sophisticated (the search plans "
+            "one action per step to a depth of agent.si_horizon), found 2");
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), R"("policy_len": 2)",
+                            R"("policy_len": 1, "si_state_prune_threshold": 1.5)")),
+            "bad.json: agent.si_state_prune_threshold: expected a value in [0, 1], found 1.5");
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), R"("policy_len": 2)", R"("si_horizon": 0)")),
+            "bad.json: agent.si_horizon: expected >= 1, found 0");
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), R"("policy_len": 2)", R"("sophisticated": 1)")),
+            "bad.json: agent.sophisticated: expected true or false, found 1");
+}
+
+TEST(ModelFileTest, InferRunsTheSophisticatedFixturesAsPymdpDid) {
+  const ModelFile file = LoadModelFile("tests/testdata/pymdp/si_tmaze_H3.json");
+  InferRequest request;
+  const nlohmann::json out = RunInfer(file, request);
+  EXPECT_EQ(out["planner"], "si_pymdp");
+  ASSERT_EQ(out["steps"].size(), file.steps.size());
+  for (std::size_t k = 0; k < file.steps.size(); ++k) {
+    EXPECT_EQ(out["steps"][k]["action"].get<std::vector<int>>(), *file.steps[k].action);
+    for (Eigen::Index p = 0; p < file.steps[k].q_pi->size(); ++p) {
+      EXPECT_NEAR(out["steps"][k]["q_pi"][static_cast<std::size_t>(p)].get<double>(),
+                  (*file.steps[k].q_pi)[p], 1e-9);
+    }
+  }
+  // --planner overrides the file: the search in depth, or the classic planner at policy_len 1
+  request.planner = core::PlannerKind::kSophisticated;
+  EXPECT_EQ(RunInfer(file, request)["planner"], "si");
+  request.planner = core::PlannerKind::kTree;
+  EXPECT_EQ(RunInfer(file, request)["planner"], "tree");
+}
+
 TEST(InferCommandTest, BadFileExitsWithTwoAndOneLine) {
   const std::string bad = testing::TempDir() + "/ecaif_bad_model.json";
   std::ofstream(bad) << Replace(ValidFile(), "[0.5, 0.5]", "[0.7, 0.5]");
