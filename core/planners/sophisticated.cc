@@ -164,6 +164,22 @@ struct NodeResult {
   Eigen::VectorXd info_gain;
 };
 
+// Returns target[s], the state column s of `b` sends all its mass to, when every column of `b`
+// has one nonzero entry and it is 1; empty otherwise.
+std::vector<int> DeterministicTarget(const SparseMatrix& b) {
+  std::vector<int> target(static_cast<std::size_t>(b.cols()), -1);
+  for (Eigen::Index col = 0; col < b.outerSize(); ++col) {
+    int count = 0;
+    for (SparseMatrix::InnerIterator it(b, col); it; ++it) {
+      if (it.value() == 0.0) continue;
+      if (it.value() != 1.0 || ++count > 1) return {};
+      target[static_cast<std::size_t>(col)] = static_cast<int>(it.row());
+    }
+    if (count != 1) return {};
+  }
+  return target;
+}
+
 class FastSearch {
  public:
   FastSearch(const GenerativeModel& model, const PlannerOptions& options)
@@ -176,6 +192,12 @@ class FastSearch {
         actions_(planners::StepActions(model)),
         log_preferences_(LogPreferences(model)),
         layout_(model.layout.get()) {
+    // deterministic transitions (every column one 1) as a target per state, else empty
+    for (const std::vector<SparseMatrix>& controls : model.B) {
+      std::vector<std::vector<int>> per_control;
+      for (const SparseMatrix& b : controls) per_control.push_back(DeterministicTarget(b));
+      targets_.push_back(std::move(per_control));
+    }
     const std::size_t num_modalities = model.A.size();
     if (layout_ != nullptr) {
       // per modality and component value: sum_o a log(a + exp(-16)) of its likelihood column
@@ -221,7 +243,7 @@ class FastSearch {
     std::vector<std::size_t> step_of(actions_.size());
     std::unordered_map<Key, std::size_t, KeyHash> step_by_key;
     for (Eigen::Index pi = 0; pi < num_policies; ++pi) {
-      Belief predicted = PredictStates(model_, qs, actions_[static_cast<std::size_t>(pi)]);
+      Belief predicted = Predict(qs, actions_[static_cast<std::size_t>(pi)]);
       const Key key = Hash(predicted, -1);
       const auto [found, added] = step_by_key.emplace(key, steps.size());
       if (added) {
@@ -257,6 +279,26 @@ class FastSearch {
   std::size_t memo_hits() const { return memo_hits_; }
 
  private:
+  // Returns PredictStates(qs, action), a deterministic B[f][u] applied as its map (state s
+  // adds its probability to target[s], in increasing s: the sparse product's sums, bit for
+  // bit).
+  Belief Predict(const Belief& qs, const Action& action) const {
+    Belief next(qs.size());
+    for (std::size_t f = 0; f < qs.size(); ++f) {
+      const auto u = static_cast<std::size_t>(action[f]);
+      const std::vector<int>& target = targets_[f][u];
+      if (target.empty()) {
+        next[f] = model_.B[f][u] * qs[f];
+        continue;
+      }
+      next[f] = Eigen::VectorXd::Zero(qs[f].size());
+      double* out = next[f].data();
+      const double* in = qs[f].data();
+      for (std::size_t s = 0; s < target.size(); ++s) out[target[s]] += in[s];
+    }
+    return next;
+  }
+
   // Fills the one-step terms of `step` from its predicted belief.
   void Score(Step& step) {
     const Eigen::VectorXd* joint = &step.qs[0];
@@ -274,13 +316,33 @@ class FastSearch {
         marginals_[m].setZero();
         kept_marginals_[m].setZero();
       }
-      const int* values = layout_->values.data();
-      for (Eigen::Index s = 0; s < joint->size(); ++s) {
-        const double q = (*joint)[s];
-        const int* v = values + static_cast<std::size_t>(s) * num_modalities;
-        for (std::size_t m = 0; m < num_modalities; ++m) marginals_[m][v[m]] += q;
-        if (q > threshold) {
-          for (std::size_t m = 0; m < num_modalities; ++m) kept_marginals_[m][v[m]] += q;
+      // runs along the last component: its marginals entry by entry, the others once per run
+      const std::size_t last = num_modalities - 1;
+      const Eigen::Index run = layout_->sizes[last];
+      const Eigen::Index runs = joint->size() / run;
+      double* full_last = marginals_[last].data();
+      double* kept_last = kept_marginals_[last].data();
+      std::vector<int>& digit = digits_;
+      digit.assign(last, 0);
+      for (Eigen::Index r = 0; r < runs; ++r) {
+        const double* x = joint->data() + r * run;
+        double full = 0.0;
+        double kept = 0.0;
+        for (Eigen::Index i = 0; i < run; ++i) {
+          const double v = x[i];
+          const double k = v > threshold ? v : 0.0;
+          full_last[i] += v;
+          kept_last[i] += k;
+          full += v;
+          kept += k;
+        }
+        for (std::size_t m = last; m-- > 0;) {
+          marginals_[m][digit[m]] += full;
+          kept_marginals_[m][digit[m]] += kept;
+        }
+        for (std::size_t m = last; m-- > 0;) {
+          if (++digit[m] < layout_->sizes[m]) break;
+          digit[m] = 0;
         }
       }
       for (std::size_t m = 0; m < num_modalities; ++m) {
@@ -415,30 +477,48 @@ class FastSearch {
     return value;
   }
 
-  // Returns the memo key of (depth, belief): every entry's bits, or every entry rounded to the
-  // memo_tolerance grid (entries that round to 0 left out) when grid_inverse_ > 0.
-  Key Hash(const Belief& qs, int n) const {
+  // Returns the memo key of (depth, belief): per factor, the wrapping sum over its entries of
+  // each entry's bits (or, when grid_inverse_ > 0, its value on the memo_tolerance grid, 0 for
+  // entries that round to 0) mixed with a random salt and odd multiplier per state and lane,
+  // the factors' sums then mixed in order. The entries' terms are independent of each other, so
+  // the sum is computed in parallel lanes.
+  Key Hash(const Belief& qs, int n) {
     std::uint64_t a = 0x243f6a8885a308d3ULL ^ static_cast<std::uint64_t>(n);
     std::uint64_t b = 0x13198a2e03707344ULL + static_cast<std::uint64_t>(n);
     for (std::size_t f = 0; f < qs.size(); ++f) {
-      a = (a ^ (0xfffff000ULL + f)) * 0x9e3779b97f4a7c15ULL;
-      for (Eigen::Index s = 0; s < qs[f].size(); ++s) {
+      const Eigen::Index size = qs[f].size();
+      GrowSalts(static_cast<std::size_t>(size));
+      const double* q = qs[f].data();
+      std::uint64_t sum_a = 0;
+      std::uint64_t sum_b = 0;
+      for (Eigen::Index s = 0; s < size; ++s) {
         std::uint64_t bits = 0;
         if (grid_inverse_ > 0.0) {
-          bits = static_cast<std::uint64_t>(qs[f][s] * grid_inverse_ + 0.5);
-          if (bits == 0) continue;
+          bits = static_cast<std::uint64_t>(q[s] * grid_inverse_ + 0.5);
         } else {
-          const double q = qs[f][s];
-          std::memcpy(&bits, &q, sizeof bits);
+          std::memcpy(&bits, &q[s], sizeof bits);
         }
-        const std::uint64_t word = bits ^ (static_cast<std::uint64_t>(s) * 0xc2b2ae3d27d4eb4fULL);
-        a = (a ^ word) * 0x9e3779b97f4a7c15ULL;
-        a ^= a >> 32;
-        b = (b + word) * 0xff51afd7ed558ccdULL;
-        b ^= b >> 29;
+        const auto i = static_cast<std::size_t>(s);
+        const std::uint64_t keep = bits == 0 && grid_inverse_ > 0.0 ? 0 : ~0ULL;
+        sum_a += ((bits ^ salt_a_[i]) * multiplier_a_[i]) & keep;
+        sum_b += (((bits * 0xc2b2ae3d27d4eb4fULL) ^ salt_b_[i]) * multiplier_b_[i]) & keep;
       }
+      a = common::Splitmix64(a ^ sum_a ^ (0xfffff000ULL + f));
+      b = common::Splitmix64(b + sum_b + f);
     }
     return Key{common::Splitmix64(a), common::Splitmix64(b ^ a)};
+  }
+
+  // Extends the per-state salts and odd multipliers of Hash to `size` states (drawn from a
+  // fixed splitmix64 sequence, so keys do not depend on the order beliefs are met).
+  void GrowSalts(std::size_t size) {
+    for (std::size_t i = salt_a_.size(); i < size; ++i) {
+      const std::uint64_t base = 0x5851f42d4c957f2dULL * (i + 1);
+      salt_a_.push_back(common::Splitmix64(base));
+      salt_b_.push_back(common::Splitmix64(base ^ 0x14057b7ef767814fULL));
+      multiplier_a_.push_back(common::Splitmix64(base + 1) | 1);
+      multiplier_b_.push_back(common::Splitmix64(base + 2) | 1);
+    }
   }
 
   const GenerativeModel& model_;
@@ -453,6 +533,12 @@ class FastSearch {
   std::vector<Eigen::VectorXd> marginals_;             // layout: buffers per modality
   std::vector<Eigen::VectorXd> kept_marginals_;
   std::vector<Eigen::VectorXd> rows_;  // layout: per modality, the observed row of a_m
+  std::vector<int> digits_;
+  std::vector<std::vector<std::vector<int>>> targets_;  // [f][u][s], empty unless deterministic
+  std::vector<std::uint64_t> salt_a_;  // Hash: per state, salts and odd multipliers
+  std::vector<std::uint64_t> salt_b_;
+  std::vector<std::uint64_t> multiplier_a_;
+  std::vector<std::uint64_t> multiplier_b_;
   Eigen::VectorXd joint_;
   std::unordered_map<Key, double, KeyHash> memo_;          // (depth, belief) -> q . G
   std::unordered_map<Key, double, KeyHash> outcome_memo_;  // (depth, prior, outcome) -> q . G
