@@ -164,6 +164,58 @@ struct NodeResult {
   Eigen::VectorXd info_gain;
 };
 
+// Adds to sum_a and sum_b the key terms of the n entries of q (see FastSearch::Hash): each
+// entry's bits, or with grid_inverse > 0 its value rounded to the grid (q * grid_inverse to the
+// nearest integer, through the 2^52 offset; entries that round to 0 add nothing), mixed with the
+// per-state salts and odd multipliers. Branch-free, so that it vectorises; integer sums, so the
+// result is the same for every vector width.
+ECAIF_VECTOR_CLONES
+void KeyLanes(const double* __restrict q, Eigen::Index n, double grid_inverse,
+              const std::uint64_t* __restrict salt_a, const std::uint64_t* __restrict salt_b,
+              const std::uint64_t* __restrict multiplier_a,
+              const std::uint64_t* __restrict multiplier_b, std::uint64_t& sum_a,
+              std::uint64_t& sum_b) {
+  constexpr double kOffset = 4503599627370496.0;  // 2^52: its ulp is 1
+  constexpr std::uint64_t kOffsetBits = 0x4330000000000000ULL;
+  const bool grid = grid_inverse > 0.0;
+  std::uint64_t a = 0;
+  std::uint64_t b = 0;
+  for (Eigen::Index s = 0; s < n; ++s) {
+    const double value = grid ? q[s] * grid_inverse + kOffset : q[s];
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &value, sizeof bits);
+    if (grid) bits -= kOffsetBits;
+    const std::uint64_t keep = grid && bits == 0 ? 0 : ~0ULL;
+    a += ((bits ^ salt_a[s]) * multiplier_a[s]) & keep;
+    b += (((bits * 0xc2b2ae3d27d4eb4fULL) ^ salt_b[s]) * multiplier_b[s]) & keep;
+  }
+  sum_a += a;
+  sum_b += b;
+}
+
+// Writes out[i] = (prefix * row[i] + 1e-16) * (q[i] + 1e-16) for the n entries of a run (the
+// unnormalised one-step posterior, the likelihood's earlier modalities in `prefix`) and returns
+// their sum, in four running sums of a fixed pattern.
+ECAIF_VECTOR_CLONES
+double PosteriorRun(const double* __restrict q, const double* __restrict row, double prefix,
+                    Eigen::Index n, double* __restrict out) {
+  double sums[4] = {0.0, 0.0, 0.0, 0.0};
+  Eigen::Index i = 0;
+  for (; i + 4 <= n; i += 4) {
+    for (int j = 0; j < 4; ++j) {
+      const double p = (prefix * row[i + j] + kLogEpsilon) * (q[i + j] + kLogEpsilon);
+      out[i + j] = p;
+      sums[j] += p;
+    }
+  }
+  for (int j = 0; i < n; ++i, ++j) {
+    const double p = (prefix * row[i] + kLogEpsilon) * (q[i] + kLogEpsilon);
+    out[i] = p;
+    sums[j] += p;
+  }
+  return (sums[0] + sums[1]) + (sums[2] + sums[3]);
+}
+
 // Returns target[s], the state column s of `b` sends all its mass to, when every column of `b`
 // has one nonzero entry and it is 1; empty otherwise.
 std::vector<int> DeterministicTarget(const SparseMatrix& b) {
@@ -242,9 +294,11 @@ class FastSearch {
     std::vector<Step> steps;
     std::vector<std::size_t> step_of(actions_.size());
     std::unordered_map<Key, std::size_t, KeyHash> step_by_key;
+    const bool leaf = n >= options_.si.horizon - 1;
     for (Eigen::Index pi = 0; pi < num_policies; ++pi) {
       Belief predicted = Predict(qs, actions_[static_cast<std::size_t>(pi)]);
-      const Key key = Hash(predicted, -1);
+      // a leaf searches nothing after its steps: no key, so no sharing either
+      const Key key = leaf ? Key{static_cast<std::uint64_t>(pi), 0} : Hash(predicted, -1);
       const auto [found, added] = step_by_key.emplace(key, steps.size());
       if (added) {
         steps.emplace_back();
@@ -426,17 +480,24 @@ class FastSearch {
     for (std::size_t m = 0; m < num_modalities; ++m) {
       rows_[m] = layout_->dense_likelihood[m].row(k[m]).transpose();
     }
+    // the likelihood by runs along the last component: the earlier modalities' product once
+    // per run (in modality order, as InferStates multiplies), times the last one's row
+    const std::size_t last = num_modalities - 1;
+    const Eigen::Index run = layout_->sizes[last];
+    const Eigen::Index runs = num_states / run;
     Eigen::VectorXd posterior(num_states);
-    const int* values = layout_->values.data();
+    digits_.assign(last, 0);
     const double* q = prior[0].data();
+    const double* row = rows_[last].data();
     double total = 0.0;
-    for (Eigen::Index s = 0; s < num_states; ++s) {
-      const int* v = values + static_cast<std::size_t>(s) * num_modalities;
-      double likelihood = 1.0;
-      for (std::size_t m = 0; m < num_modalities; ++m) likelihood *= rows_[m][v[m]];
-      const double p = (likelihood + kLogEpsilon) * (q[s] + kLogEpsilon);
-      posterior[s] = p;
-      total += p;
+    for (Eigen::Index r = 0; r < runs; ++r) {
+      double prefix = 1.0;
+      for (std::size_t m = 0; m < last; ++m) prefix *= rows_[m][digits_[m]];
+      total += PosteriorRun(q + r * run, row, prefix, run, posterior.data() + r * run);
+      for (std::size_t m = last; m-- > 0;) {
+        if (++digits_[m] < layout_->sizes[m]) break;
+        digits_[m] = 0;
+      }
     }
     posterior /= total;
     return {std::move(posterior)};
@@ -488,21 +549,10 @@ class FastSearch {
     for (std::size_t f = 0; f < qs.size(); ++f) {
       const Eigen::Index size = qs[f].size();
       GrowSalts(static_cast<std::size_t>(size));
-      const double* q = qs[f].data();
       std::uint64_t sum_a = 0;
       std::uint64_t sum_b = 0;
-      for (Eigen::Index s = 0; s < size; ++s) {
-        std::uint64_t bits = 0;
-        if (grid_inverse_ > 0.0) {
-          bits = static_cast<std::uint64_t>(q[s] * grid_inverse_ + 0.5);
-        } else {
-          std::memcpy(&bits, &q[s], sizeof bits);
-        }
-        const auto i = static_cast<std::size_t>(s);
-        const std::uint64_t keep = bits == 0 && grid_inverse_ > 0.0 ? 0 : ~0ULL;
-        sum_a += ((bits ^ salt_a_[i]) * multiplier_a_[i]) & keep;
-        sum_b += (((bits * 0xc2b2ae3d27d4eb4fULL) ^ salt_b_[i]) * multiplier_b_[i]) & keep;
-      }
+      KeyLanes(qs[f].data(), size, grid_inverse_, salt_a_.data(), salt_b_.data(),
+               multiplier_a_.data(), multiplier_b_.data(), sum_a, sum_b);
       a = common::Splitmix64(a ^ sum_a ^ (0xfffff000ULL + f));
       b = common::Splitmix64(b + sum_b + f);
     }
