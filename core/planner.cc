@@ -45,6 +45,12 @@ PolicyPosterior InferPolicies(const GenerativeModel& model, const Belief& qs,
                                 ", expected >= 1");
   }
   if (IsSophisticated(options.kind)) return InferPoliciesSophisticated(model, qs, options);
+  if (!options.si.inductive.empty()) {
+    throw std::invalid_argument(
+        "inductive planning needs a sophisticated planner (si_pymdp or "
+        "si), not '" +
+        PlannerName(options.kind) + "'");
+  }
   if (!(options.prune_mass >= 0.0 && options.prune_mass < 1.0)) {
     throw std::invalid_argument("prune_mass is " + std::to_string(options.prune_mass) +
                                 ", expected a value in [0, 1)");

@@ -59,6 +59,14 @@ struct SophisticatedOptions {
   // Run the reference recursion (core/planners/sophisticated_reference.cc: dense beliefs, every
   // outcome enumerated, no memo) instead of the fast search; equal within 1e-9.
   bool reference = false;
+  // Inductive planning (pymdp.legacy's I, from BackwardsInduction in core/sophisticated.h):
+  // inductive[f] is ii_depth x num_states[f], row 0 the goal prior H[f], row i marking with 1
+  // the states i steps out from it. Empty: off. When set, every node adds InductiveCost to the
+  // G of each policy. One matrix per factor.
+  std::vector<Eigen::MatrixXd> inductive;
+  // The epsilon of InductiveCost: a state off the induced path costs log(epsilon) (pymdp's
+  // calc_inductive_cost default 1e-3), in (0, 1].
+  double inductive_epsilon = 1e-3;
 };
 
 struct PlannerOptions {
@@ -136,7 +144,8 @@ struct PolicyPosterior {
 // prune_mass outside [0, 1))
 // and when kEnumerate would exceed 10 million policies. A non-uniform E requires kEnumerate
 // or a materialisable tree (the tree planner then falls back to enumeration). The
-// sophisticated kinds run InferPoliciesSophisticated (core/sophisticated.h; policy_len 1).
+// sophisticated kinds run InferPoliciesSophisticated (core/sophisticated.h; policy_len 1); the
+// other kinds throw when options.si.inductive is set (inductive planning is theirs alone).
 PolicyPosterior InferPolicies(const GenerativeModel& model, const Belief& qs,
                               const PlannerOptions& options);
 

@@ -16,7 +16,8 @@
 // mode:
 //   1. for every one-step policy pi (joint action, construct order): qs_pi = B qs per factor,
 //      qo[m] = A[m] qs_pi and G_pi = sum_m qo[m] . log(softmax(C[m]) + 1e-16)
-//      + sum_m InfoGain_m(qs_pi) (ModalityInfoGain);
+//      + sum_m InfoGain_m(qs_pi) (ModalityInfoGain), + InductiveCost(qs, qs_pi, I) with
+//      inductive planning (SophisticatedOptions::inductive);
 //   2. q = softmax(g G);
 //   3. if n < horizon - 1, for every pi: if pi is pruned (mode's rule on q), G_pi -= penalty;
 //      else for every joint outcome k (modalities in order, the last fastest) with
@@ -37,6 +38,25 @@ namespace ecaif::core {
 // modality of `model`.
 double ModalityInfoGain(const GenerativeModel& model, const Eigen::VectorXd& joint, std::size_t m);
 
+// Returns pymdp.legacy's backwards induction of the goal prior `H` (one vector per factor, as
+// D): per factor f a depth x num_states[f] matrix I[f] whose row 0 is H[f] and whose row i is
+// 1 where (b I[f].row(i - 1))[s] > 0.1, 0 elsewhere, with b(s', s) = 1 when some control u of
+// factor f has B[f][u](s', s) > threshold. As in pymdp, b is contracted over its second index
+// (the state transitioned from), so row i marks the states reachable in i steps FROM the goal's
+// support; in a world whose moves can be reversed those are the states that can reach it.
+// Throws std::invalid_argument unless H has one vector of num_states[f] entries per factor,
+// depth >= 1 and threshold lies in [0, 1].
+std::vector<Eigen::MatrixXd> BackwardsInduction(const GenerativeModel& model, const Belief& H,
+                                                double threshold, int depth);
+
+// Returns pymdp.legacy's inductive cost of reaching `predicted` from `qs`: per factor f with
+// s* = argmax qs[f] (first index on ties), if some row of I[f] holds exactly 1 at s*, with i the
+// first such row and r = max(i - 1, 0): log(epsilon) (1 - I[f].row(r)) . predicted[f]; summed
+// over the factors (a factor with no such row adds 0). At most 0. Preconditions: I has one
+// matrix per factor with num_states[f] columns, and the beliefs have matching sizes.
+double InductiveCost(const Belief& qs, const Belief& predicted,
+                     const std::vector<Eigen::MatrixXd>& I, double epsilon);
+
 // Infers the policy posterior by sophisticated inference, the fast search: beliefs predicted
 // through the sparse B and scored through the component layout when the model has one, equal
 // beliefs met again at the same depth taken from a memo (bitwise-equal ones in
@@ -48,7 +68,8 @@ double ModalityInfoGain(const GenerativeModel& model, const Eigen::VectorXd& joi
 // first_action_best_G = G, and the action marginals of q_pi; nodes_evaluated and memo_hits count
 // the search's nodes. Throws std::invalid_argument unless options.kind is a sophisticated kind,
 // policy_len is 1 (the search's depth is si.horizon), si.horizon >= 1, the thresholds lie in
-// [0, 1], the penalty is >= 0 and finite, and the window is >= 1.
+// [0, 1], the penalty is >= 0 and finite, the window is >= 1, and inductive is empty or one
+// matrix per factor with num_states[f] columns and inductive_epsilon lies in (0, 1].
 PolicyPosterior InferPoliciesSophisticated(const GenerativeModel& model, const Belief& qs,
                                            const PlannerOptions& options);
 

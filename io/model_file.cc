@@ -8,6 +8,7 @@
 
 #include "common/file.h"
 #include "core/component_layout.h"
+#include "core/sophisticated.h"
 
 namespace ecaif::io {
 namespace {
@@ -356,6 +357,42 @@ core::AgentOptions ReadAgent(const Reader& reader, const json& agent,
   return options;
 }
 
+// Reads inductive planning (pymdp.legacy's H, ii_depth, ii_threshold): the optional model.H,
+// one goal prior per factor like D, and the agent's ii_depth (10) and ii_threshold (1/16);
+// with H, options.planner.si.inductive becomes its backwards induction (core/sophisticated.h).
+void ReadInductive(const Reader& reader, const json& model, const json* agent, ModelFile& file) {
+  const auto get = [&](const char* key) -> const json* {
+    if (agent == nullptr || !agent->is_object()) return nullptr;
+    const auto it = agent->find(key);
+    return it == agent->end() ? nullptr : &*it;
+  };
+  int depth = 10;
+  double threshold = 1.0 / 16.0;
+  if (const json* v = get("ii_depth")) {
+    depth = static_cast<int>(reader.Integer(*v, "agent.ii_depth"));
+    if (depth < 1) reader.Fail("agent.ii_depth", "expected >= 1, found ", depth);
+  }
+  if (const json* v = get("ii_threshold")) {
+    threshold = reader.Number(*v, "agent.ii_threshold");
+    if (!(threshold >= 0.0 && threshold <= 1.0)) {
+      reader.Fail("agent.ii_threshold", "expected a value in [0, 1], found ", threshold);
+    }
+  }
+  if (!model.contains("H") || model["H"].is_null()) return;
+  const core::Belief H = reader.Vectors(model["H"], "model.H");
+  if (H.size() != file.model.num_states.size()) {
+    reader.Fail("model.H", "expected ", file.model.num_states.size(),
+                " vectors (one per factor), found ", H.size());
+  }
+  for (std::size_t f = 0; f < H.size(); ++f) {
+    if (H[f].size() != file.model.num_states[f]) {
+      reader.Fail("model.H[" + std::to_string(f) + "]", "expected ", file.model.num_states[f],
+                  " entries, found ", H[f].size());
+    }
+  }
+  file.options.planner.si.inductive = core::BackwardsInduction(file.model, H, threshold, depth);
+}
+
 }  // namespace
 
 ModelFile ParseModelFile(const std::string& text, const std::string& source_name) {
@@ -410,6 +447,7 @@ ModelFile ParseModelFile(const std::string& text, const std::string& source_name
 
   // agent options and policies
   if (root.contains("agent")) file.options = ReadAgent(reader, root["agent"], file.model);
+  ReadInductive(reader, model, root.contains("agent") ? &root["agent"] : nullptr, file);
   if (root.contains("policies")) {
     const json& policies = reader.Array(root["policies"], "policies");
     for (std::size_t p = 0; p < policies.size(); ++p) {

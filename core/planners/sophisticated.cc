@@ -11,6 +11,7 @@
 //    hash of every entry's bits, or of every entry on the memo_tolerance grid in
 //    kSophisticated), so equal beliefs met again are searched once.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -52,6 +53,64 @@ double ModalityInfoGain(const GenerativeModel& model, const Eigen::VectorXd& joi
   return expected_log_likelihood - predicted.dot(LogStable(predicted));
 }
 
+std::vector<Eigen::MatrixXd> BackwardsInduction(const GenerativeModel& model, const Belief& H,
+                                                double threshold, int depth) {
+  if (H.size() != model.num_states.size()) {
+    throw std::invalid_argument("inductive planning: H has " + std::to_string(H.size()) +
+                                " factors, expected " + std::to_string(model.num_states.size()));
+  }
+  if (depth < 1) {
+    throw std::invalid_argument("inductive planning: ii_depth is " + std::to_string(depth) +
+                                ", expected >= 1");
+  }
+  if (!(threshold >= 0.0 && threshold <= 1.0)) {
+    throw std::invalid_argument("inductive planning: ii_threshold is " + std::to_string(threshold) +
+                                ", expected a value in [0, 1]");
+  }
+  std::vector<Eigen::MatrixXd> I;
+  for (std::size_t f = 0; f < H.size(); ++f) {
+    const int n = model.num_states[f];
+    if (H[f].size() != n) {
+      throw std::invalid_argument("inductive planning: H[" + std::to_string(f) + "] has " +
+                                  std::to_string(H[f].size()) + " entries, expected " +
+                                  std::to_string(n));
+    }
+    // b(s', s) = 1 when some control takes s to s' with probability above the threshold
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, n);
+    for (const SparseMatrix& transition : model.B[f]) {
+      for (Eigen::Index col = 0; col < transition.outerSize(); ++col) {
+        for (SparseMatrix::InnerIterator it(transition, col); it; ++it) {
+          if (it.value() > threshold) b(it.row(), col) = 1.0;
+        }
+      }
+    }
+    Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(depth, n);
+    rows.row(0) = H[f].transpose();
+    for (int i = 1; i < depth; ++i) {
+      const Eigen::VectorXd reached = b * rows.row(i - 1).transpose();
+      for (int s = 0; s < n; ++s) rows(i, s) = reached[s] > 0.1 ? 1.0 : 0.0;
+    }
+    I.push_back(std::move(rows));
+  }
+  return I;
+}
+
+double InductiveCost(const Belief& qs, const Belief& predicted,
+                     const std::vector<Eigen::MatrixXd>& I, double epsilon) {
+  double cost = 0.0;
+  for (std::size_t f = 0; f < I.size(); ++f) {
+    Eigen::Index best = 0;
+    qs[f].maxCoeff(&best);  // the first index of the maximum, as numpy's argmax
+    for (Eigen::Index i = 0; i < I[f].rows(); ++i) {
+      if (I[f](i, best) != 1.0) continue;
+      const Eigen::Index row = std::max<Eigen::Index>(i - 1, 0);
+      cost += ((1.0 - I[f].row(row).array()) * std::log(epsilon)).matrix().dot(predicted[f]);
+      break;
+    }
+  }
+  return cost;
+}
+
 namespace planners {
 
 void ValidateSophisticated(const GenerativeModel& model, const PlannerOptions& options) {
@@ -82,6 +141,23 @@ void ValidateSophisticated(const GenerativeModel& model, const PlannerOptions& o
   }
   if (model.A.size() != model.num_obs.size() || model.B.size() != model.num_states.size()) {
     fail("the model's A or B does not match its sizes");
+  }
+  if (!si.inductive.empty()) {
+    if (si.inductive.size() != model.num_states.size()) {
+      fail("inductive planning has " + std::to_string(si.inductive.size()) +
+           " matrices, expected one per factor (" + std::to_string(model.num_states.size()) + ")");
+    }
+    for (std::size_t f = 0; f < si.inductive.size(); ++f) {
+      if (si.inductive[f].cols() != model.num_states[f] || si.inductive[f].rows() < 1) {
+        fail("inductive planning: I[" + std::to_string(f) + "] has " +
+             std::to_string(si.inductive[f].cols()) + " columns, expected " +
+             std::to_string(model.num_states[f]));
+      }
+    }
+    if (!(si.inductive_epsilon > 0.0 && si.inductive_epsilon <= 1.0)) {
+      fail("the inductive epsilon is " + std::to_string(si.inductive_epsilon) +
+           ", expected a value in (0, 1]");
+    }
   }
 }
 
@@ -153,6 +229,7 @@ struct Step {
   std::vector<Eigen::VectorXd> outcomes;  // [m]: qo[m] = A[m] qs, over every state
   double utility = 0.0;
   double info_gain = 0.0;
+  double inductive = 0.0;  // InductiveCost from the node's belief, with inductive planning
   double searched = std::numeric_limits<double>::quiet_NaN();
 };
 
@@ -306,12 +383,16 @@ class FastSearch {
         step.qs = std::move(predicted);
         step.key = key;
         Score(step);
+        if (!options_.si.inductive.empty()) {
+          step.inductive =
+              InductiveCost(qs, step.qs, options_.si.inductive, options_.si.inductive_epsilon);
+        }
       }
       step_of[static_cast<std::size_t>(pi)] = found->second;
       const Step& step = steps[found->second];
       result.utility[pi] = step.utility;
       result.info_gain[pi] = step.info_gain;
-      result.G[pi] = step.utility + step.info_gain;
+      result.G[pi] = step.utility + step.info_gain + step.inductive;
     }
     const Eigen::VectorXd q = Softmax(gamma_ * result.G);
     if (n < options_.si.horizon - 1) {

@@ -43,6 +43,7 @@ class ReferenceSearch {
     result.info_gain = Eigen::VectorXd::Zero(num_policies);
 
     // 1. one step of every policy: predicted states and outcomes, utility, information gain
+    // (and the inductive cost, with inductive planning)
     std::vector<Belief> predicted(actions_.size());
     std::vector<std::vector<Eigen::VectorXd>> outcomes(actions_.size());
     for (Eigen::Index pi = 0; pi < num_policies; ++pi) {
@@ -57,6 +58,10 @@ class ReferenceSearch {
       result.utility[pi] = ExpectedUtility(outcomes[p], log_preferences_);
       result.info_gain[pi] = info_gain;
       result.G[pi] = result.utility[pi] + info_gain;
+      if (!options_.si.inductive.empty()) {
+        result.G[pi] +=
+            InductiveCost(qs, predicted[p], options_.si.inductive, options_.si.inductive_epsilon);
+      }
     }
 
     // 2. the one-step posterior decides which policies are searched

@@ -139,6 +139,20 @@ TEST(ModelFileTest, ReadsTheSophisticatedInferenceKeys) {
             "bad.json: agent.si_horizon: expected >= 1, found 0");
   EXPECT_EQ(ErrorOf(Replace(ValidFile(), R"("policy_len": 2)", R"("sophisticated": 1)")),
             "bad.json: agent.sophisticated: expected true or false, found 1");
+
+  // inductive planning: model.H becomes its backwards induction, ii_depth rows per factor
+  const ModelFile inductive = ParseModelFile(
+      Replace(Replace(si, R"("E": null)", R"("E": null, "H": [[0.0, 1.0]])"), R"("si_window": 8)",
+              R"("si_window": 8, "ii_depth": 3, "ii_threshold": 0.5)"),
+      "inductive.json");
+  ASSERT_EQ(inductive.options.planner.si.inductive.size(), 1u);
+  EXPECT_EQ(inductive.options.planner.si.inductive[0].rows(), 3);
+  EXPECT_EQ(inductive.options.planner.si.inductive[0](0, 1), 1.0);
+  EXPECT_TRUE(file.options.planner.si.inductive.empty());
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), R"("E": null)", R"("E": null, "H": [[1.0]])")),
+            "bad.json: model.H[0]: expected 2 entries, found 1");
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), R"("policy_len": 2)", R"("ii_depth": 0)")),
+            "bad.json: agent.ii_depth: expected >= 1, found 0");
 }
 
 TEST(ModelFileTest, InferRunsTheSophisticatedFixturesAsPymdpDid) {

@@ -2,6 +2,7 @@
 // by step by the reference and the fast search, the two searches against each other on seeded
 // random models and on the paper's world model, and the refusals.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -41,9 +42,11 @@ class SophisticatedFixtureTest : public testing::TestWithParam<std::tuple<std::s
 
 TEST_P(SophisticatedFixtureTest, ReproducesPymdpLegacyStepByStep) {
   const auto& [name, reference] = GetParam();
-  const io::ModelFile file = io::LoadModelFile("tests/testdata/pymdp/" + name + ".json");
+  const io::ModelFile file = io::LoadModelFile("tests/testdata/" + name + ".json");
   AgentOptions options = file.options;
   ASSERT_EQ(options.planner.kind, PlannerKind::kSophisticatedPymdp);
+  // the inductive files hold a goal prior, the legacy ones none
+  EXPECT_EQ(options.planner.si.inductive.empty(), name.rfind("inductive/", 0) != 0);
   options.planner.si.reference = reference;
 
   Rng rng(0);
@@ -67,12 +70,18 @@ TEST_P(SophisticatedFixtureTest, ReproducesPymdpLegacyStepByStep) {
   EXPECT_GT(searched, file.steps.size());
 }
 
+// pymdp/: made by pymdp.legacy 1.0.2; inductive/: inductive planning, made by
+// tests/testdata/inductive/make_fixtures.py from pymdp.legacy's definitions (no pymdp run)
 INSTANTIATE_TEST_SUITE_P(PymdpLegacy, SophisticatedFixtureTest,
-                         testing::Combine(testing::Values("si_random_2f_H2", "si_tmaze_H3"),
+                         testing::Combine(testing::Values("pymdp/si_random_2f_H2",
+                                                          "pymdp/si_tmaze_H3",
+                                                          "inductive/si_inductive_chain_H3",
+                                                          "inductive/si_inductive_chain_H2_depth3"),
                                           testing::Bool()),
                          [](const testing::TestParamInfo<SophisticatedFixtureTest::ParamType>& i) {
-                           return std::get<0>(i.param) +
-                                  (std::get<1>(i.param) ? "_reference" : "_fast");
+                           std::string name = std::get<0>(i.param);
+                           name = name.substr(name.find('/') + 1);
+                           return name + (std::get<1>(i.param) ? "_reference" : "_fast");
                          });
 
 // Returns a random column-stochastic matrix; with `deterministic`, each column is one-hot.
@@ -174,6 +183,15 @@ TEST_P(FastVersusReferenceTest, SameGAndPosteriorOnRandomModels) {
       options.si.state_prune_threshold = trial == 0 ? 1.0 / 16.0 : 0.02 * trial;
       options.si.window = trial == 2 ? std::numeric_limits<double>::infinity() : 16.0;
       options.gamma = 4.0;
+      if (trial == 1) {
+        // inductive planning toward a random goal state of every factor
+        Belief goal;
+        for (int size : model.num_states) {
+          goal.push_back(Eigen::VectorXd::Zero(size));
+          goal.back()[static_cast<Eigen::Index>(rng() % static_cast<unsigned>(size))] = 1.0;
+        }
+        options.si.inductive = BackwardsInduction(model, goal, 1.0 / 16.0, 4);
+      }
       const PolicyPosterior fast = InferPoliciesSophisticated(model, qs, options);
       options.si.reference = true;
       const PolicyPosterior reference = InferPoliciesSophisticated(model, qs, options);
@@ -252,6 +270,56 @@ TEST(SophisticatedTest, RefusesPolicyLenAboveOneAndBadSettings) {
   EXPECT_THROW(InferPolicies(model, qs, options), std::invalid_argument);
   options.si.window = 2.0;
   EXPECT_NO_THROW(InferPolicies(model, qs, options));
+}
+
+// A corridor of 5 states (left, stay, right; clipped at the ends) with the goal at 4: row i of
+// the induction marks the states within i steps of 4, and from a belief at state s the cost
+// weighs the predicted mass outside the row before the first one that reaches s.
+TEST(InductivePlanningTest, BackwardsInductionAndCostOnACorridor) {
+  GenerativeModel model;
+  model.num_states = {5};
+  model.num_obs = {5};
+  model.A = {ToSparse(Eigen::MatrixXd::Identity(5, 5))};
+  std::vector<SparseMatrix> moves;
+  for (int step : {-1, 0, 1}) {
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(5, 5);
+    for (int s = 0; s < 5; ++s) b(std::clamp(s + step, 0, 4), s) = 1.0;
+    moves.push_back(ToSparse(b));
+  }
+  model.B = {moves};
+  model.C = {Eigen::VectorXd::Zero(5)};
+  model.D = {Eigen::VectorXd::Constant(5, 0.2)};
+  ValidateModel(model);
+  Eigen::VectorXd goal = Eigen::VectorXd::Zero(5);
+  goal[4] = 1.0;
+  const std::vector<Eigen::MatrixXd> I = BackwardsInduction(model, {goal}, 1.0 / 16.0, 6);
+  ASSERT_EQ(I.size(), 1u);
+  ASSERT_EQ(I[0].rows(), 6);
+  for (int i = 0; i < 6; ++i) {
+    for (int s = 0; s < 5; ++s) {
+      EXPECT_EQ(I[0](i, s), s >= 4 - i ? 1.0 : 0.0) << "row " << i << ", state " << s;
+    }
+  }
+  // at state 1 (first reached by row 3): predicted mass outside row 2 = {2, 3, 4} costs
+  // log(1e-3) per unit
+  Eigen::VectorXd at = Eigen::VectorXd::Zero(5);
+  at[1] = 1.0;
+  Eigen::VectorXd predicted(5);
+  predicted << 0.1, 0.2, 0.3, 0.25, 0.15;
+  EXPECT_NEAR(InductiveCost({at}, {predicted}, I, 1e-3), std::log(1e-3) * (0.1 + 0.2), 1e-15);
+  // at the goal itself row 0 (H) is the first: everything off the goal costs
+  at.setZero();
+  at[4] = 1.0;
+  EXPECT_NEAR(InductiveCost({at}, {predicted}, I, 1e-3), std::log(1e-3) * 0.85, 1e-15);
+  // a shallower induction that never reaches state 0: no cost from there
+  const std::vector<Eigen::MatrixXd> shallow = BackwardsInduction(model, {goal}, 1.0 / 16.0, 3);
+  at.setZero();
+  at[0] = 1.0;
+  EXPECT_EQ(InductiveCost({at}, {predicted}, shallow, 1e-3), 0.0);
+  // the classic planners refuse it
+  PlannerOptions options;
+  options.si.inductive = I;
+  EXPECT_THROW(InferPolicies(model, model.D, options), std::invalid_argument);
 }
 
 // A two-state world, hand-computed: action 0 stays, action 1 switches, A is the identity and
