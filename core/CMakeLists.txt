@@ -10,6 +10,7 @@ add_library(ecaif_core
   planner.cc
   planners/enumerate.cc
   planners/sophisticated.cc
+  planners/sophisticated_common.cc
   planners/sophisticated_reference.cc
   planners/tree.cc
   policies.cc

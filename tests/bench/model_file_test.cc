@@ -118,7 +118,8 @@ TEST(ModelFileTest, ReadsTheSophisticatedInferenceKeys) {
   EXPECT_EQ(plain.options.planner.kind, core::PlannerKind::kTree);
   const std::string si = Replace(ValidFile(), R"("policy_len": 2)",
                                  R"("policy_len": 1, "sophisticated": true, "si_horizon": 4,
-                                    "si_policy_prune_threshold": 0.1, "si_state_prune_threshold": 0.2,
+                                    "si_policy_prune_threshold": 0.1,
+                                    "si_state_prune_threshold": 0.2,
                                     "si_prune_penalty": 100, "si_window": 8)");
   const ModelFile file = ParseModelFile(si, "si.json");
   EXPECT_EQ(file.options.planner.kind, core::PlannerKind::kSophisticatedPymdp);
