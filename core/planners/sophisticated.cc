@@ -197,10 +197,26 @@ class FastSearch {
     std::vector<std::size_t> step_of(actions_.size());
     std::unordered_map<Key, std::size_t, KeyHash> step_by_key;
     const bool leaf = n >= options_.si.horizon - 1;
+    if (leaf) {
+      // the last level searches nothing after its steps: one reused step, no keys
+      for (Eigen::Index pi = 0; pi < num_policies; ++pi) {
+        Predict(qs, actions_[static_cast<std::size_t>(pi)], leaf_step_.qs);
+        Score(leaf_step_);
+        const double inductive = options_.si.inductive.empty()
+                                     ? 0.0
+                                     : InductiveCost(qs, leaf_step_.qs, options_.si.inductive,
+                                                     options_.si.inductive_epsilon);
+        result.utility[pi] = leaf_step_.utility;
+        result.info_gain[pi] = leaf_step_.info_gain;
+        result.G[pi] = leaf_step_.utility + leaf_step_.info_gain + inductive;
+      }
+      result.q = Softmax(gamma_ * result.G);
+      return result;
+    }
     for (Eigen::Index pi = 0; pi < num_policies; ++pi) {
-      Belief predicted = Predict(qs, actions_[static_cast<std::size_t>(pi)]);
-      // a leaf searches nothing after its steps: no key, so no sharing either
-      const Key key = leaf ? Key{static_cast<std::uint64_t>(pi), 0} : Hash(predicted, -1);
+      Belief predicted;
+      Predict(qs, actions_[static_cast<std::size_t>(pi)], predicted);
+      const Key key = Hash(predicted, -1);
       const auto [found, added] = step_by_key.emplace(key, steps.size());
       if (added) {
         steps.emplace_back();
@@ -220,16 +236,15 @@ class FastSearch {
       result.G[pi] = step.utility + step.info_gain + step.inductive;
     }
     const Eigen::VectorXd q = Softmax(gamma_ * result.G);
-    if (n < options_.si.horizon - 1) {
-      for (Eigen::Index pi = 0; pi < num_policies; ++pi) {
-        if (!planners::IsSearched(q, pi, options_)) {
-          result.G[pi] -= options_.si.prune_penalty;
-          continue;
-        }
-        Step& step = steps[step_of[static_cast<std::size_t>(pi)]];
-        if (std::isnan(step.searched)) step.searched = SearchedValue(step, n);
-        result.G[pi] += step.searched;
+    const double threshold = planners::SearchThreshold(q, options_);
+    for (Eigen::Index pi = 0; pi < num_policies; ++pi) {
+      if (!(q[pi] >= threshold)) {
+        result.G[pi] -= options_.si.prune_penalty;
+        continue;
       }
+      Step& step = steps[step_of[static_cast<std::size_t>(pi)]];
+      if (std::isnan(step.searched)) step.searched = SearchedValue(step, n);
+      result.G[pi] += step.searched;
     }
     result.q = Softmax(gamma_ * result.G);
     return result;
@@ -239,11 +254,11 @@ class FastSearch {
   std::size_t memo_hits() const { return memo_hits_; }
 
  private:
-  // Returns PredictStates(qs, action), a deterministic B[f][u] applied as its map (state s
-  // adds its probability to target[s], in increasing s: the sparse product's sums, bit for
-  // bit).
-  Belief Predict(const Belief& qs, const Action& action) const {
-    Belief next(qs.size());
+  // Writes PredictStates(qs, action) into `next` (its buffers reused), a deterministic
+  // B[f][u] applied as its map: state s adds its probability to target[s], in increasing s, the
+  // sparse product's sums bit for bit.
+  void Predict(const Belief& qs, const Action& action, Belief& next) const {
+    next.resize(qs.size());
     for (std::size_t f = 0; f < qs.size(); ++f) {
       const auto u = static_cast<std::size_t>(action[f]);
       const std::vector<int>& target = targets_[f][u];
@@ -251,12 +266,11 @@ class FastSearch {
         next[f] = model_.B[f][u] * qs[f];
         continue;
       }
-      next[f] = Eigen::VectorXd::Zero(qs[f].size());
+      next[f].setZero(qs[f].size());
       double* out = next[f].data();
       const double* in = qs[f].data();
       for (std::size_t s = 0; s < target.size(); ++s) out[target[s]] += in[s];
     }
-    return next;
   }
 
   // Fills the one-step terms of `step` from its predicted belief.
@@ -490,6 +504,7 @@ class FastSearch {
   std::vector<Eigen::VectorXd> kept_marginals_;
   std::vector<Eigen::VectorXd> rows_;  // layout: per modality, the observed row of a_m
   std::vector<int> digits_;
+  Step leaf_step_;  // the last level's step, reused from policy to policy
   std::vector<std::vector<std::vector<int>>> targets_;  // [f][u][s], empty unless deterministic
   std::vector<std::uint64_t> salt_a_;  // Hash: per state, salts and odd multipliers
   std::vector<std::uint64_t> salt_b_;

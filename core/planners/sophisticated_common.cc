@@ -148,11 +148,9 @@ double SearchGamma(const PlannerOptions& options) {
   return options.kind == PlannerKind::kSophisticatedPymdp ? 1.0 : options.gamma;
 }
 
-bool IsSearched(const Eigen::VectorXd& q, Eigen::Index pi, const PlannerOptions& options) {
-  if (options.kind == PlannerKind::kSophisticatedPymdp) {
-    return q[pi] >= options.si.policy_prune_threshold;
-  }
-  return q[pi] >= q.maxCoeff() / options.si.window;
+double SearchThreshold(const Eigen::VectorXd& q, const PlannerOptions& options) {
+  if (options.kind == PlannerKind::kSophisticatedPymdp) return options.si.policy_prune_threshold;
+  return q.maxCoeff() / options.si.window;
 }
 
 std::vector<Action> StepActions(const GenerativeModel& model) {

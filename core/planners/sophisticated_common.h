@@ -17,9 +17,10 @@ void ValidateSophisticated(const GenerativeModel& model, const PlannerOptions& o
 // not the agent's gamma), options.gamma for kSophisticated.
 double SearchGamma(const PlannerOptions& options);
 
-// Returns true when policy `pi` of a node whose one-step posterior is `q` is searched: q[pi] >=
-// si.policy_prune_threshold (kSophisticatedPymdp), q[pi] >= max q / si.window (kSophisticated).
-bool IsSearched(const Eigen::VectorXd& q, Eigen::Index pi, const PlannerOptions& options);
+// Returns the smallest q a policy of a node whose one-step posterior is `q` needs to be
+// searched: si.policy_prune_threshold (kSophisticatedPymdp), max q / si.window
+// (kSophisticated; 0 for an infinite window).
+double SearchThreshold(const Eigen::VectorXd& q, const PlannerOptions& options);
 
 // Returns the joint actions of one step in construct order (JointAction of 0, 1, ...).
 std::vector<Action> StepActions(const GenerativeModel& model);

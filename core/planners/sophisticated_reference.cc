@@ -70,8 +70,9 @@ class ReferenceSearch {
     // 3. below the last level: penalise the pruned policies, average the searched ones over
     // their likely outcomes
     if (n < options_.si.horizon - 1) {
+      const double threshold = planners::SearchThreshold(q, options_);
       for (Eigen::Index pi = 0; pi < num_policies; ++pi) {
-        if (!planners::IsSearched(q, pi, options_)) {
+        if (!(q[pi] >= threshold)) {
           result.G[pi] -= options_.si.prune_penalty;
           continue;
         }
