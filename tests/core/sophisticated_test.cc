@@ -479,7 +479,7 @@ TEST(SophisticatedTMazeTest, VisitsTheCueBeforeTheArmsWhereTheOneStepPlannerDoes
 
   // runs up to three steps from the centre in context `context`, each observation the
   // likeliest outcome of the true state, and returns the locations chosen until an arm
-  const auto run = [&](const AgentOptions& options, int context) {
+  const auto run = [&](const GenerativeModel& world, const AgentOptions& options, int context) {
     std::vector<int> visited;
     AgentBeliefs beliefs;
     Rng rng(0);
@@ -487,13 +487,13 @@ TEST(SophisticatedTMazeTest, VisitsTheCueBeforeTheArmsWhereTheOneStepPlannerDoes
     for (int t = 0; t < 3; ++t) {
       const auto state = static_cast<Eigen::Index>(location * 2 + context);
       Observation obs;
-      for (const SparseMatrix& a : model.A) {
+      for (const SparseMatrix& a : world.A) {
         Eigen::Index best = 0;
         Eigen::VectorXd column = Eigen::VectorXd(a.col(state));
         column.maxCoeff(&best);
         obs.push_back(static_cast<int>(best));
       }
-      const Decision decision = Decide(model, options, beliefs, obs, rng);
+      const Decision decision = Decide(world, options, beliefs, obs, rng);
       location = decision.action[0];
       visited.push_back(location);
       beliefs = Remember(decision, decision.action);
@@ -508,9 +508,11 @@ TEST(SophisticatedTMazeTest, VisitsTheCueBeforeTheArmsWhereTheOneStepPlannerDoes
     AgentOptions classic = file.options;
     classic.planner.kind = PlannerKind::kEnumerate;
     classic.planner.policy_len = 1;
-    const std::vector<int> greedy = run(classic, context);
+    const std::vector<int> greedy = run(model, classic, context);
     ASSERT_FALSE(greedy.empty());
     EXPECT_TRUE(greedy.front() == 1 || greedy.front() == 2) << "first move " << greedy.front();
+    // in the file's own T-maze the one-step planner goes to the cue first as well
+    EXPECT_EQ(run(file.model, classic, context).front(), kCue);
 
     for (PlannerKind kind : {PlannerKind::kSophisticatedPymdp, PlannerKind::kSophisticated}) {
       for (int horizon : {2, 3}) {
@@ -522,7 +524,7 @@ TEST(SophisticatedTMazeTest, VisitsTheCueBeforeTheArmsWhereTheOneStepPlannerDoes
         // depth keeps it only with a window wider than that (with the default 16 it goes to an
         // arm at once, as the one-step planner does)
         si.planner.si.window = 1e3;
-        const std::vector<int> visited = run(si, context);
+        const std::vector<int> visited = run(model, si, context);
         EXPECT_EQ(visited, (std::vector<int>{kCue, rewarding_arm}));
       }
     }
