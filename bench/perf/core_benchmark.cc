@@ -26,6 +26,9 @@
 //    (policy_len 1, si_horizon H) with agent.a_noise = {0, 0.01, 0.05, 0.2}[noise]: pymdp's
 //    search (in_depth 0, planner si_pymdp) or the search in depth (1, planner si, window 16);
 //    counters: nodes searched, memo hits, and the chosen action's marginal.
+//  - BM_SIReference/noise/H/reference: the same decision by the search in depth, fast
+//    (reference 0) or by the reference recursion (1), which the tests check the fast one
+//    against.
 
 #include <sys/resource.h>
 
@@ -419,6 +422,23 @@ void BM_SIFirstDecision(benchmark::State& state) {
   state.counters["peak_MB"] = PeakResidentMegabytes();
 }
 
+void BM_SIReference(benchmark::State& state) {
+  const sc::Scenario scenario = Paper(kNoise[state.range(0)], 1);
+  const auto [model, obs] = FirstStep(scenario, sc::FindCase(scenario, "S1b"));
+  core::AgentOptions options = sc::MakeAgentOptions(scenario.agent);
+  options.planner.kind = core::PlannerKind::kSophisticated;
+  options.planner.si.horizon = static_cast<int>(state.range(1));
+  options.planner.si.reference = state.range(2) == 1;
+  core::Rng rng(0);
+  std::size_t nodes = 0;
+  for (auto _ : state) {
+    const core::Decision decision = core::Decide(model.model, options, {}, obs, rng);
+    nodes = decision.policies.nodes_evaluated;
+    benchmark::DoNotOptimize(decision.action);
+  }
+  state.counters["nodes"] = static_cast<double>(nodes);
+}
+
 // Exact tree at every horizon (policy_len 8 only without noise: with it the distinct beliefs
 // number in the millions), enumeration at 1 and 2, the approximate mode at 4.
 void PaperArguments(benchmark::internal::Benchmark* b) {
@@ -491,6 +511,10 @@ BENCHMARK(BM_SIFirstDecision)
     ->Args({0, 4, 1})
     ->Args({0, 8, 1})
     ->ArgNames({"noise", "H", "in_depth"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SIReference)
+    ->ArgsProduct({{2}, {2}, {0, 1}})
+    ->ArgNames({"noise", "H", "reference"})
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
