@@ -26,6 +26,9 @@
 //   4. return (softmax(g G), G).
 // The policy posterior is the root's (q, G).
 
+#include <cstddef>
+#include <vector>
+
 #include "core/generative_model.h"
 #include "core/planner.h"
 
@@ -61,15 +64,18 @@ double InductiveCost(const Belief& qs, const Belief& predicted,
 // through the sparse B and scored through the component layout when the model has one, equal
 // beliefs met again at the same depth taken from a memo (bitwise-equal ones in
 // kSophisticatedPymdp; in kSophisticated also those whose entries agree on the
-// options.memo_tolerance grid), and only the outcomes at or above state_prune_threshold ever
-// built. options.si.reference runs InferPoliciesSophisticatedReference instead.
+// options.memo_tolerance grid), as are a node's policies with equal predicted beliefs and a
+// prior met again with the same outcome, and only the outcomes at or above
+// state_prune_threshold ever built. options.si.reference runs
+// InferPoliciesSophisticatedReference instead.
 // The result has one policy per joint action (policy_len 1): policies, G and q_pi as the root's,
 // utility and info_gain the root's one-step terms (before any penalty or searched value),
-// first_action_best_G = G, and the action marginals of q_pi; nodes_evaluated and memo_hits count
-// the search's nodes. Throws std::invalid_argument unless options.kind is a sophisticated kind,
-// policy_len is 1 (the search's depth is si.horizon), si.horizon >= 1, the thresholds lie in
-// [0, 1], the penalty is >= 0 and finite, the window is >= 1, and inductive is empty or one
-// matrix per factor with num_states[f] columns and inductive_epsilon lies in (0, 1].
+// first_action_best_G = G, and the action marginals of q_pi; nodes_evaluated counts the nodes
+// searched, memo_hits the nodes and outcomes taken from the memos.
+// Throws std::invalid_argument unless options.kind is a sophisticated kind, policy_len is 1 (the
+// search's depth is si.horizon), si.horizon >= 1, the thresholds lie in [0, 1], the penalty is
+// >= 0 and finite, the window is >= 1, and inductive is empty or one matrix per factor with
+// num_states[f] columns and inductive_epsilon lies in (0, 1].
 PolicyPosterior InferPoliciesSophisticated(const GenerativeModel& model, const Belief& qs,
                                            const PlannerOptions& options);
 
