@@ -46,10 +46,8 @@ PolicyPosterior InferPolicies(const GenerativeModel& model, const Belief& qs,
   }
   if (IsSophisticated(options.kind)) return InferPoliciesSophisticated(model, qs, options);
   if (!options.si.inductive.empty()) {
-    throw std::invalid_argument(
-        "inductive planning needs a sophisticated planner (si_pymdp or "
-        "si), not '" +
-        PlannerName(options.kind) + "'");
+    const std::string kind = PlannerName(options.kind);
+    throw std::invalid_argument("inductive planning needs a planner si_pymdp or si, not " + kind);
   }
   if (!(options.prune_mass >= 0.0 && options.prune_mass < 1.0)) {
     throw std::invalid_argument("prune_mass is " + std::to_string(options.prune_mass) +

@@ -128,7 +128,7 @@ struct PolicyPosterior {
   // action_marginals[f][u]: summed q(pi) of the policies whose first action for factor f is u.
   std::vector<Eigen::VectorXd> action_marginals;
   // Tree planner statistics: distinct predicted beliefs evaluated, memo hits. Sophisticated
-  // planners: nodes (beliefs at a depth) scored, and nodes found in the memo instead.
+  // planners: nodes (beliefs at a depth) searched, and nodes and outcomes taken from the memos.
   std::size_t nodes_evaluated = 0;
   std::size_t memo_hits = 0;
   // Tree planner: true when the dense walk evaluated the tree (beliefs on the memo_tolerance
