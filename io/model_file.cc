@@ -9,6 +9,7 @@
 #include "common/file.h"
 #include "core/component_layout.h"
 #include "core/layout_detection.h"
+#include "core/sophisticated.h"
 
 namespace ecaif::io {
 namespace {
@@ -255,6 +256,49 @@ void ReadTransitions(const Reader& reader, const json& list, core::GenerativeMod
   }
 }
 
+// Reads pymdp.legacy's sophisticated-inference keys of the file's "agent" object into
+// `options` (docs/model-files.md): sophisticated, si_horizon, si_policy_prune_threshold,
+// si_state_prune_threshold, si_prune_penalty, and this project's si_window. sophisticated true
+// selects the kSophisticatedPymdp planner, which needs policy_len 1.
+void ReadSophisticated(const Reader& reader, const json& agent, core::AgentOptions& options) {
+  const auto get = [&](const char* key) -> const json* {
+    const auto it = agent.find(key);
+    return it == agent.end() ? nullptr : &*it;
+  };
+  core::SophisticatedOptions& si = options.planner.si;
+  if (const json* v = get("si_horizon")) {
+    si.horizon = static_cast<int>(reader.Integer(*v, "agent.si_horizon"));
+    if (si.horizon < 1) reader.Fail("agent.si_horizon", "expected >= 1, found ", si.horizon);
+  }
+  const auto probability = [&](const char* key, double& target) {
+    if (const json* v = get(key)) {
+      target = reader.Number(*v, std::string("agent.") + key);
+      if (!(target >= 0.0 && target <= 1.0)) {
+        reader.Fail(std::string("agent.") + key, "expected a value in [0, 1], found ", target);
+      }
+    }
+  };
+  probability("si_policy_prune_threshold", si.policy_prune_threshold);
+  probability("si_state_prune_threshold", si.state_prune_threshold);
+  if (const json* v = get("si_prune_penalty")) {
+    si.prune_penalty = reader.Number(*v, "agent.si_prune_penalty");
+    if (si.prune_penalty < 0.0)
+      reader.Fail("agent.si_prune_penalty", "expected >= 0, found ", si.prune_penalty);
+  }
+  if (const json* v = get("si_window")) {
+    si.window = reader.Number(*v, "agent.si_window");
+    if (si.window < 1.0) reader.Fail("agent.si_window", "expected >= 1, found ", si.window);
+  }
+  if (const json* v = get("sophisticated"); v && reader.Boolean(*v, "agent.sophisticated")) {
+    if (options.planner.policy_len != 1) {
+      reader.Fail("agent.policy_len", "expected 1 with agent.sophisticated (the search plans ",
+                  "one action per step to a depth of agent.si_horizon), found ",
+                  options.planner.policy_len);
+    }
+    options.planner.kind = core::PlannerKind::kSophisticatedPymdp;
+  }
+}
+
 // Fills the agent options from the file's "agent" object.
 core::AgentOptions ReadAgent(const Reader& reader, const json& agent,
                              const core::GenerativeModel& model) {
@@ -310,7 +354,44 @@ core::AgentOptions ReadAgent(const Reader& reader, const json& agent,
       }
     }
   }
+  ReadSophisticated(reader, agent, options);
   return options;
+}
+
+// Reads inductive planning (pymdp.legacy's H, ii_depth, ii_threshold): the optional model.H,
+// one goal prior per factor like D, and the agent's ii_depth (10) and ii_threshold (1/16);
+// with H, options.planner.si.inductive becomes its backwards induction (core/sophisticated.h).
+void ReadInductive(const Reader& reader, const json& model, const json* agent, ModelFile& file) {
+  const auto get = [&](const char* key) -> const json* {
+    if (agent == nullptr || !agent->is_object()) return nullptr;
+    const auto it = agent->find(key);
+    return it == agent->end() ? nullptr : &*it;
+  };
+  int depth = 10;
+  double threshold = 1.0 / 16.0;
+  if (const json* v = get("ii_depth")) {
+    depth = static_cast<int>(reader.Integer(*v, "agent.ii_depth"));
+    if (depth < 1) reader.Fail("agent.ii_depth", "expected >= 1, found ", depth);
+  }
+  if (const json* v = get("ii_threshold")) {
+    threshold = reader.Number(*v, "agent.ii_threshold");
+    if (!(threshold >= 0.0 && threshold <= 1.0)) {
+      reader.Fail("agent.ii_threshold", "expected a value in [0, 1], found ", threshold);
+    }
+  }
+  if (!model.contains("H") || model["H"].is_null()) return;
+  const core::Belief H = reader.Vectors(model["H"], "model.H");
+  if (H.size() != file.model.num_states.size()) {
+    reader.Fail("model.H", "expected ", file.model.num_states.size(),
+                " vectors (one per factor), found ", H.size());
+  }
+  for (std::size_t f = 0; f < H.size(); ++f) {
+    if (H[f].size() != file.model.num_states[f]) {
+      reader.Fail("model.H[" + std::to_string(f) + "]", "expected ", file.model.num_states[f],
+                  " entries, found ", H[f].size());
+    }
+  }
+  file.options.planner.si.inductive = core::BackwardsInduction(file.model, H, threshold, depth);
 }
 
 }  // namespace
@@ -370,6 +451,7 @@ ModelFile ParseModelFile(const std::string& text, const std::string& source_name
 
   // agent options and policies
   if (root.contains("agent")) file.options = ReadAgent(reader, root["agent"], file.model);
+  ReadInductive(reader, model, root.contains("agent") ? &root["agent"] : nullptr, file);
   if (root.contains("policies")) {
     const json& policies = reader.Array(root["policies"], "policies");
     for (std::size_t p = 0; p < policies.size(); ++p) {

@@ -8,4 +8,5 @@ ecaif_add_test(ecaif_core_tests
     component_layout_test.cc
     layout_detection_test.cc
     maths_test.cc
+    sophisticated_test.cc
   LIBS ecaif_core ecaif_io)
