@@ -6,6 +6,8 @@ add_library(ecaif_core
   expected_free_energy.cc
   generative_model.cc
   inference.cc
+  learning.cc
+  learning_agent.cc
   maths.cc
   planner.cc
   planners/enumerate.cc

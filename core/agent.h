@@ -7,6 +7,7 @@
 
 #include "core/action_selection.h"
 #include "core/inference.h"
+#include "core/learning.h"
 #include "core/planner.h"
 
 namespace ecaif::core {
@@ -20,6 +21,8 @@ struct AgentOptions {
   // Deterministic selection treats marginals within this of the maximum as tied and takes the
   // first (see ArgMaxFirst). 0 is pymdp's exact argmax.
   double tie_tolerance = 0.0;
+  // Parameter learning (core/learning.h, core/learning_agent.h); Decide itself learns nothing.
+  LearningOptions learning;
 };
 
 // What an agent carries from one decision to the next (like a Drake Context): the last

@@ -48,6 +48,107 @@ void ValidateDistribution(const Eigen::VectorXd& v, Eigen::Index size, const std
   }
 }
 
+// Checks that `p` holds the concentrations of `array` (GenerativeModel::pA, pB): the same
+// stored pattern, entries finite and >= 0, positive exactly where `array`'s are, and `array`
+// equal to `p` with every column divided by its sum, within `tolerance`.
+void ValidateConcentrations(const SparseMatrix& array, const SparseMatrix& p,
+                            const std::string& name, const std::string& array_name,
+                            double tolerance) {
+  if (p.rows() != array.rows() || p.cols() != array.cols()) {
+    Fail(name, ": is ", p.rows(), " x ", p.cols(), ", expected ", array.rows(), " x ", array.cols(),
+         " (as ", array_name, ")");
+  }
+  for (Eigen::Index col = 0; col < p.outerSize(); ++col) {
+    double total = 0.0;
+    SparseMatrix::InnerIterator a(array, col);
+    for (SparseMatrix::InnerIterator it(p, col); it; ++it, ++a) {
+      if (!a || a.row() != it.row()) {
+        Fail(name, ": column ", col, " stores entries other than ", array_name,
+             "'s, expected the pattern of ", array_name);
+      }
+      if (!std::isfinite(it.value()) || it.value() < 0.0) {
+        Fail(name, ": entry (", it.row(), ", ", col, ") is ", it.value(),
+             ", expected a finite concentration >= 0");
+      }
+      if ((it.value() > 0.0) != (a.value() > 0.0)) {
+        Fail(name, ": entry (", it.row(), ", ", col, ") is ", it.value(), " where ", array_name,
+             " is ", a.value(), ", expected both positive or both 0");
+      }
+      total += it.value();
+    }
+    if (a) {
+      Fail(name, ": column ", col, " stores entries other than ", array_name,
+           "'s, expected the pattern of ", array_name);
+    }
+    for (SparseMatrix::InnerIterator it(p, col), x(array, col); it; ++it, ++x) {
+      const double normalised = it.value() / total;
+      if (std::abs(normalised - x.value()) > tolerance) {
+        Fail(array_name, ": entry (", it.row(), ", ", col, ") is ", x.value(), ", expected ",
+             normalised, " (", name, " normalised, within ", tolerance, ")");
+      }
+    }
+  }
+}
+
+// Checks that the vector `p` holds the concentrations of the distribution `d` (pD).
+void ValidateVectorConcentrations(const Eigen::VectorXd& d, const Eigen::VectorXd& p,
+                                  const std::string& name, const std::string& array_name,
+                                  double tolerance) {
+  if (p.size() != d.size()) Fail(name, ": has ", p.size(), " entries, expected ", d.size());
+  for (Eigen::Index i = 0; i < p.size(); ++i) {
+    if (!std::isfinite(p[i]) || p[i] < 0.0) {
+      Fail(name, ": entry ", i, " is ", p[i], ", expected a finite concentration >= 0");
+    }
+    if ((p[i] > 0.0) != (d[i] > 0.0)) {
+      Fail(name, ": entry ", i, " is ", p[i], " where ", array_name, " is ", d[i],
+           ", expected both positive or both 0");
+    }
+  }
+  const double total = p.sum();
+  for (Eigen::Index i = 0; i < p.size(); ++i) {
+    if (std::abs(p[i] / total - d[i]) > tolerance) {
+      Fail(array_name, ": entry ", i, " is ", d[i], ", expected ", p[i] / total, " (", name,
+           " normalised, within ", tolerance, ")");
+    }
+  }
+}
+
+// Checks the optional concentrations pA, pB and pD of a model whose A, B and D are valid.
+void ValidateAllConcentrations(const GenerativeModel& model, double tolerance) {
+  if (!model.pA.empty()) {
+    if (model.pA.size() != model.A.size()) {
+      Fail("pA: has ", model.pA.size(), " modalities, expected ", model.A.size(), " (or none)");
+    }
+    for (std::size_t m = 0; m < model.pA.size(); ++m) {
+      const std::string index = "[" + std::to_string(m) + "]";
+      ValidateConcentrations(model.A[m], model.pA[m], "pA" + index, "A" + index, tolerance);
+    }
+  }
+  if (!model.pB.empty()) {
+    if (model.pB.size() != model.B.size()) {
+      Fail("pB: has ", model.pB.size(), " factors, expected ", model.B.size(), " (or none)");
+    }
+    for (std::size_t f = 0; f < model.pB.size(); ++f) {
+      if (model.pB[f].size() != model.B[f].size()) {
+        Fail("pB[", f, "]: has ", model.pB[f].size(), " controls, expected ", model.B[f].size());
+      }
+      for (std::size_t u = 0; u < model.pB[f].size(); ++u) {
+        const std::string index = "[" + std::to_string(f) + "][" + std::to_string(u) + "]";
+        ValidateConcentrations(model.B[f][u], model.pB[f][u], "pB" + index, "B" + index, tolerance);
+      }
+    }
+  }
+  if (!model.pD.empty()) {
+    if (model.pD.size() != model.D.size()) {
+      Fail("pD: has ", model.pD.size(), " factors, expected ", model.D.size(), " (or none)");
+    }
+    for (std::size_t f = 0; f < model.pD.size(); ++f) {
+      const std::string index = "[" + std::to_string(f) + "]";
+      ValidateVectorConcentrations(model.D[f], model.pD[f], "pD" + index, "D" + index, tolerance);
+    }
+  }
+}
+
 }  // namespace
 
 int NumControls(const GenerativeModel& model, int f) {
@@ -164,6 +265,7 @@ void ValidateModel(const GenerativeModel& model, double tolerance) {
       Fail("E: entry ", i, " is ", model.E[i], ", expected a finite probability >= 0");
     }
   }
+  ValidateAllConcentrations(model, tolerance);
   if (model.layout) ValidateLayout(model, *model.layout);
 }
 
@@ -183,6 +285,31 @@ SparseMatrix ToSparse(const Eigen::MatrixXd& dense) {
   SparseMatrix sparse = dense.sparseView(1.0, 0.0);
   sparse.makeCompressed();
   return sparse;
+}
+
+SparseMatrix MakeOnPattern(const SparseMatrix& pattern, const SparseMatrix& values) {
+  if (values.rows() != pattern.rows() || values.cols() != pattern.cols()) {
+    Fail("concentrations: are ", values.rows(), " x ", values.cols(), ", expected ", pattern.rows(),
+         " x ", pattern.cols());
+  }
+  SparseMatrix result = pattern;
+  result.makeCompressed();
+  for (Eigen::Index col = 0; col < values.outerSize(); ++col) {
+    // both columns in increasing row order: a merge
+    SparseMatrix::InnerIterator target(result, col);
+    for (SparseMatrix::InnerIterator it(values, col); it; ++it) {
+      for (; target && target.row() < it.row(); ++target) target.valueRef() = 0.0;
+      if (target && target.row() == it.row()) {
+        target.valueRef() = it.value();
+        ++target;
+      } else if (it.value() != 0.0) {
+        Fail("concentrations: entry (", it.row(), ", ", col, ") is ", it.value(),
+             " where the array stores no entry, expected 0");
+      }
+    }
+    for (; target; ++target) target.valueRef() = 0.0;
+  }
+  return result;
 }
 
 }  // namespace ecaif::core

@@ -57,6 +57,17 @@ struct GenerativeModel {
   std::vector<std::string> factor_names;
   std::vector<std::string> modality_names;
   std::vector<std::vector<std::string>> control_names;  // [f][u]
+  // Optional Dirichlet concentrations of A, B and D (pymdp pA, pB, pD), learned by the updates
+  // of core/learning.h. Empty: that parameter is not learned (and, for pA and pB, adds no
+  // parameter information gain). Each concentration array is stored on the sparsity pattern of
+  // its array, entry for entry: pA[m] has exactly A[m]'s stored entries (same rows, columns
+  // and order), pB[f][u] exactly B[f][u]'s, so that entry k of pA[m].valuePtr() belongs to entry
+  // k of A[m].valuePtr(). A concentration is positive exactly where its array's entry is, and
+  // the array is its concentrations normalised: A[m] = pA[m] / column sums, B[f][u] likewise,
+  // D[f] = pD[f] / sum (ValidateModel checks both; MakeOnPattern builds such an array).
+  std::vector<SparseMatrix> pA;               // [m]: num_obs[m] x prod(num_states)
+  std::vector<std::vector<SparseMatrix>> pB;  // [f][u]: num_states[f] x num_states[f]
+  std::vector<Eigen::VectorXd> pD;            // [f]: num_states[f] entries, each >= 0
   // Optional: the joint state as a product of one component per modality, modality m reading
   // component m only (see core/component_layout.h; made by MakeComponentLayout from A). When
   // set, the expected free energy takes the exact fast path through it; when null, the general
@@ -85,7 +96,10 @@ Eigen::VectorXd JointBelief(const Belief& qs);
 
 // Throws std::invalid_argument unless the model is well formed: sizes consistent, every entry
 // finite and non-negative, every column of A and B and every D summing to 1 within
-// `tolerance`, C finite, E empty or positive. The message names the array, the index and what
+// `tolerance`, C finite, E empty or positive; and, for each of pA, pB, pD that is not empty,
+// one array per modality (factor, control), A's (B's) stored pattern, entries finite and
+// >= 0, positive exactly where the array's are, and the array equal to its concentrations
+// normalised within `tolerance`. The message names the array, the index and what
 // was expected and found, e.g. "B[0][3]: column 7 sums to 0.9, expected 1 (within 1e-06)".
 void ValidateModel(const GenerativeModel& model, double tolerance = 1e-6);
 
@@ -95,5 +109,11 @@ void ValidateObservation(const GenerativeModel& model, const Observation& obs);
 
 // Builds a sparse column-major matrix from a dense one, dropping exact zeros.
 SparseMatrix ToSparse(const Eigen::MatrixXd& dense);
+
+// Returns a matrix with `pattern`'s stored entries (rows, columns and order) holding the values
+// of `values` at those places, for concentrations stored on their array's pattern
+// (GenerativeModel::pA, pB). Throws std::invalid_argument when the shapes differ or `values`
+// has a nonzero entry where `pattern` stores none.
+SparseMatrix MakeOnPattern(const SparseMatrix& pattern, const SparseMatrix& values);
 
 }  // namespace ecaif::core

@@ -35,6 +35,11 @@ struct PlannerOptions {
   bool use_utility = true;
   // Include the state-information-gain term.
   bool use_states_info_gain = true;
+  // Include the parameter information gain of the model's concentrations pA and pB (pymdp
+  // use_param_info_gain; core/learning.h, ParamInfoGain): every modality and factor counts,
+  // learned or not. No effect on a model without pA and pB. With it the tree planner takes the
+  // sparse walk.
+  bool use_param_info_gain = false;
   PlannerKind kind = PlannerKind::kTree;
   // The tree planner fills per-policy G, q_pi and policies only while the number of policies
   // is at most this; the action marginals are always exact.
@@ -72,9 +77,12 @@ struct PolicyPosterior {
   std::size_t num_policies = 0;
   // Per policy, in construct order; empty when not materialised (too many policies).
   std::vector<Policy> policies;
-  Eigen::VectorXd G;          // utility + info_gain (pymdp's sign)
+  Eigen::VectorXd G;          // utility + info_gain (+ param_info_gain) (pymdp's sign)
   Eigen::VectorXd utility;    // expected-utility term, summed over the horizon
   Eigen::VectorXd info_gain;  // state-information-gain term, summed over the horizon
+  // Parameter-information-gain term, summed over the horizon; empty unless
+  // use_param_info_gain and the model has pA or pB (G then includes it).
+  Eigen::VectorXd param_info_gain;
   Eigen::VectorXd q_pi;       // softmax(gamma G + ln E)
   // Per first joint action (flat index, JointAction order): the best G of any policy that
   // starts with it, and log of the summed q(pi) of those policies (-inf when they have none).

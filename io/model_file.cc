@@ -1,6 +1,9 @@
 #include "io/model_file.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <sstream>
 
@@ -8,6 +11,7 @@
 
 #include "common/file.h"
 #include "core/component_layout.h"
+#include "core/learning.h"
 
 namespace ecaif::io {
 namespace {
@@ -22,6 +26,95 @@ constexpr std::size_t kMaxJointStates = 10'000'000;
 // Largest number of controls of one factor.
 constexpr std::size_t kMaxControls = 100'000;
 
+// The keys each object of the format may hold (docs/model-files.md), the one list the reader
+// checks every object against: a key not listed for its object is refused (CheckKeys), never
+// skipped. The sophisticated-inference keys of `agent` are known but not supported yet.
+const std::map<std::string, std::vector<std::string>>& KnownKeys() {
+  static const std::map<std::string, std::vector<std::string>> known = {
+      {"top level",
+       {"format", "name", "description", "source", "model", "agent", "policies", "steps",
+        "learning_loop"}},
+      {"model", {"A", "B", "C", "D", "E", "components", "pA", "pB", "pD"}},
+      {"array", {"shape", "data", "nonzeros"}},
+      {"agent",
+       {"policy_len",
+        "gamma",
+        "alpha",
+        "use_utility",
+        "use_states_info_gain",
+        "use_param_info_gain",
+        "action_selection",
+        "sampling_mode",
+        "inference_algo",
+        "num_iter",
+        "dF_tol",
+        "control_fac_idx",
+        "lr_pA",
+        "lr_pB",
+        "lr_pD",
+        "modalities_to_learn",
+        "factors_to_learn",
+        "sophisticated",
+        "si_horizon",
+        "si_policy_prune_threshold",
+        "si_state_prune_threshold",
+        "si_prune_penalty"}},
+      {"learning_loop", {"step", "new_trial"}},
+      {"step",
+       {"obs", "qs", "G", "q_pi", "action_marginals", "action_probabilities", "action",
+        "action_name", "new_trial", "pA", "pB", "A", "B", "pD", "D"}},
+  };
+  return known;
+}
+
+// The calls of pymdp's learning loop that ecaif runs (core/learning_agent.h), as a file's
+// learning_loop states them: a file stating any other loop is refused.
+const std::vector<std::string> kLoopStep = {
+    "infer_states(obs)", "update_A(obs) if model.pA",
+    "update_B(qs_prev) if model.pB, from the second step of a trial on", "infer_policies()",
+    "sample_action()"};
+const std::vector<std::string> kLoopNewTrial = {"update_D(qs_first) if model.pD", "reset()"};
+
+// Returns the edit distance (insertions, deletions, substitutions) between `a` and `b`.
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// Returns `text` in lower case (ASCII).
+std::string Lower(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+// Returns the known key nearest to `key`: the least edit distance ignoring case, then the least
+// with case, then the first listed.
+std::string NearestKey(const std::string& key, const std::vector<std::string>& known) {
+  const auto distance = [&](const std::string& candidate) {
+    return std::make_pair(EditDistance(Lower(key), Lower(candidate)), EditDistance(key, candidate));
+  };
+  std::string best = known.front();
+  auto best_distance = distance(best);
+  for (const std::string& candidate : known) {
+    const auto d = distance(candidate);
+    if (d < best_distance) {
+      best = candidate;
+      best_distance = d;
+    }
+  }
+  return best;
+}
+
 // Reads JSON values with messages that name the file and the JSON path of the value.
 class Reader {
  public:
@@ -33,6 +126,18 @@ class Reader {
     message << source_ << ": " << path << ": ";
     (message << ... << parts);
     throw ModelFileError(message.str());
+  }
+
+  // Refuses every key of `object` (found at `path`, "" for the top level) that KnownKeys does
+  // not list for objects of `kind`, naming its path and the nearest known key.
+  void CheckKeys(const json& object, const std::string& path, const std::string& kind) const {
+    if (!object.is_object()) return;
+    const std::vector<std::string>& known = KnownKeys().at(kind);
+    for (const auto& item : object.items()) {
+      if (std::find(known.begin(), known.end(), item.key()) != known.end()) continue;
+      Fail(path.empty() ? item.key() : path + "." + item.key(), "unknown key (did you mean ",
+           NearestKey(item.key(), known), "?)");
+    }
   }
 
   const json& Field(const json& object, const std::string& path, const std::string& key) const {
@@ -108,6 +213,7 @@ class Reader {
   };
 
   Tensor ReadTensor(const json& value, const std::string& path) const {
+    CheckKeys(value, path, "array");
     Tensor tensor;
     const json& shape = Array(Field(value, path, "shape"), path + ".shape");
     if (shape.empty()) Fail(path + ".shape", "expected at least one dimension, found []");
@@ -181,6 +287,141 @@ std::string LineColumn(const std::string& text, std::size_t offset) {
   return std::to_string(line) + ":" + std::to_string(column);
 }
 
+// Returns the array `t` of shape [rows, d1, d2, ...] as a rows x (d1 * d2 * ...) matrix, the
+// trailing dimensions flattened in C order (A's layout).
+core::SparseMatrix LikelihoodMatrix(const Reader::Tensor& t) {
+  const std::size_t joint = t.size() / static_cast<std::size_t>(t.shape[0]);
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (const auto& [flat, value] : t.entries) {
+    triplets.emplace_back(static_cast<int>(flat / joint), static_cast<int>(flat % joint), value);
+  }
+  core::SparseMatrix matrix(t.shape[0], static_cast<Eigen::Index>(joint));
+  matrix.setFromTriplets(triplets.begin(), triplets.end());
+  matrix.makeCompressed();
+  return matrix;
+}
+
+// Returns the array `t` of shape [n, n, controls] as one n x n matrix per control (B's layout).
+std::vector<core::SparseMatrix> TransitionMatrices(const Reader::Tensor& t) {
+  const auto n = static_cast<std::size_t>(t.shape[0]);
+  const auto controls = static_cast<std::size_t>(t.shape[2]);
+  std::vector<std::vector<Eigen::Triplet<double>>> triplets(controls);
+  for (const auto& [flat, value] : t.entries) {
+    const std::size_t u = flat % controls;
+    const std::size_t rest = flat / controls;
+    triplets[u].emplace_back(static_cast<int>(rest / n), static_cast<int>(rest % n), value);
+  }
+  std::vector<core::SparseMatrix> per_control;
+  for (std::size_t u = 0; u < controls; ++u) {
+    core::SparseMatrix matrix(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+    matrix.setFromTriplets(triplets[u].begin(), triplets[u].end());
+    matrix.makeCompressed();
+    per_control.push_back(std::move(matrix));
+  }
+  return per_control;
+}
+
+// Returns the shape of the model's A[m] (`likelihood`) or B[m] as a file states it.
+std::vector<long> ShapeOf(const core::GenerativeModel& model, std::size_t index, bool likelihood) {
+  if (likelihood) {
+    std::vector<long> shape = {model.num_obs[index]};
+    for (int n : model.num_states) shape.push_back(n);
+    return shape;
+  }
+  const long n = model.num_states[index];
+  return {n, n, static_cast<long>(model.B[index].size())};
+}
+
+// Returns `shape` as JSON text, e.g. [3,3,2].
+std::string ShapeText(const std::vector<long>& shape) { return json(shape).dump(); }
+
+// Reads a list of arrays shaped like the model's A (`likelihood`) or B, one per modality
+// (factor), found at `path`: concentrations and the per-step arrays of a learning file.
+std::vector<Reader::Tensor> ReadArraysLike(const Reader& reader, const json& list,
+                                           const std::string& path,
+                                           const core::GenerativeModel& model, bool likelihood) {
+  const json& arrays = reader.Array(list, path);
+  const std::size_t count = likelihood ? model.A.size() : model.B.size();
+  if (arrays.size() != count) {
+    reader.Fail(path, "expected ", count, likelihood ? " modalities" : " factors", " (as model.",
+                likelihood ? "A" : "B", "), found ", arrays.size());
+  }
+  std::vector<Reader::Tensor> tensors;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::string item = path + "[" + std::to_string(i) + "]";
+    Reader::Tensor t = reader.ReadTensor(arrays[i], item);
+    const std::vector<long> expected = ShapeOf(model, i, likelihood);
+    if (t.shape != expected) {
+      reader.Fail(item + ".shape", "expected ", ShapeText(expected), " (as model.",
+                  likelihood ? "A" : "B", "[", i, "]), found ", ShapeText(t.shape));
+    }
+    tensors.push_back(std::move(t));
+  }
+  return tensors;
+}
+
+// Reads a list of A-shaped arrays at `path` as matrices (A's layout).
+std::vector<core::SparseMatrix> ReadLikelihoodsLike(const Reader& reader, const json& list,
+                                                    const std::string& path,
+                                                    const core::GenerativeModel& model) {
+  std::vector<core::SparseMatrix> matrices;
+  for (const Reader::Tensor& t : ReadArraysLike(reader, list, path, model, true)) {
+    matrices.push_back(LikelihoodMatrix(t));
+  }
+  return matrices;
+}
+
+// Reads a list of B-shaped arrays at `path` as matrices per factor and control (B's layout).
+std::vector<std::vector<core::SparseMatrix>> ReadTransitionsLike(
+    const Reader& reader, const json& list, const std::string& path,
+    const core::GenerativeModel& model) {
+  std::vector<std::vector<core::SparseMatrix>> matrices;
+  for (const Reader::Tensor& t : ReadArraysLike(reader, list, path, model, false)) {
+    matrices.push_back(TransitionMatrices(t));
+  }
+  return matrices;
+}
+
+// Returns `values` on the stored pattern of `pattern` (core::MakeOnPattern), failing at `path`.
+core::SparseMatrix OnPattern(const Reader& reader, const core::SparseMatrix& pattern,
+                             const core::SparseMatrix& values, const std::string& path,
+                             const std::string& array) {
+  try {
+    return core::MakeOnPattern(pattern, values);
+  } catch (const std::invalid_argument& e) {
+    reader.Fail(path, e.what(), " (", array, " is 0 there: concentrations are stored where ", array,
+                " is nonzero)");
+  }
+}
+
+// Fills model.pA, pB and pD from the optional keys of the file's model, each array on the
+// stored pattern of its A[m] or B[f][u] (GenerativeModel::pA).
+void ReadConcentrations(const Reader& reader, const json& model_json,
+                        core::GenerativeModel& model) {
+  if (model_json.contains("pA")) {
+    const std::vector<core::SparseMatrix> pA =
+        ReadLikelihoodsLike(reader, model_json["pA"], "model.pA", model);
+    for (std::size_t m = 0; m < pA.size(); ++m) {
+      const std::string index = "[" + std::to_string(m) + "]";
+      model.pA.push_back(OnPattern(reader, model.A[m], pA[m], "model.pA" + index, "A" + index));
+    }
+  }
+  if (model_json.contains("pB")) {
+    const std::vector<std::vector<core::SparseMatrix>> pB =
+        ReadTransitionsLike(reader, model_json["pB"], "model.pB", model);
+    for (std::size_t f = 0; f < pB.size(); ++f) {
+      std::vector<core::SparseMatrix> per_control;
+      for (std::size_t u = 0; u < pB[f].size(); ++u) {
+        const std::string index = "[" + std::to_string(f) + "]";
+        per_control.push_back(OnPattern(reader, model.B[f][u], pB[f][u], "model.pB" + index,
+                                        "B" + index + "[:, :, " + std::to_string(u) + "]"));
+      }
+      model.pB.push_back(std::move(per_control));
+    }
+  }
+  if (model_json.contains("pD")) model.pD = reader.Vectors(model_json["pD"], "model.pD");
+}
+
 // Fills model.A from the file's A arrays: shape [num_obs, num_states...].
 void ReadLikelihoods(const Reader& reader, const json& list, core::GenerativeModel& model) {
   const json& a = reader.Array(list, "model.A");
@@ -203,17 +444,8 @@ void ReadLikelihoods(const Reader& reader, const json& list, core::GenerativeMod
     } else if (num_states != model.num_states) {
       reader.Fail(path + ".shape", "expected the hidden-state sizes of model.A[0]");
     }
-    const auto joint = static_cast<Eigen::Index>(core::NumJointStates(num_states));
-    std::vector<Eigen::Triplet<double>> triplets;
-    for (const auto& [flat, value] : t.entries) {
-      triplets.emplace_back(static_cast<int>(flat / static_cast<std::size_t>(joint)),
-                            static_cast<int>(flat % static_cast<std::size_t>(joint)), value);
-    }
-    core::SparseMatrix matrix(t.shape[0], joint);
-    matrix.setFromTriplets(triplets.begin(), triplets.end());
-    matrix.makeCompressed();
     model.num_obs.push_back(static_cast<int>(t.shape[0]));
-    model.A.push_back(std::move(matrix));
+    model.A.push_back(LikelihoodMatrix(t));
   }
 }
 
@@ -236,21 +468,50 @@ void ReadTransitions(const Reader& reader, const json& list, core::GenerativeMod
       reader.Fail(path + ".shape[2]", "expected at most ", kMaxControls, " controls, found ",
                   controls);
     }
-    std::vector<std::vector<Eigen::Triplet<double>>> triplets(controls);
-    for (const auto& [flat, value] : t.entries) {
-      const std::size_t u = flat % controls;
-      const std::size_t rest = flat / controls;
-      triplets[u].emplace_back(static_cast<int>(rest / static_cast<std::size_t>(n)),
-                               static_cast<int>(rest % static_cast<std::size_t>(n)), value);
+    model.B.push_back(TransitionMatrices(t));
+  }
+}
+
+// Returns a modalities_to_learn / factors_to_learn value: "all" (nullopt) or a list of indices
+// in 0 .. count - 1.
+std::optional<std::vector<int>> ReadSelection(const Reader& reader, const json& value,
+                                              const std::string& path, std::size_t count,
+                                              const char* what) {
+  if (value.is_string()) {
+    if (value.get<std::string>() != "all") {
+      reader.Fail(path, "expected \"all\" or a list of ", what, " indices, found ", value.dump());
     }
-    std::vector<core::SparseMatrix> per_control;
-    for (std::size_t u = 0; u < controls; ++u) {
-      core::SparseMatrix matrix(n, n);
-      matrix.setFromTriplets(triplets[u].begin(), triplets[u].end());
-      matrix.makeCompressed();
-      per_control.push_back(std::move(matrix));
+    return std::nullopt;
+  }
+  const std::vector<int> indices = reader.Integers(value, path);
+  for (int i : indices) {
+    if (i < 0 || static_cast<std::size_t>(i) >= count) {
+      reader.Fail(path, "expected ", what, " indices in 0..", count - 1, ", found ", i);
     }
-    model.B.push_back(std::move(per_control));
+  }
+  return indices;
+}
+
+// Checks the file's learning_loop: the keys "step" and "new_trial", each exactly the calls
+// ecaif runs (kLoopStep, kLoopNewTrial).
+void CheckLearningLoop(const Reader& reader, const json& loop) {
+  if (!loop.is_object()) {
+    reader.Fail("learning_loop", "expected an object, found ", loop.type_name());
+  }
+  reader.CheckKeys(loop, "learning_loop", "learning_loop");
+  for (const auto& [key, calls] :
+       {std::pair<const char*, const std::vector<std::string>*>{"step", &kLoopStep},
+        {"new_trial", &kLoopNewTrial}}) {
+    const std::string path = std::string("learning_loop.") + key;
+    const json& list = reader.Array(reader.Field(loop, "learning_loop", key), path);
+    std::vector<std::string> found;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      found.push_back(reader.String(list[i], path + "[" + std::to_string(i) + "]"));
+    }
+    if (found != *calls) {
+      reader.Fail(path, "expected ", json(*calls).dump(), " (the loop ecaif runs), found ",
+                  list.dump());
+    }
   }
 }
 
@@ -264,6 +525,7 @@ core::AgentOptions ReadAgent(const Reader& reader, const json& agent,
     return it == agent.end() ? nullptr : &*it;
   };
   if (!agent.is_object()) reader.Fail("agent", "expected an object, found ", agent.type_name());
+  reader.CheckKeys(agent, "agent", "agent");
   if (const json* v = get("policy_len")) {
     options.planner.policy_len = static_cast<int>(reader.Integer(*v, "agent.policy_len"));
     if (options.planner.policy_len < 1)
@@ -276,10 +538,8 @@ core::AgentOptions ReadAgent(const Reader& reader, const json& agent,
   if (const json* v = get("use_states_info_gain")) {
     options.planner.use_states_info_gain = reader.Boolean(*v, "agent.use_states_info_gain");
   }
-  if (const json* v = get("use_param_info_gain");
-      v && reader.Boolean(*v, "agent.use_param_info_gain")) {
-    reader.Fail("agent.use_param_info_gain",
-                "expected false (parameter learning is not supported)");
+  if (const json* v = get("use_param_info_gain")) {
+    options.planner.use_param_info_gain = reader.Boolean(*v, "agent.use_param_info_gain");
   }
   if (const json* v = get("action_selection")) {
     try {
@@ -300,6 +560,38 @@ core::AgentOptions ReadAgent(const Reader& reader, const json& agent,
   // inference_params by the defaults (num_iter 10, dF_tol 0.001), so that is what ran
   if (const json* v = get("num_iter")) reader.Integer(*v, "agent.num_iter");
   if (const json* v = get("dF_tol")) reader.Number(*v, "agent.dF_tol");
+  // learning (core/learning.h)
+  for (const auto& [key, rate] : {std::pair<const char*, double*>{"lr_pA", &options.learning.lr_pA},
+                                  {"lr_pB", &options.learning.lr_pB},
+                                  {"lr_pD", &options.learning.lr_pD}}) {
+    if (const json* v = get(key)) *rate = reader.Number(*v, std::string("agent.") + key);
+  }
+  if (const json* v = get("modalities_to_learn")) {
+    options.learning.modalities_to_learn =
+        ReadSelection(reader, *v, "agent.modalities_to_learn", model.num_obs.size(), "modality");
+  }
+  if (const json* v = get("factors_to_learn")) {
+    options.learning.factors_to_learn =
+        ReadSelection(reader, *v, "agent.factors_to_learn", model.num_states.size(), "factor");
+  }
+  try {
+    core::ValidateLearningOptions(model, options.learning);
+  } catch (const std::invalid_argument& e) {
+    reader.Fail("agent", e.what());
+  }
+  // sophisticated inference: known keys, not supported yet
+  if (const json* v = get("sophisticated"); v && reader.Boolean(*v, "agent.sophisticated")) {
+    reader.Fail("agent.sophisticated",
+                "expected false (sophisticated inference is not supported "
+                "yet)");
+  }
+  for (const char* key : {"si_horizon", "si_policy_prune_threshold", "si_state_prune_threshold",
+                          "si_prune_penalty"}) {
+    if (get(key) != nullptr) {
+      reader.Fail(std::string("agent.") + key,
+                  "sophisticated inference is not supported yet (leave the key out)");
+    }
+  }
   if (const json* v = get("control_fac_idx")) {
     const std::vector<int> factors = reader.Integers(*v, "agent.control_fac_idx");
     for (int f : factors) {
@@ -310,6 +602,35 @@ core::AgentOptions ReadAgent(const Reader& reader, const json& agent,
     }
   }
   return options;
+}
+
+// Reads the learning keys of one step at `path` (new_trial, pA, pB, A, B, pD, D) into `s`.
+void ReadLearningStep(const Reader& reader, const json& step, const std::string& path,
+                      const core::GenerativeModel& model, ModelFileStep& s) {
+  if (step.contains("new_trial")) {
+    s.new_trial = reader.Boolean(step["new_trial"], path + ".new_trial");
+  }
+  if (step.contains("pA")) s.pA = ReadLikelihoodsLike(reader, step["pA"], path + ".pA", model);
+  if (step.contains("A")) s.A = ReadLikelihoodsLike(reader, step["A"], path + ".A", model);
+  if (step.contains("pB")) s.pB = ReadTransitionsLike(reader, step["pB"], path + ".pB", model);
+  if (step.contains("B")) s.B = ReadTransitionsLike(reader, step["B"], path + ".B", model);
+  for (const auto& [key, target] :
+       {std::pair<const char*, std::optional<std::vector<Eigen::VectorXd>>*>{"pD", &s.pD},
+        {"D", &s.D}}) {
+    if (!step.contains(key)) continue;
+    const std::string item = path + "." + key;
+    *target = reader.Vectors(step[key], item);
+    if ((*target)->size() != model.num_states.size()) {
+      reader.Fail(item, "expected ", model.num_states.size(), " factors, found ",
+                  (*target)->size());
+    }
+    for (std::size_t f = 0; f < (*target)->size(); ++f) {
+      if ((**target)[f].size() != model.num_states[f]) {
+        reader.Fail(item + "[" + std::to_string(f) + "]", "expected ", model.num_states[f],
+                    " entries, found ", (**target)[f].size());
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -327,6 +648,7 @@ ModelFile ParseModelFile(const std::string& text, const std::string& source_name
     throw ModelFileError(source_name + ": not valid JSON (" + e.what() + ")");
   }
   if (!root.is_object()) reader.Fail("(top level)", "expected an object, found ", root.type_name());
+  reader.CheckKeys(root, "", "top level");
   const std::string format = reader.String(reader.Field(root, "(top level)", "format"), "format");
   if (format != "ecaif-aif-fixture/1") {
     reader.Fail("format", "expected \"ecaif-aif-fixture/1\", found \"", format, "\"");
@@ -340,12 +662,14 @@ ModelFile ParseModelFile(const std::string& text, const std::string& source_name
 
   // the generative model
   const json& model = reader.Field(root, "(top level)", "model");
+  reader.CheckKeys(model, "model", "model");
   ReadLikelihoods(reader, reader.Field(model, "model", "A"), file.model);
   ReadTransitions(reader, reader.Field(model, "model", "B"), file.model);
   file.model.C = reader.Vectors(reader.Field(model, "model", "C"), "model.C");
   file.model.D = reader.Vectors(reader.Field(model, "model", "D"), "model.D");
   if (model.contains("E") && !model["E"].is_null())
     file.model.E = reader.Vector(model["E"], "model.E");
+  ReadConcentrations(reader, model, file.model);
   try {
     core::ValidateModel(file.model);
   } catch (const std::invalid_argument& e) {
@@ -378,11 +702,17 @@ ModelFile ParseModelFile(const std::string& text, const std::string& source_name
     }
   }
 
+  if (root.contains("learning_loop")) {
+    CheckLearningLoop(reader, root["learning_loop"]);
+    file.learning_loop = true;
+  }
+
   // the steps
   const json& steps = reader.Array(reader.Field(root, "(top level)", "steps"), "steps");
   for (std::size_t k = 0; k < steps.size(); ++k) {
     const std::string path = "steps[" + std::to_string(k) + "]";
     const json& step = steps[k];
+    reader.CheckKeys(step, path, "step");
     ModelFileStep s;
     const json& obs = reader.Array(reader.Field(step, path, "obs"), path + ".obs");
     for (std::size_t m = 0; m < obs.size(); ++m) {
@@ -408,6 +738,7 @@ ModelFile ParseModelFile(const std::string& text, const std::string& source_name
     if (step.contains("action")) s.action = reader.Integers(step["action"], path + ".action");
     if (step.contains("action_name"))
       s.action_name = reader.String(step["action_name"], path + ".action_name");
+    ReadLearningStep(reader, step, path, file.model, s);
     file.steps.push_back(std::move(s));
   }
   return file;

@@ -33,6 +33,17 @@ struct ModelFileStep {
   std::optional<std::vector<Eigen::VectorXd>> action_probabilities;
   std::optional<core::Action> action;
   std::string action_name;
+  // Learning files (docs/model-files.md): true when a trial starts at this step (the new-trial
+  // calls run before its state inference); the concentrations and arrays after this step's
+  // updates (pA, A: per modality, A's layout; pB, B: per factor and control, B's layout), and on
+  // a new-trial step pD and D after its UpdateD.
+  bool new_trial = false;
+  std::optional<std::vector<core::SparseMatrix>> pA;
+  std::optional<std::vector<core::SparseMatrix>> A;
+  std::optional<std::vector<std::vector<core::SparseMatrix>>> pB;
+  std::optional<std::vector<std::vector<core::SparseMatrix>>> B;
+  std::optional<std::vector<Eigen::VectorXd>> pD;
+  std::optional<std::vector<Eigen::VectorXd>> D;
 };
 
 // The whole file.
@@ -45,14 +56,21 @@ struct ModelFile {
   // The file's policies, [policy][t][factor], when it lists them (checked against
   // ConstructPolicies by the tests; not needed to run).
   std::vector<std::vector<std::vector<int>>> policies;
+  // True when the file states its learning_loop (which must be the loop of
+  // core/learning_agent.h).
+  bool learning_loop = false;
   std::vector<ModelFileStep> steps;
 };
 
 // Parses `text` (the content of a file named `source_name`, used in messages). Arrays may be
 // dense {"shape", "data"} (row-major) or sparse {"shape", "nonzeros": [[i0, .., value], ...]}.
 // An optional model.components, a list of component sizes, sets the model's component layout
-// (core::MakeComponentLayout); a layout A does not have is a ModelFileError.
-// Validates the model (core::ValidateModel) and every observation. Throws ModelFileError.
+// (core::MakeComponentLayout); a layout A does not have is a ModelFileError. Optional
+// concentrations model.pA, pB, pD are stored on A's and B's patterns (core::MakeOnPattern).
+// Validates the model (core::ValidateModel) and every observation. Every object's keys are
+// checked against the format's list: an unknown key is a ModelFileError naming its JSON path and
+// the nearest known key ("agent.polcy_len: unknown key (did you mean policy_len?)").
+// Throws ModelFileError.
 ModelFile ParseModelFile(const std::string& text, const std::string& source_name);
 
 // Reads and parses the file at `path`. Throws ModelFileError (also when it cannot be read).

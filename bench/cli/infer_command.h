@@ -23,7 +23,12 @@ struct InferRequest {
 // under the previous step's chosen action), infer policies, select an action. Returns
 // {"name", "planner", "num_policies", "steps": [{"qs", "G", "q_pi", "action_marginals",
 // "action_probabilities", "action"}, ...]} with the fixture format's field names; G and q_pi
-// are left out when there are more than 100000 policies, unless request.full.
+// are left out when there are more than 100000 policies, unless request.full. A learning file
+// (concentrations, a learning_loop or new_trial steps) runs pymdp's learning loop
+// (core/learning_agent.h): each step then also prints pA and pB after its updates, and a
+// new-trial step "new_trial": true and pD after its UpdateD; arrays of at most 4096 entries
+// print dense ("shape", "data"), larger ones sparse ("shape", "nonzeros"), as the reader reads
+// them.
 nlohmann::json RunInfer(const io::ModelFile& file, const InferRequest& request);
 
 // Registers the `infer` subcommand on `app`. Errors in the file print one line on stderr and

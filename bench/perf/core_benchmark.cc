@@ -22,6 +22,15 @@
 //    every decision of the paper's six cases with agent.a_noise = {0, 0.01, 0.05, 0.2}[noise],
 //    `seeds` seeds each, observation noise obs_noise_pct %: shares of the same action (and of
 //    the same action or an exact tie), the largest errors, and the time of both planners.
+//  - BM_LearnUpdateA/objects/dense, BM_LearnUpdateB/objects/dense: one UpdateA (one UpdateB
+//    under the first control) on the EC-AIF model of S1b at a_noise 0.05 with concentrations
+//    4 * A (4 * B), objects 1 the paper's cell (15^3 states), 2 with a second object (15^4);
+//    dense 0 a one-hot belief (the paper's near-certain posteriors), 1 a uniform one (every
+//    column learns). Counters: states, the stored entries of the learned arrays, peak memory.
+//  - BM_LearnDecisions/objects/L/learn_A: five learning decisions (core::LearnAndDecide with pB,
+//    and pA when learn_A = 1; the tree planner) of S1b given its first observation five times,
+//    per decision, with peak memory. Learning the noisy A changes its columns, so the model
+//    loses its component layout and the planner's fast path with it.
 
 #include <sys/resource.h>
 
@@ -32,12 +41,14 @@
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include "core/agent.h"
+#include "core/learning_agent.h"
 #include "scenarios/episode_runner.h"
 #include "scenarios/model_builder.h"
 #include "scenarios/scenario.h"
@@ -215,21 +226,149 @@ void BM_FailedMove(benchmark::State& state) {
   state.counters["peak_MB"] = PeakResidentMegabytes();
 }
 
-void BM_TwoObjectCell(benchmark::State& state) {
-  // the paper's cell and cases with a second object at P12
+// Returns the paper's cell and cases with a second object at P12 (15^4 joint states) and the
+// given overrides; false when paper.yaml has no object at P7 to put it after.
+bool TwoObjects(const std::vector<std::string>& overrides, sc::Scenario* scenario) {
   std::ifstream in(PaperPath());
   std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   // after the line of the first object (its line may carry size, mass and colour)
   const std::size_t object = yaml.find("  - {name: object, start: P7");
-  if (object == std::string::npos) {
+  if (object == std::string::npos) return false;
+  yaml.insert(yaml.find('\n', object) + 1, "  - {name: box, start: P12}\n");
+  *scenario = sc::ParseScenario(yaml, "two_objects",
+                                std::string(ECAIF_SOURCE_DIR) + "/scenarios/data", overrides);
+  return true;
+}
+
+void BM_TwoObjectCell(benchmark::State& state) {
+  sc::Scenario scenario;
+  if (!TwoObjects({"agent.policy_len=" + std::to_string(state.range(0))}, &scenario)) {
     state.SkipWithError("scenarios/data/paper.yaml has no object at P7");
     return;
   }
-  yaml.insert(yaml.find('\n', object) + 1, "  - {name: box, start: P12}\n");
-  const sc::Scenario scenario =
-      sc::ParseScenario(yaml, "two_objects", std::string(ECAIF_SOURCE_DIR) + "/scenarios/data",
-                        {"agent.policy_len=" + std::to_string(state.range(0))});
   Episodes(state, scenario, "S1b", Planner(0, 0), false);
+}
+
+// Returns the EC-AIF model of S1b at a_noise 0.05 in the paper's cell (objects 1) or with a
+// second object (objects 2), with concentrations 4 * A (`with_pA`) and 4 * B (`with_pB`) on
+// their arrays' patterns, and its first observation; false when the cell cannot be built.
+bool LearningModel(int objects, int policy_len, bool with_pA, bool with_pB,
+                   sc::ControllerModel* model, core::Observation* obs) {
+  const std::vector<std::string> overrides = {"agent.a_noise=0.05",
+                                              "agent.policy_len=" + std::to_string(policy_len)};
+  sc::Scenario scenario;
+  if (objects == 1) {
+    scenario = sc::LoadScenario(PaperPath(), overrides);
+  } else if (!TwoObjects(overrides, &scenario)) {
+    return false;
+  }
+  auto [built, first] = FirstStep(scenario, sc::FindCase(scenario, "S1b"));
+  if (with_pA) {
+    for (const core::SparseMatrix& a : built.model.A) built.model.pA.push_back(4.0 * a);
+  }
+  if (with_pB) {
+    built.model.pB.resize(built.model.B.size());
+    for (std::size_t f = 0; f < built.model.B.size(); ++f) {
+      for (const core::SparseMatrix& b : built.model.B[f]) built.model.pB[f].push_back(4.0 * b);
+    }
+  }
+  *model = std::move(built);
+  *obs = std::move(first);
+  return true;
+}
+
+// Returns a belief over the model's states: one-hot on the state the first posterior holds most
+// likely, or uniform (`dense`).
+core::Belief LearningBelief(const core::GenerativeModel& model, const core::Observation& obs,
+                            bool dense) {
+  core::Belief qs = core::InferStates(model, obs, model.D);
+  for (Eigen::VectorXd& q : qs) {
+    Eigen::Index best = 0;
+    q.maxCoeff(&best);
+    q = dense ? Eigen::VectorXd::Constant(q.size(), 1.0 / static_cast<double>(q.size()))
+              : Eigen::VectorXd::Zero(q.size());
+    if (!dense) q[best] = 1.0;
+  }
+  return qs;
+}
+
+// Returns the stored entries of a list of matrices.
+template <typename Matrices>
+double StoredEntries(const Matrices& matrices) {
+  double total = 0.0;
+  for (const auto& m : matrices) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(m)>, core::SparseMatrix>) {
+      total += static_cast<double>(m.nonZeros());
+    } else {
+      total += StoredEntries(m);
+    }
+  }
+  return total;
+}
+
+void BM_LearnUpdateA(benchmark::State& state) {
+  sc::ControllerModel model;
+  core::Observation obs;
+  if (!LearningModel(static_cast<int>(state.range(0)), 1, true, false, &model, &obs)) {
+    state.SkipWithError("no two-object cell");
+    return;
+  }
+  const core::Belief qs = LearningBelief(model.model, obs, state.range(1) == 1);
+  const core::LearningOptions options;
+  for (auto _ : state) {
+    core::UpdateA(model.model, obs, qs, options);
+    benchmark::DoNotOptimize(model.model.A[0].valuePtr());
+  }
+  state.counters["states"] = static_cast<double>(model.model.num_states[0]);
+  state.counters["A_entries"] = StoredEntries(model.model.A);
+  state.counters["peak_MB"] = PeakResidentMegabytes();
+}
+
+void BM_LearnUpdateB(benchmark::State& state) {
+  sc::ControllerModel model;
+  core::Observation obs;
+  if (!LearningModel(static_cast<int>(state.range(0)), 1, false, true, &model, &obs)) {
+    state.SkipWithError("no two-object cell");
+    return;
+  }
+  const core::Belief qs = LearningBelief(model.model, obs, state.range(1) == 1);
+  const core::Action action(model.model.B.size(), 0);
+  const core::LearningOptions options;
+  for (auto _ : state) {
+    core::UpdateB(model.model, qs, qs, action, options);
+    benchmark::DoNotOptimize(model.model.B[0][0].valuePtr());
+  }
+  state.counters["states"] = static_cast<double>(model.model.num_states[0]);
+  state.counters["B_entries"] = StoredEntries(model.model.B);
+  state.counters["peak_MB"] = PeakResidentMegabytes();
+}
+
+void BM_LearnDecisions(benchmark::State& state) {
+  sc::ControllerModel model;
+  core::Observation obs;
+  const int policy_len = static_cast<int>(state.range(1));
+  if (!LearningModel(static_cast<int>(state.range(0)), policy_len, state.range(2) == 1, true,
+                     &model, &obs)) {
+    state.SkipWithError("no two-object cell");
+    return;
+  }
+  core::AgentOptions options;
+  options.planner.policy_len = policy_len;
+  core::Rng rng(0);
+  for (auto _ : state) {
+    core::LearnerState learner = core::MakeLearner(model.model);
+    for (int k = 0; k < 5; ++k) {
+      const core::Decision decision = core::LearnAndDecide(learner, options, obs, rng);
+      core::RememberLearned(learner, decision, decision.action);
+    }
+    benchmark::DoNotOptimize(learner.model.pB[0][0].valuePtr());
+  }
+  state.counters["ms_per_decision"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 5,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["states"] = static_cast<double>(model.model.num_states[0]);
+  state.counters["B_entries"] = StoredEntries(model.model.B);
+  state.counters["peak_MB"] = PeakResidentMegabytes();
 }
 
 void BM_Grid60FirstDecision(benchmark::State& state) {
@@ -435,6 +574,21 @@ BENCHMARK(BM_MergedBeliefs)
     ->Iterations(1);
 BENCHMARK(BM_FailedMove)->Arg(4)->Arg(8)->ArgName("L")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TwoObjectCell)->Arg(4)->ArgName("L")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_LearnUpdateA)
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgNames({"objects", "dense"})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LearnUpdateB)
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgNames({"objects", "dense"})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LearnDecisions)
+    ->Args({1, 4, 0})
+    ->Args({2, 4, 0})
+    ->Args({1, 1, 1})
+    ->ArgNames({"objects", "L", "learn_A"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 // every case of the paper at a_noise 0.05: one seed without faults (the symbolic world then
 // gives every seed the same episode), 20 seeds with 5% observation noise
 void AgreementArguments(benchmark::internal::Benchmark* b) {

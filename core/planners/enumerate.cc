@@ -2,6 +2,7 @@
 
 #include "core/expected_free_energy.h"
 #include "core/inference.h"
+#include "core/learning.h"
 #include "core/planner.h"
 #include "core/planners/common.h"
 
@@ -36,6 +37,10 @@ PolicyPosterior InferPoliciesEnumerate(const GenerativeModel& model, const Belie
   posterior.utility = Eigen::VectorXd::Zero(n);
   posterior.info_gain = Eigen::VectorXd::Zero(n);
   const std::vector<Eigen::VectorXd> log_preferences = LogPreferences(model);
+  // the parameter information gain (pymdp use_param_info_gain), when the model has pA or pB
+  const bool use_param = options.use_param_info_gain && (!model.pA.empty() || !model.pB.empty());
+  const ParameterWeights weights = use_param ? MakeParameterWeights(model) : ParameterWeights{};
+  if (use_param) posterior.param_info_gain = Eigen::VectorXd::Zero(n);
 
   Action step(num_controls.size());
   for (Eigen::Index p = 0; p < n; ++p) {
@@ -44,19 +49,29 @@ PolicyPosterior InferPoliciesEnumerate(const GenerativeModel& model, const Belie
     Belief predicted = Pruned(qs, options.prune_mass);
     double utility = 0.0;
     double info_gain = 0.0;
+    double param_info_gain = 0.0;
     for (int t = 0; t < policy.horizon; ++t) {
       for (int f = 0; f < policy.num_factors; ++f)
         step[static_cast<std::size_t>(f)] = policy.at(t, f);
-      predicted = Pruned(PredictStates(model, predicted, step), options.prune_mass);
+      Belief next = Pruned(PredictStates(model, predicted, step), options.prune_mass);
       if (options.use_utility) {
-        utility += ExpectedUtility(PredictObservations(model, predicted), log_preferences);
+        utility += ExpectedUtility(PredictObservations(model, next), log_preferences);
       }
-      if (options.use_states_info_gain) info_gain += StatesInfoGain(model, predicted);
+      if (options.use_states_info_gain) info_gain += StatesInfoGain(model, next);
+      if (use_param) {
+        param_info_gain +=
+            ParamInfoGain(weights, PredictObservations(model, next), predicted, next, step);
+      }
+      predicted = std::move(next);
       ++posterior.nodes_evaluated;
     }
     posterior.utility[p] = utility;
     posterior.info_gain[p] = info_gain;
     posterior.G[p] = utility + info_gain;
+    if (use_param) {
+      posterior.param_info_gain[p] = param_info_gain;
+      posterior.G[p] += param_info_gain;
+    }
   }
   planners::FinishFromPolicies(model, options, posterior);
   return posterior;

@@ -33,6 +33,7 @@
 #include "core/check.h"
 #include "core/component_layout.h"
 #include "core/expected_free_energy.h"
+#include "core/learning.h"
 #include "core/maths.h"
 #include "core/planner.h"
 #include "core/planners/common.h"
@@ -102,12 +103,16 @@ DenseMove MakeDenseMove(const std::vector<int>& target) {
 struct StepValue {
   double utility = 0.0;
   double info_gain = 0.0;
+  double param_info_gain = 0.0;  // the pA term (ParamInfoGainA), when the tree uses it
 };
 
 // What the planner knows about one distinct predicted belief.
 struct Node {
   StepValue value;
   std::vector<int> children;       // node id per joint action; empty until expanded
+  // per joint action, the pB term of the step from this node to that child (ParamInfoGainB
+  // summed over factors); empty unless the tree uses it
+  std::vector<double> edge_gain;
   int expanded_to = 0;             // the memos below are filled for depths 1..expanded_to
   std::vector<double> log_weight;  // [depth]: log sum over continuations of exp(gamma G)
   std::vector<double> best_G;      // [depth]: max over continuations of G
@@ -126,9 +131,12 @@ struct KeyHash {
 };
 
 // Returns the largest tail mass the tree may drop from a belief (PlannerOptions::belief_floor):
-// tail_tolerance / (policy_len * sum_m max_o |log preference|), at least memo_tolerance.
-double TailBudget(const GenerativeModel& model, const PlannerOptions& options) {
-  double span = 0.0;
+// tail_tolerance / (policy_len * span), at least memo_tolerance, with span = sum_m max_o |log
+// preference| (plus 2 * ParameterWeights::max_abs_sum with the parameter information gain, whose
+// terms are bilinear in the beliefs and weights).
+double TailBudget(const GenerativeModel& model, const PlannerOptions& options,
+                  const ParameterWeights& weights) {
+  double span = 2.0 * weights.max_abs_sum;
   for (const Eigen::VectorXd& lp : LogPreferences(model)) span += lp.cwiseAbs().maxCoeff();
   const double budget = options.tail_tolerance / (options.policy_len * std::max(span, 1e-300));
   return std::max(budget, options.memo_tolerance);
@@ -142,10 +150,12 @@ class PolicyTree {
   PolicyTree(const GenerativeModel& model, const PlannerOptions& options, bool exact)
       : model_(model),
         options_(options),
+        use_param_(options.use_param_info_gain && (!model.pA.empty() || !model.pB.empty())),
+        weights_(use_param_ ? MakeParameterWeights(model) : ParameterWeights{}),
         exact_(exact || !(options.memo_tolerance > 0.0)),
         memo_tolerance_(exact ? 0.0 : options.memo_tolerance),
         belief_floor_(exact ? 0.0 : options.belief_floor),
-        tail_budget_(exact ? 0.0 : TailBudget(model, options)),
+        tail_budget_(exact ? 0.0 : TailBudget(model, options, weights_)),
         num_controls_(NumControls(model)),
         num_joint_actions_(NumJointActions(num_controls_)),
         log_preferences_(LogPreferences(model)) {
@@ -196,13 +206,20 @@ class PolicyTree {
       return nodes_[static_cast<std::size_t>(id)].children;
     }
     std::vector<int> children(num_joint_actions_);
+    std::vector<double> edges(use_param_ && !weights_.wB.empty() ? num_joint_actions_ : 0);
     SparseBelief& child = levels_[static_cast<std::size_t>(depth)];
     for (std::size_t a = 0; a < num_joint_actions_; ++a) {
       Predict(belief, joint_actions_[a], child);
+      if (!edges.empty()) edges[a] = EdgeGain(belief, joint_actions_[a], child);
       children[a] = Intern(child);
       if (depth > 1) Expand(children[a], child, depth - 1);
     }
-    if (id >= 0) FillMemos(id, children, depth);
+    if (id >= 0) {
+      nodes_[static_cast<std::size_t>(id)].edge_gain = edges;
+      FillMemos(id, children, depth);
+    } else {
+      root_edges_ = edges;
+    }
     return children;
   }
 
@@ -211,7 +228,8 @@ class PolicyTree {
   // component layout and deterministic transitions, and `root` holds at least an eighth of the
   // states. Otherwise returns false and the sparse walk (Expand) is used.
   bool PrepareDense(const SparseBelief& root, DenseBelief& dense) {
-    if (exact_ || options_.prune_mass > 0.0 || !model_.layout || model_.num_states.size() != 1) {
+    if (exact_ || options_.prune_mass > 0.0 || !model_.layout || model_.num_states.size() != 1 ||
+        use_param_) {
       return false;
     }
     const auto n = static_cast<std::size_t>(model_.num_states[0]);
@@ -277,9 +295,19 @@ class PolicyTree {
   // Returns the step term that enters G under the options' switches.
   double StepG(int id) const {
     const StepValue& value = nodes_[static_cast<std::size_t>(id)].value;
-    return (options_.use_utility ? value.utility : 0.0) +
-           (options_.use_states_info_gain ? value.info_gain : 0.0);
+    const double g = (options_.use_utility ? value.utility : 0.0) +
+                     (options_.use_states_info_gain ? value.info_gain : 0.0);
+    return use_param_ ? g + value.param_info_gain : g;
   }
+
+  // Returns StepG of `child` plus the pB term of the step to it under joint action `a` from the
+  // node whose edge gains are `edges` (Node::edge_gain, or root_edges(); empty: no such term).
+  double StepG(int child, const std::vector<double>& edges, std::size_t a) const {
+    return edges.empty() ? StepG(child) : StepG(child) + edges[a];
+  }
+
+  // The root's edge gains (Node::edge_gain of the root), after Expand of the root.
+  const std::vector<double>& root_edges() const { return root_edges_; }
 
   // Returns the memo of node `id` at `depth` (0 at depth 0): log-sum-exp or best G.
   double Memo(int id, int depth, bool best) const {
@@ -288,14 +316,16 @@ class PolicyTree {
     return (best ? node.best_G : node.log_weight)[static_cast<std::size_t>(depth)];
   }
 
-  // Appends every policy below the nodes `children` (expanded to `depth` steps) in construct
-  // order, with its G terms.
-  void Materialize(const std::vector<int>& children, int depth, double utility, double info_gain,
+  // Appends every policy below the nodes `children` (expanded to `depth` steps, reached through
+  // edges with gains `edges`) in construct order, with its G terms.
+  void Materialize(const std::vector<int>& children, const std::vector<double>& edges, int depth,
+                   double utility, double info_gain, double param_info_gain,
                    std::vector<int>& prefix, PolicyPosterior& posterior) {
     for (std::size_t a = 0; a < children.size(); ++a) {
       const StepValue& value = nodes_[static_cast<std::size_t>(children[a])].value;
       const double u = utility + (options_.use_utility ? value.utility : 0.0);
       const double ig = info_gain + (options_.use_states_info_gain ? value.info_gain : 0.0);
+      const double pig = param_info_gain + value.param_info_gain + (edges.empty() ? 0.0 : edges[a]);
       const std::vector<int>& action = joint_actions_[a];
       prefix.insert(prefix.end(), action.begin(), action.end());
       if (depth == 1) {
@@ -306,9 +336,12 @@ class PolicyTree {
         posterior.policies.push_back(std::move(policy));
         utilities_.push_back(u);
         info_gains_.push_back(ig);
+        param_info_gains_.push_back(pig);
       } else {
-        const std::vector<int> below = nodes_[static_cast<std::size_t>(children[a])].children;
-        Materialize(below, depth - 1, u, ig, prefix, posterior);
+        const Node& node = nodes_[static_cast<std::size_t>(children[a])];
+        const std::vector<int> below = node.children;
+        const std::vector<double> below_edges = node.edge_gain;
+        Materialize(below, below_edges, depth - 1, u, ig, pig, prefix, posterior);
       }
       prefix.resize(prefix.size() - action.size());
     }
@@ -316,6 +349,8 @@ class PolicyTree {
 
   const std::vector<double>& utilities() const { return utilities_; }
   const std::vector<double>& info_gains() const { return info_gains_; }
+  const std::vector<double>& param_info_gains() const { return param_info_gains_; }
+  bool use_param() const { return use_param_; }
   std::size_t nodes_evaluated() const { return nodes_.size(); }
   std::size_t memo_hits() const { return memo_hits_; }
 
@@ -396,7 +431,24 @@ class PolicyTree {
       value.utility = ExpectedUtility(PredictObservations(model_, joint), log_preferences_);
     }
     if (options_.use_states_info_gain) value.info_gain = StatesInfoGain(model_, joint);
+    if (use_param_ && !weights_.wA.empty()) {
+      value.param_info_gain = ParamInfoGainA(weights_, PredictObservations(model_, joint), joint);
+    }
     return value;
+  }
+
+  // Returns the pB term of the step from `belief` to `next` under `action`, summed over the
+  // factors (ParamInfoGainB).
+  double EdgeGain(const SparseBelief& belief, const std::vector<int>& action,
+                  const SparseBelief& next) {
+    double gain = 0.0;
+    for (std::size_t f = 0; f < belief.factors.size(); ++f) {
+      Eigen::VectorXd& dense = scratch_[f];
+      for (const auto& [s, q] : next.factors[f]) dense[s] = q;
+      gain += ParamInfoGainB(weights_, static_cast<int>(f), action[f], belief.factors[f], dense);
+      for (const auto& entry : next.factors[f]) dense[entry.first] = 0.0;
+    }
+    return gain;
   }
 
   // Returns the key of a belief: every entry's bits (exact), or every entry rounded to the
@@ -464,7 +516,7 @@ class PolicyTree {
     for (int d = std::max(node.expanded_to, 0) + 1; d <= depth; ++d) {
       double best = -std::numeric_limits<double>::infinity();
       for (std::size_t a = 0; a < num_joint_actions_; ++a) {
-        const double g = StepG(children[a]);
+        const double g = StepG(children[a], node.edge_gain, a);
         weights[static_cast<Eigen::Index>(a)] =
             options_.gamma * g + Memo(children[a], d - 1, /*best=*/false);
         best = std::max(best, g + Memo(children[a], d - 1, /*best=*/true));
@@ -545,6 +597,8 @@ class PolicyTree {
 
   const GenerativeModel& model_;
   const PlannerOptions& options_;
+  const bool use_param_;            // the parameter information gain enters G
+  const ParameterWeights weights_;  // its weights (empty without it)
   const bool exact_;
   const double memo_tolerance_;
   const double belief_floor_;
@@ -563,6 +617,8 @@ class PolicyTree {
   JointSupport joint_next_;
   std::vector<double> utilities_;
   std::vector<double> info_gains_;
+  std::vector<double> param_info_gains_;
+  std::vector<double> root_edges_;  // the root's Node::edge_gain
   std::size_t memo_hits_ = 0;
   // the dense walk (PrepareDense): per control, what its deterministic map changes; per state,
   // the key salts; the per-state utility; buffers
@@ -605,11 +661,17 @@ PolicyPosterior InferPoliciesTree(const GenerativeModel& model, const Belief& qs
   if (materialize) {
     // every policy's G from the tree's shared prefixes, then q_pi and marginals as pymdp
     std::vector<int> prefix;
-    tree.Materialize(children, options.policy_len, 0.0, 0.0, prefix, posterior);
+    tree.Materialize(children, tree.root_edges(), options.policy_len, 0.0, 0.0, 0.0, prefix,
+                     posterior);
     const auto n = static_cast<Eigen::Index>(posterior.policies.size());
     posterior.utility = Eigen::Map<const Eigen::VectorXd>(tree.utilities().data(), n);
     posterior.info_gain = Eigen::Map<const Eigen::VectorXd>(tree.info_gains().data(), n);
     posterior.G = posterior.utility + posterior.info_gain;
+    if (tree.use_param()) {
+      posterior.param_info_gain =
+          Eigen::Map<const Eigen::VectorXd>(tree.param_info_gains().data(), n);
+      posterior.G += posterior.param_info_gain;
+    }
     planners::FinishFromPolicies(model, options, posterior);
   } else {
     // log-sum-exp over each first action's subtree; ln E is uniform and cancels
@@ -617,10 +679,10 @@ PolicyPosterior InferPoliciesTree(const GenerativeModel& model, const Belief& qs
     posterior.first_action_best_G.resize(num_first);
     for (Eigen::Index a = 0; a < num_first; ++a) {
       const int child = children[static_cast<std::size_t>(a)];
-      log_weights[a] = options.gamma * tree.StepG(child) +
-                       tree.Memo(child, options.policy_len - 1, /*best=*/false);
+      const double g = tree.StepG(child, tree.root_edges(), static_cast<std::size_t>(a));
+      log_weights[a] = options.gamma * g + tree.Memo(child, options.policy_len - 1, /*best=*/false);
       posterior.first_action_best_G[a] =
-          tree.StepG(child) + tree.Memo(child, options.policy_len - 1, /*best=*/true);
+          g + tree.Memo(child, options.policy_len - 1, /*best=*/true);
     }
     posterior.first_action_log_q = log_weights.array() - LogSumExp(log_weights);
     posterior.action_marginals =

@@ -81,6 +81,98 @@ TEST(ModelFileTest, NamesTheFileThePlaceAndWhatWasExpected) {
   EXPECT_NE(syntax.find("not valid JSON"), std::string::npos) << syntax;
 }
 
+TEST(ModelFileTest, UnknownKeysAreRefusedWithThePathAndTheNearestKnownKey) {
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "\"policy_len\": 2", "\"polcy_len\": 3")),
+            "bad.json: agent.polcy_len: unknown key (did you mean policy_len?)");
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "\"E\": null", "\"E\": null, \"pd\": [[1, 1]]")),
+            "bad.json: model.pd: unknown key (did you mean pD?)");
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "\"shape\": [2, 2], \"data\"",
+                            "\"shape\": [2, 2], \"nonzero\": [], \"data\"")),
+            "bad.json: model.A[0].nonzero: unknown key (did you mean nonzeros?)");
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "{\"obs\": [1]}", "{\"obs\": [1], \"new_trail\": true}")),
+            "bad.json: steps[1].new_trail: unknown key (did you mean new_trial?)");
+  EXPECT_EQ(
+      ErrorOf(Replace(ValidFile(), "\"name\": \"tiny\",", "\"name\": \"tiny\", \"step\": [],")),
+      "bad.json: step: unknown key (did you mean steps?)");
+  // sophisticated inference: known, refused by name until it is supported
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "\"policy_len\": 2", "\"si_horizon\": 2")),
+            "bad.json: agent.si_horizon: sophisticated inference is not supported yet (leave the "
+            "key out)");
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "\"policy_len\": 2", "\"sophisticated\": false")), "");
+}
+
+// ValidFile() with Dirichlet concentrations of A, B and D and the learning options.
+std::string LearningFile() {
+  std::string text = Replace(ValidFile(), "\"E\": null",
+                             "\"E\": null, \"pA\": [{\"shape\": [2, 2], \"data\": [9, 2, 1, 8]}], "
+                             "\"pB\": [{\"shape\": [2, 2, 2], \"nonzeros\": [[0, 0, 0, 3], "
+                             "[1, 1, 0, 3], [1, 0, 1, 2], [0, 1, 1, 2]]}], \"pD\": [[1, 1]]");
+  text = Replace(text, "\"policy_len\": 2",
+                 "\"policy_len\": 2, \"lr_pA\": 0.5, \"factors_to_learn\": [0], "
+                 "\"modalities_to_learn\": \"all\", \"use_param_info_gain\": true");
+  return Replace(text, "{\"obs\": [1]}", "{\"obs\": [1], \"new_trial\": true}");
+}
+
+TEST(ModelFileTest, ReadsConcentrationsAndLearningOptions) {
+  const ModelFile file = ParseModelFile(LearningFile(), "learn.json");
+  ASSERT_EQ(file.model.pA.size(), 1u);
+  EXPECT_EQ(file.model.pA[0].coeff(1, 0), 1.0);  // pA[o=1, s=0]
+  EXPECT_EQ(file.model.pB[0][1].coeff(1, 0), 2.0);
+  EXPECT_EQ(file.model.pD[0], Eigen::Vector2d(1.0, 1.0));
+  EXPECT_EQ(file.options.learning.lr_pA, 0.5);
+  EXPECT_EQ(file.options.learning.lr_pB, 1.0);
+  EXPECT_EQ(file.options.learning.factors_to_learn, std::vector<int>{0});
+  EXPECT_FALSE(file.options.learning.modalities_to_learn.has_value());
+  EXPECT_TRUE(file.options.planner.use_param_info_gain);
+  EXPECT_TRUE(file.steps[1].new_trial);
+  EXPECT_FALSE(file.steps[0].new_trial);
+  // concentrations that do not normalise to the model's arrays, or lie where B is 0
+  EXPECT_EQ(ErrorOf(Replace(LearningFile(), "\"pD\": [[1, 1]]", "\"pD\": [[1, 2]]")),
+            "bad.json: model.D[0]: entry 0 is 0.5, expected 0.333333 (pD[0] normalised, within "
+            "1e-06)");
+  EXPECT_EQ(ErrorOf(Replace(LearningFile(), "[0, 1, 1, 2]]", "[0, 1, 1, 2], [1, 0, 0, 1]]")),
+            "bad.json: model.pB[0]: concentrations: entry (1, 0) is 1 where the array stores no "
+            "entry, expected 0 (B[0][:, :, 0] is 0 there: concentrations are stored where "
+            "B[0][:, :, 0] is nonzero)");
+  EXPECT_EQ(
+      ErrorOf(Replace(LearningFile(), "\"factors_to_learn\": [0]", "\"factors_to_learn\": [1]")),
+      "bad.json: agent.factors_to_learn: expected factor indices in 0..0, found 1");
+  EXPECT_EQ(ErrorOf(Replace(LearningFile(), "\"pD\": [[1, 1]]", "\"pD\": [[1, 1, 1]]")),
+            "bad.json: model.pD[0]: has 3 entries, expected 2");
+}
+
+TEST(ModelFileTest, InferPrintsTheConcentrationsOfALearningFile) {
+  const ModelFile file = ParseModelFile(LearningFile(), "learn.json");
+  const nlohmann::json out = RunInfer(file, InferRequest{});
+  ASSERT_EQ(out["steps"].size(), 2u);
+  const nlohmann::json& first = out["steps"][0];
+  ASSERT_TRUE(first.contains("pA") && first.contains("pB"));
+  EXPECT_FALSE(first.contains("pD"));
+  EXPECT_FALSE(first.contains("new_trial"));
+  // pA[o=0, s] grew by lr_pA * qs[s] (observation 0), read back as the reader reads arrays
+  const std::vector<double> data = first["pA"][0]["data"];
+  const std::vector<double> qs = first["qs"][0];
+  EXPECT_DOUBLE_EQ(data[0], 9.0 + 0.5 * qs[0]);
+  EXPECT_DOUBLE_EQ(data[1], 2.0 + 0.5 * qs[1]);
+  EXPECT_EQ(data[2], 1.0);
+  const nlohmann::json& second = out["steps"][1];
+  EXPECT_TRUE(second["new_trial"].get<bool>());
+  const std::vector<double> pD = second["pD"][0];
+  EXPECT_DOUBLE_EQ(pD[0], 1.0 + qs[0]);
+  // the printed concentrations are a valid model file's
+  nlohmann::json again = nlohmann::json::parse(LearningFile());
+  again["model"]["pA"] = second["pA"];
+  again["model"]["A"] = second["pA"];
+  std::vector<double> a = again["model"]["A"][0]["data"];
+  for (std::size_t col = 0; col < 2; ++col) {
+    const double total = a[col] + a[2 + col];
+    a[col] /= total;
+    a[2 + col] /= total;
+  }
+  again["model"]["A"][0]["data"] = a;
+  EXPECT_NO_THROW(ParseModelFile(again.dump(), "again.json"));
+}
+
 TEST(ModelFileTest, FuzzerFindingsAreRejectedWithAnError) {
   int findings = 0;
   for (const auto& entry : std::filesystem::directory_iterator("tests/testdata/fuzz")) {

@@ -1,6 +1,7 @@
 ecaif_add_test(ecaif_core_tests
   SOURCES
     fixture_test.cc
+    learning_test.cc
     generative_model_test.cc
     planner_test.cc
     action_selection_test.cc
