@@ -27,10 +27,11 @@
 //    4 * A (4 * B), objects 1 the paper's cell (15^3 states), 2 with a second object (15^4);
 //    dense 0 a one-hot belief (the paper's near-certain posteriors), 1 a uniform one (every
 //    column learns). Counters: states, the stored entries of the learned arrays, peak memory.
-//  - BM_LearnDecisions/objects/L/learn_A: five learning decisions (core::LearnAndDecide with pB,
-//    and pA when learn_A = 1; the tree planner) of S1b given its first observation five times,
-//    per decision, with peak memory. Learning the noisy A changes its columns, so the model
-//    loses its component layout and the planner's fast path with it.
+//  - BM_LearnDecisions/objects/L/learn_A/learn_B: five learning decisions (core::LearnAndDecide
+//    with pA when learn_A = 1 and pB when learn_B = 1; neither: the decisions of core::Decide)
+//    of S1b given its first observation five times, tree planner, per decision, with peak
+//    memory. Learning the noisy A changes its columns, so the model loses its component layout
+//    and the planner's fast path with it.
 
 #include <sys/resource.h>
 
@@ -347,8 +348,8 @@ void BM_LearnDecisions(benchmark::State& state) {
   sc::ControllerModel model;
   core::Observation obs;
   const int policy_len = static_cast<int>(state.range(1));
-  if (!LearningModel(static_cast<int>(state.range(0)), policy_len, state.range(2) == 1, true,
-                     &model, &obs)) {
+  if (!LearningModel(static_cast<int>(state.range(0)), policy_len, state.range(2) == 1,
+                     state.range(3) == 1, &model, &obs)) {
     state.SkipWithError("no two-object cell");
     return;
   }
@@ -361,7 +362,7 @@ void BM_LearnDecisions(benchmark::State& state) {
       const core::Decision decision = core::LearnAndDecide(learner, options, obs, rng);
       core::RememberLearned(learner, decision, decision.action);
     }
-    benchmark::DoNotOptimize(learner.model.pB[0][0].valuePtr());
+    benchmark::DoNotOptimize(learner.model.A[0].valuePtr());
   }
   state.counters["ms_per_decision"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * 5,
@@ -583,10 +584,13 @@ BENCHMARK(BM_LearnUpdateB)
     ->ArgNames({"objects", "dense"})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LearnDecisions)
-    ->Args({1, 4, 0})
-    ->Args({2, 4, 0})
-    ->Args({1, 1, 1})
-    ->ArgNames({"objects", "L", "learn_A"})
+    ->Args({1, 4, 0, 0})
+    ->Args({1, 4, 0, 1})
+    ->Args({2, 4, 0, 0})
+    ->Args({2, 4, 0, 1})
+    ->Args({1, 1, 0, 0})
+    ->Args({1, 1, 1, 0})
+    ->ArgNames({"objects", "L", "learn_A", "learn_B"})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 // every case of the paper at a_noise 0.05: one seed without faults (the symbolic world then

@@ -173,6 +173,45 @@ TEST(ModelFileTest, InferPrintsTheConcentrationsOfALearningFile) {
   EXPECT_NO_THROW(ParseModelFile(again.dump(), "again.json"));
 }
 
+TEST(ModelFileTest, ALearningLoopOtherThanTheOneEcaifRunsIsRefused) {
+  const std::string loop =
+      R"json("learning_loop": {"step": ["infer_states(obs)", "update_A(obs) if model.pA",
+      "update_B(qs_prev) if model.pB, from the second step of a trial on", "infer_policies()",
+      "sample_action()"], "new_trial": ["update_D(qs_first) if model.pD", "reset()"]}, "steps")json";
+  const std::string with_loop = Replace(LearningFile(), "\"steps\"", loop);
+  EXPECT_TRUE(ParseModelFile(with_loop, "loop.json").learning_loop);
+  EXPECT_EQ(ErrorOf(Replace(with_loop, "\"reset()\"", "\"reset(init_qs)\"")),
+            "bad.json: learning_loop.new_trial: expected [\"update_D(qs_first) if model.pD\","
+            "\"reset()\"] (the loop ecaif runs), found [\"update_D(qs_first) if model.pD\","
+            "\"reset(init_qs)\"]");
+}
+
+TEST(ModelFileTest, InferPrintsLargeConcentrationsSparseAsTheReaderReadsThem) {
+  // the paper's model (3375 states, 20 controls) with pB = 4 B: 228 million entries, sparse
+  nlohmann::json model_file;
+  std::ifstream("tests/testdata/pymdp/world_ecaif_P5_L1.json") >> model_file;
+  nlohmann::json pB = model_file["model"]["B"];
+  for (nlohmann::json& entry : pB[0]["nonzeros"]) entry.back() = 4.0 * entry.back().get<double>();
+  model_file["model"]["pB"] = pB;
+  const ModelFile file = ParseModelFile(model_file.dump(), "world.json");
+  const nlohmann::json out = RunInfer(file, InferRequest{});
+  const nlohmann::json& printed = out["steps"][0]["pB"][0];
+  EXPECT_EQ(printed["shape"], pB[0]["shape"]);
+  ASSERT_TRUE(printed.contains("nonzeros"));
+  EXPECT_FALSE(printed.contains("data"));
+  // at the first step nothing is learned yet: the printed array is the file's, read back
+  long stored = 0;
+  for (const core::SparseMatrix& p : file.model.pB[0]) stored += p.nonZeros();
+  EXPECT_EQ(static_cast<long>(printed["nonzeros"].size()), stored);
+  model_file["model"]["pB"][0] = printed;
+  const ModelFile again = ParseModelFile(model_file.dump(), "again.json");
+  ASSERT_EQ(again.model.pB[0].size(), 20u);
+  for (std::size_t u = 0; u < 20; ++u) {
+    EXPECT_EQ(again.model.pB[0][u].nonZeros(), file.model.pB[0][u].nonZeros()) << u;
+    EXPECT_EQ((again.model.pB[0][u] - file.model.pB[0][u]).norm(), 0.0) << u;
+  }
+}
+
 TEST(ModelFileTest, FuzzerFindingsAreRejectedWithAnError) {
   int findings = 0;
   for (const auto& entry : std::filesystem::directory_iterator("tests/testdata/fuzz")) {
