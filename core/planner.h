@@ -37,8 +37,7 @@ struct PlannerOptions {
   bool use_states_info_gain = true;
   // Include the parameter information gain of the model's concentrations pA and pB (pymdp
   // use_param_info_gain; core/learning.h, ParamInfoGain): every modality and factor counts,
-  // learned or not. No effect on a model without pA and pB. With it the tree planner takes the
-  // sparse walk.
+  // learned or not. No effect on a model without pA and pB.
   bool use_param_info_gain = false;
   PlannerKind kind = PlannerKind::kTree;
   // The tree planner fills per-policy G, q_pi and policies only while the number of policies

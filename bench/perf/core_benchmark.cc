@@ -27,10 +27,10 @@
 //    4 * A (4 * B), objects 1 the paper's cell (15^3 states), 2 with a second object (15^4);
 //    dense 0 a one-hot belief (the paper's near-certain posteriors), 1 a uniform one (every
 //    column learns). Counters: states, the stored entries of the learned arrays, peak memory.
-//  - BM_LearnDecisions/objects/L/learn_A/learn_B: five learning decisions (core::LearnAndDecide
-//    with pA when learn_A = 1 and pB when learn_B = 1; neither: the decisions of core::Decide)
-//    of S1b given its first observation five times, tree planner, per decision, with peak
-//    memory. Learning the noisy A changes its columns, so the model loses its component layout
+//  - BM_LearnDecisions/objects/L/learn_A/learn_B/param_gain: five learning decisions
+//    (core::LearnAndDecide with pA when learn_A = 1 and pB when learn_B = 1; neither: the
+//    decisions of core::Decide; with the parameter information gain when param_gain = 1) of S1b
+//    given its first observation five times, tree planner, per decision, with peak memory. Learning the noisy A changes its columns, so the model loses its component layout
 //    and the planner's fast path with it.
 
 #include <sys/resource.h>
@@ -355,6 +355,7 @@ void BM_LearnDecisions(benchmark::State& state) {
   }
   core::AgentOptions options;
   options.planner.policy_len = policy_len;
+  options.planner.use_param_info_gain = state.range(4) == 1;
   core::Rng rng(0);
   for (auto _ : state) {
     core::LearnerState learner = core::MakeLearner(model.model);
@@ -584,13 +585,14 @@ BENCHMARK(BM_LearnUpdateB)
     ->ArgNames({"objects", "dense"})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LearnDecisions)
-    ->Args({1, 4, 0, 0})
-    ->Args({1, 4, 0, 1})
-    ->Args({2, 4, 0, 0})
-    ->Args({2, 4, 0, 1})
-    ->Args({1, 1, 0, 0})
-    ->Args({1, 1, 1, 0})
-    ->ArgNames({"objects", "L", "learn_A", "learn_B"})
+    ->Args({1, 4, 0, 0, 0})
+    ->Args({1, 4, 0, 1, 0})
+    ->Args({1, 4, 0, 1, 1})
+    ->Args({2, 4, 0, 0, 0})
+    ->Args({2, 4, 0, 1, 0})
+    ->Args({1, 1, 0, 0, 0})
+    ->Args({1, 1, 1, 0, 0})
+    ->ArgNames({"objects", "L", "learn_A", "learn_B", "param_gain"})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 // every case of the paper at a_noise 0.05: one seed without faults (the symbolic world then

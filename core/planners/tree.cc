@@ -228,8 +228,7 @@ class PolicyTree {
   // component layout and deterministic transitions, and `root` holds at least an eighth of the
   // states. Otherwise returns false and the sparse walk (Expand) is used.
   bool PrepareDense(const SparseBelief& root, DenseBelief& dense) {
-    if (exact_ || options_.prune_mass > 0.0 || !model_.layout || model_.num_states.size() != 1 ||
-        use_param_) {
+    if (exact_ || options_.prune_mass > 0.0 || !model_.layout || model_.num_states.size() != 1) {
       return false;
     }
     const auto n = static_cast<std::size_t>(model_.num_states[0]);
@@ -272,15 +271,26 @@ class PolicyTree {
       return nodes_[static_cast<std::size_t>(id)].children;
     }
     std::vector<int> children(num_joint_actions_);
+    // the pB terms of the edges need the parent's entries and every child built
+    std::vector<double> edges(use_param_ && !weights_.wB.empty() ? num_joint_actions_ : 0);
+    std::vector<std::pair<int, double>> parent_entries;
+    if (!edges.empty()) {
+      for (Eigen::Index s = 0; s < belief.q.size(); ++s) {
+        if (belief.q[s] != 0.0) parent_entries.emplace_back(static_cast<int>(s), belief.q[s]);
+      }
+    }
     DenseBelief& child = dense_levels_[static_cast<std::size_t>(depth)];
     for (std::size_t a = 0; a < num_joint_actions_; ++a) {
       const Key key = DenseChildKey(belief, moves_[a]);
       int found = Lookup(key);
       bool built = false;
-      if (found < 0) {
+      if (found < 0 || !edges.empty()) {
         BuildDenseChild(belief, moves_[a], key, child);
         built = true;
-        found = AddNode(key, ScoreDense(child));
+      }
+      if (found < 0) found = AddNode(key, ScoreDense(child));
+      if (!edges.empty()) {
+        edges[a] = ParamInfoGainB(weights_, 0, static_cast<int>(a), parent_entries, child.q);
       }
       children[a] = found;
       if (depth > 1 && nodes_[static_cast<std::size_t>(found)].expanded_to < depth - 1) {
@@ -288,7 +298,12 @@ class PolicyTree {
         ExpandDense(found, child, depth - 1);
       }
     }
-    if (id >= 0) FillMemos(id, children, depth);
+    if (id >= 0) {
+      nodes_[static_cast<std::size_t>(id)].edge_gain = edges;
+      FillMemos(id, children, depth);
+    } else {
+      root_edges_ = edges;
+    }
     return children;
   }
 
@@ -591,6 +606,13 @@ class PolicyTree {
     if (options_.use_utility) value.utility = belief.q.dot(state_utility_);
     if (options_.use_states_info_gain) {
       value.info_gain = LayoutDenseStatesInfoGain(*model_.layout, belief.q, layout_scratch_);
+    }
+    if (use_param_ && !weights_.wA.empty()) {
+      JointSupport joint;
+      for (Eigen::Index s = 0; s < belief.q.size(); ++s) {
+        if (belief.q[s] != 0.0) joint.emplace_back(s, belief.q[s]);
+      }
+      value.param_info_gain = ParamInfoGainA(weights_, PredictObservations(model_, joint), joint);
     }
     return value;
   }

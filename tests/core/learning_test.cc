@@ -467,5 +467,49 @@ TEST(LearningTest, TheLayoutStaysWhileLearnedColumnsFitIt) {
   }
 }
 
+// Returns `m` with every column multiplied by 1 + (column % period): concentrations whose
+// normalisation is `m` (within rounding) and whose weights differ from column to column.
+SparseMatrix ScaledColumns(SparseMatrix m, int period) {
+  for (Eigen::Index c = 0; c < m.outerSize(); ++c) {
+    for (SparseMatrix::InnerIterator it(m, c); it; ++it) {
+      it.valueRef() *= 1.0 + static_cast<double>(c % period);
+    }
+  }
+  return m;
+}
+
+// The tree's dense walk with the parameter information gain on the paper's noisy model with
+// concentrations of A and B: at policy_len 2 (400 policies, beliefs merged on the memo grid)
+// the tree equals enumeration within 1e-9 from every posterior of the fixture's steps, and it
+// takes the dense walk on dense ones.
+TEST(LearningTest, TheDenseWalkWithParamInfoGainMatchesEnumeration) {
+  io::ModelFile file = io::LoadModelFile("tests/testdata/pymdp/world_ecaif_P5_L1_noisyA.json");
+  GenerativeModel& model = file.model;
+  model.layout = MakeComponentLayout(model, {15, 15, 15});
+  for (const SparseMatrix& a : model.A) model.pA.push_back(ScaledColumns(a, 5));
+  model.pB.emplace_back();
+  for (const SparseMatrix& b : model.B[0]) model.pB[0].push_back(ScaledColumns(b, 7));
+  ValidateModel(model);
+  int dense_walks = 0;
+  for (std::size_t k = 0; k < file.steps.size(); ++k) {
+    SCOPED_TRACE("step " + std::to_string(k));
+    PlannerOptions options = file.options.planner;
+    options.policy_len = 2;
+    options.use_param_info_gain = true;
+    options.kind = PlannerKind::kEnumerate;
+    const Belief& qs = *file.steps[k].qs;
+    const PolicyPosterior reference = InferPolicies(model, qs, options);
+    options.kind = PlannerKind::kTree;
+    const PolicyPosterior tree = InferPolicies(model, qs, options);
+    dense_walks += tree.dense_walk ? 1 : 0;
+    EXPECT_GT(reference.param_info_gain.minCoeff(), 0.0);
+    ExpectNear(tree.param_info_gain, reference.param_info_gain, "param_info_gain");
+    ExpectNear(tree.G, reference.G, "G");
+    ExpectNear(tree.q_pi, reference.q_pi, "q_pi");
+    ExpectNear(tree.action_marginals, reference.action_marginals, "action_marginals");
+  }
+  EXPECT_GE(dense_walks, 1);
+}
+
 }  // namespace
 }  // namespace ecaif::core
