@@ -30,8 +30,9 @@
 //  - BM_LearnDecisions/objects/L/learn_A/learn_B/param_gain: five learning decisions
 //    (core::LearnAndDecide with pA when learn_A = 1 and pB when learn_B = 1; neither: the
 //    decisions of core::Decide; with the parameter information gain when param_gain = 1) of S1b
-//    given its first observation five times, tree planner, per decision, with peak memory. Learning the noisy A changes its columns, so the model loses its component layout
-//    and the planner's fast path with it.
+//    given its first observation five times, tree planner, per decision, with peak memory.
+//    Learning the noisy A changes its columns, so the model loses its component layout and the
+//    planner's fast path with it.
 
 #include <sys/resource.h>
 
