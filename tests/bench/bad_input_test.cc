@@ -182,7 +182,7 @@ TEST(BadInputTest, EveryFileOfTheCorpusGetsItsMessage) {
     EXPECT_EQ(message, Expected(input)) << input;
     EXPECT_EQ(message.find('\n'), std::string::npos) << input << ": not one line";
   }
-  EXPECT_EQ(files, 8);
+  EXPECT_EQ(files, 10);
 }
 
 }  // namespace

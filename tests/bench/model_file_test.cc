@@ -258,6 +258,21 @@ TEST(InferCommandTest, BadFileExitsWithTwoAndOneLine) {
   EXPECT_EQ(line, "ecaif infer: " + bad + ": model.D[0]: sums to 1.2, expected 1 (within 1e-06)");
 }
 
+TEST(InferCommandTest, UnknownKeyExitsWithTwoAndTheSuggestion) {
+  const std::string bad = testing::TempDir() + "/ecaif_unknown_key.json";
+  std::ofstream(bad) << Replace(ValidFile(), "\"policy_len\": 2", "\"polcy_len\": 3");
+  const std::string command =
+      std::string(ECAIF_BINARY_DIR) + "/bin/ecaif infer " + bad + " > /dev/null 2> " + bad + ".err";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::ifstream err(bad + ".err");
+  std::string line;
+  std::getline(err, line);
+  EXPECT_EQ(line,
+            "ecaif infer: " + bad + ": agent.polcy_len: unknown key (did you mean policy_len?)");
+}
+
 TEST(InferCommandTest, MissingFileExitsWithTwo) {
   const std::string command =
       std::string(ECAIF_BINARY_DIR) + "/bin/ecaif infer /nonexistent/model.json > /dev/null 2>&1";
