@@ -147,6 +147,7 @@ void UpdateA(GenerativeModel& model, const Observation& obs, const Belief& qs,
   bool layout_fits = true;
   for (int modality : Selected(options.modalities_to_learn, model.A.size())) {
     const auto m = static_cast<std::size_t>(modality);
+    ECAIF_DEMAND(m < model.pA.size());
     if (obs[m] == kMissingObservation) continue;
     SparseMatrix& p = model.pA[m];
     SparseMatrix& a = model.A[m];
@@ -169,7 +170,10 @@ void UpdateB(GenerativeModel& model, const Belief& qs, const Belief& qs_prev, co
                action.size() == model.B.size());
   for (int factor : Selected(options.factors_to_learn, model.B.size())) {
     const auto f = static_cast<std::size_t>(factor);
+    ECAIF_DEMAND(f < model.pB.size());
     const auto u = static_cast<std::size_t>(action[f]);
+    ECAIF_DEMAND(u < model.pB[f].size() && qs[f].size() == model.num_states[f] &&
+                 qs_prev[f].size() == model.num_states[f]);
     SparseMatrix& p = model.pB[f][u];
     SparseMatrix& b = model.B[f][u];
     const Eigen::VectorXd& next = qs[f];
@@ -194,6 +198,7 @@ void UpdateD(GenerativeModel& model, const Belief& qs_first, const LearningOptio
   ECAIF_DEMAND(qs_first.size() == model.pD.size());
   for (int factor : Selected(options.factors_to_learn, model.pD.size())) {
     const auto f = static_cast<std::size_t>(factor);
+    ECAIF_DEMAND(f < model.pD.size() && qs_first[f].size() == model.pD[f].size());
     Eigen::VectorXd& p = model.pD[f];
     for (Eigen::Index s = 0; s < p.size(); ++s) {
       if (p[s] > 0.0) p[s] += options.lr_pD * qs_first[f][s];

@@ -61,24 +61,25 @@ void ValidateLearningOptions(const GenerativeModel& model, const LearningOptions
 // every modality as long as A = norm(pA) holds, as it does after every update (ValidateModel
 // checks it within its tolerance on input). A component layout that a learned column no longer
 // fits is dropped (model.layout = nullptr: the general expected free energy then applies).
-// No effect when model.pA is empty. Preconditions: obs valid for the model
-// (ValidateObservation), qs one non-negative vector of num_states[f] entries per factor.
+// No effect when model.pA is empty. Preconditions (checked, aborting through ECAIF_DEMAND): obs
+// valid for the model (ValidateObservation), qs one non-negative vector of num_states[f]
+// entries per factor, options valid for the model (ValidateLearningOptions).
 void UpdateA(GenerativeModel& model, const Observation& obs, const Belief& qs,
              const LearningOptions& options);
 
 // pymdp update_B(qs_prev): for every factor f to learn, with u = action[f] (the action taken
 // between qs_prev and qs; 0 for an uncontrolled factor), pB[f][u](s', s) += lr_pB * qs[f][s'] *
 // qs_prev[f][s] where B[f][u](s', s) > 0; then every changed column of B[f][u] is renormalised.
-// The other controls' slices do not change. No effect when model.pB is empty. Preconditions:
-// qs and qs_prev have one vector of num_states[f] entries per factor, action one valid control
-// per factor.
+// The other controls' slices do not change. No effect when model.pB is empty. Preconditions
+// (checked): qs and qs_prev have one vector of num_states[f] entries per factor, action one
+// valid control per factor, options valid for the model.
 void UpdateB(GenerativeModel& model, const Belief& qs, const Belief& qs_prev, const Action& action,
              const LearningOptions& options);
 
 // pymdp update_D(qs_first): for every factor f to learn, pD[f][s] += lr_pD * qs_first[f][s]
 // where pD[f][s] > 0; then every D[f] becomes pD[f] / sum(pD[f]), learned or not. No effect
-// when model.pD is empty. Precondition: qs_first has one vector of num_states[f] entries per
-// factor.
+// when model.pD is empty. Preconditions (checked): qs_first has one vector of num_states[f]
+// entries per factor, options valid for the model.
 void UpdateD(GenerativeModel& model, const Belief& qs_first, const LearningOptions& options);
 
 // The weights of the parameter information gain (pymdp spm_wnorm, masked): for every stored
