@@ -381,6 +381,12 @@ TEST_P(PlannersAgreeWhileLearningTest, WithParamInfoGain) {
       ExpectNear(d.policies.q_pi, r.policies.q_pi, "q_pi");
       ExpectNear(d.policies.param_info_gain, r.policies.param_info_gain, "param_info_gain");
       EXPECT_EQ(d.action, r.action);
+      // the tree's log-sum-exp path, which scores no single policy, agrees too
+      PlannerOptions lean = tree_options.planner;
+      lean.max_materialized_policies = 0;
+      const PolicyPosterior marginals_only = InferPolicies(tree.model, d.qs, lean);
+      EXPECT_EQ(marginals_only.G.size(), 0);
+      ExpectNear(marginals_only.action_marginals, r.policies.action_marginals, "marginals");
       RememberLearned(reference, r, r.action);
       RememberLearned(tree, d, r.action);
     }
