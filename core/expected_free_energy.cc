@@ -41,6 +41,9 @@ double ExpectedUtility(const std::vector<Eigen::VectorXd>& qo,
 
 namespace {
 
+// Joint outcome counts up to this sum q(o) in a dense table (512 KB) rather than by sorting.
+constexpr std::size_t kDenseOutcomeTable = std::size_t{1} << 16;
+
 // Returns the entries of a dense joint belief above `threshold`, in state order.
 JointSupport SupportAbove(const Eigen::VectorXd& joint, double threshold) {
   JointSupport support;
@@ -78,6 +81,17 @@ double StatesInfoGain(const GenerativeModel& model, const JointSupport& joint) {
   const double threshold = InfoGainThreshold();
   const std::size_t num_modalities = model.A.size();
 
+  // the number of joint outcomes (saturating far above any table size)
+  std::size_t num_outcomes = 1;
+  for (int n : model.num_obs) {
+    num_outcomes = num_outcomes > (std::size_t{1} << 40) ? num_outcomes
+                                                        : num_outcomes * static_cast<std::size_t>(n);
+  }
+  // with few joint outcomes q(o) is summed in a dense table, else from (index, q p) pairs
+  const bool table = num_outcomes <= kDenseOutcomeTable;
+  std::vector<double> totals(table ? num_outcomes : 0, 0.0);
+  std::vector<char> seen(table ? num_outcomes : 0, 0);
+
   // joint outcomes as (C-order index over modalities, probability); exact zeros skipped
   std::vector<std::pair<std::size_t, double>> outcomes;
   std::vector<std::pair<std::size_t, double>> next;
@@ -101,15 +115,39 @@ double StatesInfoGain(const GenerativeModel& model, const JointSupport& joint) {
     double negative_entropy = 0.0;
     for (const auto& [index, p] : outcomes) {
       negative_entropy += p * std::log(p + threshold);
-      predicted.emplace_back(index, q * p);
+      if (table) {
+        totals[index] += q * p;
+        seen[index] = 1;
+      } else {
+        predicted.emplace_back(index, q * p);
+      }
     }
     expected_log_likelihood += q * negative_entropy;
   }
 
-  // subtract the negative entropy of the predicted joint outcome
+  // subtract the negative entropy of the predicted joint outcome: each outcome's contributions
+  // summed in the order they were produced, the outcomes in increasing index order (a table
+  // sums them in the same order as the stable sort groups them: the same result bit for bit)
+  double outcome_negative_entropy = 0.0;
+  if (!table && num_outcomes <= 4 * predicted.size()) {
+    // many pairs for the outcomes: a table beats sorting them
+    totals.assign(num_outcomes, 0.0);
+    seen.assign(num_outcomes, 0);
+    for (const auto& [index, p] : predicted) {
+      totals[index] += p;
+      seen[index] = 1;
+    }
+  }
+  if (!totals.empty()) {
+    for (std::size_t index = 0; index < num_outcomes; ++index) {
+      if (seen[index] != 0) {
+        outcome_negative_entropy += totals[index] * std::log(totals[index] + kLogEpsilon);
+      }
+    }
+    return expected_log_likelihood - outcome_negative_entropy;
+  }
   std::stable_sort(predicted.begin(), predicted.end(),
                    [](const auto& x, const auto& y) { return x.first < y.first; });
-  double outcome_negative_entropy = 0.0;
   for (std::size_t i = 0; i < predicted.size();) {
     double total = 0.0;
     const std::size_t index = predicted[i].first;
