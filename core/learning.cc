@@ -57,13 +57,26 @@ void NormaliseColumn(const SparseMatrix& p, Eigen::Index col, SparseMatrix& arra
   for (SparseMatrix::InnerIterator it(p, col); it; ++it, ++a) a.valueRef() = it.value() / total;
 }
 
-// Returns the storage position of entry (row, col) of compressed `m`, or -1 when it stores none.
-Eigen::Index FindEntry(const SparseMatrix& m, Eigen::Index row, Eigen::Index col) {
-  const auto* begin = m.innerIndexPtr() + m.outerIndexPtr()[col];
-  const auto* end = m.innerIndexPtr() + m.outerIndexPtr()[col + 1];
-  const auto* found = std::lower_bound(begin, end, static_cast<int>(row));
-  if (found == end || *found != row) return -1;
-  return static_cast<Eigen::Index>(found - m.innerIndexPtr());
+// Adds `count` to entry (row, col) of `p` where `array` (p's array, same pattern) stores a
+// positive entry, and then sets column `col` of `array` to p's column divided by its sum (as
+// NormaliseColumn); returns false and changes nothing where `array` stores no positive entry.
+bool AddCountAndNormalise(SparseMatrix& p, SparseMatrix& array, Eigen::Index row,
+                          Eigen::Index col, double count) {
+  bool added = false;
+  double total = 0.0;
+  SparseMatrix::InnerIterator a(array, col);
+  for (SparseMatrix::InnerIterator it(p, col); it; ++it, ++a) {
+    if (it.row() == row) {
+      if (!(a.value() > 0.0)) return false;
+      it.valueRef() += count;
+      added = true;
+    }
+    total += it.value();
+  }
+  if (!added) return false;
+  SparseMatrix::InnerIterator out(array, col);
+  for (SparseMatrix::InnerIterator it(p, col); it; ++it, ++out) out.valueRef() = it.value() / total;
+  return true;
 }
 
 // Returns true when column `col` of A[m] equals the layout's column for its component value,
@@ -153,10 +166,7 @@ void UpdateA(GenerativeModel& model, const Observation& obs, const Belief& qs,
     SparseMatrix& a = model.A[m];
     for (const auto& [s, q] : joint) {
       // the one-hot observation reaches row obs[m] only; masked where A is 0
-      const Eigen::Index at = FindEntry(a, obs[m], s);
-      if (at < 0 || !(a.valuePtr()[at] > 0.0)) continue;
-      p.valuePtr()[at] += options.lr_pA * q;
-      NormaliseColumn(p, s, a);
+      if (!AddCountAndNormalise(p, a, obs[m], s, options.lr_pA * q)) continue;
       if (model.layout && layout_fits) layout_fits = FitsLayout(*model.layout, m, a, s);
     }
   }
