@@ -564,7 +564,11 @@ core::AgentOptions ReadAgent(const Reader& reader, const json& agent,
   for (const auto& [key, rate] : {std::pair<const char*, double*>{"lr_pA", &options.learning.lr_pA},
                                   {"lr_pB", &options.learning.lr_pB},
                                   {"lr_pD", &options.learning.lr_pD}}) {
-    if (const json* v = get(key)) *rate = reader.Number(*v, std::string("agent.") + key);
+    if (const json* v = get(key)) {
+      *rate = reader.Number(*v, std::string("agent.") + key);
+      if (*rate < 0.0)
+        reader.Fail(std::string("agent.") + key, "expected a rate >= 0, found ", *rate);
+    }
   }
   if (const json* v = get("modalities_to_learn")) {
     options.learning.modalities_to_learn =

@@ -137,6 +137,12 @@ TEST(ModelFileTest, ReadsConcentrationsAndLearningOptions) {
   EXPECT_EQ(
       ErrorOf(Replace(LearningFile(), "\"factors_to_learn\": [0]", "\"factors_to_learn\": [1]")),
       "bad.json: agent.factors_to_learn: expected factor indices in 0..0, found 1");
+  EXPECT_EQ(ErrorOf(Replace(LearningFile(), "\"lr_pA\": 0.5", "\"lr_pA\": -0.5")),
+            "bad.json: agent.lr_pA: expected a rate >= 0, found -0.5");
+  EXPECT_EQ(ErrorOf(Replace(LearningFile(), "\"modalities_to_learn\": \"all\"",
+                            "\"modalities_to_learn\": \"some\"")),
+            "bad.json: agent.modalities_to_learn: expected \"all\" or a list of modality indices, "
+            "found \"some\"");
   EXPECT_EQ(ErrorOf(Replace(LearningFile(), "\"pD\": [[1, 1]]", "\"pD\": [[1, 1, 1]]")),
             "bad.json: model.pD[0]: has 3 entries, expected 2");
 }
