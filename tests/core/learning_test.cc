@@ -400,6 +400,12 @@ TEST_P(PlannersAgreeWhileLearningTest, WithParamInfoGain) {
       EXPECT_TRUE(((before.array() == 0.0) == (after.array() == 0.0)).all());
     }
   }
+  for (std::size_t m = 0; m < model.A.size(); ++m) {
+    const Eigen::MatrixXd before = Dense(model.A[m]);
+    const Eigen::MatrixXd after = Dense(reference.model.A[m]);
+    EXPECT_GT((before.array() == 0.0).count(), 0);
+    EXPECT_TRUE(((before.array() == 0.0) == (after.array() == 0.0)).all());
+  }
   EXPECT_NE(Dense(reference.model.pA[0]), Dense(model.pA[0]));
 }
 
