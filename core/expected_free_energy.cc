@@ -84,8 +84,7 @@ double StatesInfoGain(const GenerativeModel& model, const JointSupport& joint) {
   // the number of joint outcomes (saturating far above any table size)
   std::size_t num_outcomes = 1;
   for (int n : model.num_obs) {
-    num_outcomes = num_outcomes > (std::size_t{1} << 40) ? num_outcomes
-                                                        : num_outcomes * static_cast<std::size_t>(n);
+    if (num_outcomes <= (std::size_t{1} << 40)) num_outcomes *= static_cast<std::size_t>(n);
   }
   // with few joint outcomes q(o) is summed in a dense table, else from (index, q p) pairs
   const bool table = num_outcomes <= kDenseOutcomeTable;
