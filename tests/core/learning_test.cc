@@ -131,6 +131,51 @@ INSTANTIATE_TEST_SUITE_P(
       return std::get<0>(info.param) + "_" + PlannerName(std::get<1>(info.param));
     });
 
+// Expects `actual` to be exactly 0 wherever `expected` is.
+void ExpectZerosKept(const SparseMatrix& actual, const SparseMatrix& expected,
+                     const std::string& what) {
+  EXPECT_TRUE(((Dense(expected).array() == 0.0) == (Dense(actual).array() == 0.0)).all()) << what;
+}
+
+// The file made by tests/testdata/learning/make_masked_fixture.py from the learning rules alone
+// (A, B and pD with zeros; three trials; the actions taken given by the file): the posteriors,
+// concentrations and arrays after every step within 1e-9, and every zero kept.
+TEST(LearningTest, ReproducesTheRuleDerivedFixtureWithZeros) {
+  const io::ModelFile file = io::LoadModelFile("tests/testdata/learning/masked_1f_3trials.json");
+  ASSERT_TRUE(file.learning_loop);
+  EXPECT_EQ(file.options.learning.modalities_to_learn, std::vector<int>{0});
+  LearnerState state = MakeLearner(file.model);
+  Rng rng(0);
+  int new_trials = 0;
+  for (std::size_t k = 0; k < file.steps.size(); ++k) {
+    SCOPED_TRACE("step " + std::to_string(k));
+    const io::ModelFileStep& step = file.steps[k];
+    if (step.new_trial) {
+      BeginTrial(state, file.options.learning);
+      ++new_trials;
+      ExpectNear(state.model.pD, *step.pD, "pD");
+      ExpectNear(state.model.D, *step.D, "D");
+      EXPECT_EQ(state.model.D[0][2], 0.0);
+    }
+    const Decision decision = LearnAndDecide(state, file.options, step.obs, rng);
+    ExpectNear(decision.qs, *step.qs, "qs");
+    ExpectNear(state.model.pA, *step.pA, "pA");
+    ExpectNear(state.model.A, *step.A, "A");
+    ExpectNear(state.model.pB, *step.pB, "pB");
+    ExpectNear(state.model.B, *step.B, "B");
+    for (std::size_t m = 0; m < state.model.A.size(); ++m) {
+      ExpectZerosKept(state.model.pA[m], (*step.pA)[m], "pA[" + std::to_string(m) + "]");
+    }
+    for (std::size_t u = 0; u < state.model.B[0].size(); ++u) {
+      ExpectZerosKept(state.model.pB[0][u], (*step.pB)[0][u], "pB[0][" + std::to_string(u) + "]");
+    }
+    RememberLearned(state, decision, *step.action);
+  }
+  EXPECT_EQ(new_trials, 2);
+  // modality 1 is not learned
+  EXPECT_EQ(Dense(state.model.pA[1]), Dense(file.model.pA[1]));
+}
+
 // A one-factor model of 2 states, 2 controls and one modality of 2 outcomes whose A, B and D
 // hold zeros, with concentrations chosen so that every update below can be computed by hand.
 GenerativeModel SmallModel() {
