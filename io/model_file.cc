@@ -586,8 +586,7 @@ core::AgentOptions ReadAgent(const Reader& reader, const json& agent,
   // sophisticated inference: known keys, not supported yet
   if (const json* v = get("sophisticated"); v && reader.Boolean(*v, "agent.sophisticated")) {
     reader.Fail("agent.sophisticated",
-                "expected false (sophisticated inference is not supported "
-                "yet)");
+                "expected false: sophisticated inference is not supported yet");
   }
   for (const char* key : {"si_horizon", "si_policy_prune_threshold", "si_state_prune_threshold",
                           "si_prune_penalty"}) {

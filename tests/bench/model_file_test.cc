@@ -99,6 +99,9 @@ TEST(ModelFileTest, UnknownKeysAreRefusedWithThePathAndTheNearestKnownKey) {
             "bad.json: agent.si_horizon: sophisticated inference is not supported yet (leave the "
             "key out)");
   EXPECT_EQ(ErrorOf(Replace(ValidFile(), "\"policy_len\": 2", "\"sophisticated\": false")), "");
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "\"policy_len\": 2", "\"sophisticated\": true")),
+            "bad.json: agent.sophisticated: expected false: sophisticated inference is not "
+            "supported yet");
 }
 
 // ValidFile() with Dirichlet concentrations of A, B and D and the learning options.
