@@ -55,7 +55,8 @@ void RememberLearned(LearnerState& state, const Decision& decision, const Action
 // Starts a new trial (pymdp's new-trial calls): UpdateD(trial_first_qs) when the trial that ends
 // had a decision, then the beliefs reset as options.trial_start says (kKeepLastAction: the
 // posterior uniform, the last action kept, as pymdp's reset(); kFromD: no posterior and no
-// action, so the next prior is D), trial_first_qs cleared and trial_step 0.
+// action, so the next prior is D), trial_first_qs cleared and trial_step 0. Before the first
+// decision it changes nothing, so an episode runner may call it at the start of every episode.
 void BeginTrial(LearnerState& state, const LearningOptions& options);
 
 }  // namespace ecaif::core

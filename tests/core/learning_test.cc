@@ -481,6 +481,10 @@ TEST(LearningAgentTest, ANewTrialKeepsTheLastActionAsPymdpDoes) {
   LearnerState state = MakeLearner(SmallModel());
   AgentOptions options;
   Rng rng(0);
+  // before the first decision a new trial changes nothing
+  BeginTrial(state, options.learning);
+  EXPECT_FALSE(state.beliefs.qs || state.beliefs.last_action);
+  EXPECT_EQ(state.model.pD[0], SmallModel().pD[0]);
   const Decision first = LearnAndDecide(state, options, {1}, rng);
   RememberLearned(state, first, {1});
   const Eigen::VectorXd first_qs = first.qs[0];
