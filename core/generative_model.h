@@ -61,8 +61,8 @@ struct GenerativeModel {
   // of core/learning.h. Empty: that parameter is not learned (and, for pA and pB, adds no
   // parameter information gain). Each concentration array is stored on the sparsity pattern of
   // its array, entry for entry: pA[m] has exactly A[m]'s stored entries (same rows, columns
-  // and order), pB[f][u] exactly B[f][u]'s, so that entry k of pA[m].valuePtr() belongs to entry
-  // k of A[m].valuePtr(). A concentration is positive exactly where its array's entry is, and
+  // and order), pB[f][u] exactly B[f][u]'s, so that walking a column of both visits matching
+  // entries in step. A concentration is positive exactly where its array's entry is, and
   // the array is its concentrations normalised: A[m] = pA[m] / column sums, B[f][u] likewise,
   // D[f] = pD[f] / sum (ValidateModel checks both; MakeOnPattern builds such an array).
   std::vector<SparseMatrix> pA;               // [m]: num_obs[m] x prod(num_states)
