@@ -7,6 +7,8 @@ add_library(ecaif_core
   generative_model.cc
   inference.cc
   layout_detection.cc
+  learning.cc
+  learning_agent.cc
   maths.cc
   planner.cc
   planners/enumerate.cc
