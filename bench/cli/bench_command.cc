@@ -235,7 +235,7 @@ void AddBenchCommand(CLI::App& app, int& exit_code) {
                           "Worker threads, >= 1 (default: the hardware threads, " +
                               std::to_string(batch.threads) + " here)");
   command->add_option("--backend", batch.backend, "World backend: mujoco (default) or symbolic");
-  AddAgentOptions(command, *agent, batch.agent_timeout_s);
+  CLI::Option* agent_option = AddAgentOptions(command, *agent, batch.agent_timeout_s);
   command->add_flag("--frames", batch.frames,
                     "Render the first seed of each case x agent as a motion sequence, "
                     "OUT/<scenario>/figures/frames_<case>_<agent>.png");
@@ -247,18 +247,19 @@ void AddBenchCommand(CLI::App& app, int& exit_code) {
   AddVideoOptions(command, batch);
   AddSkipReachCheckFlag(command, batch);
   AddScaleOutOptions(command, run, *shard);
-  command->callback(
-      [request, seed, seed_option, shard, threads_option, agent, scenario_files, &exit_code]() {
-        RunRequest& run = request->run;
-        request->paths.insert(request->paths.end(), scenario_files->begin(), scenario_files->end());
-        run.batch.agents = AgentsOf(*agent);
-        if (seed_option->count() > 0) run.batch.first_seed = *seed;
-        run.detail = ConsoleDetail::kTotals;
-        run.command = "bench";
-        exit_code = FinishRequest(run, *shard, threads_option)
-                        ? RunSuite(*request, std::cout, std::cerr, ProgressStream(run.detail))
-                        : 2;
-      });
+  command->callback([request, seed, seed_option, shard, threads_option, agent, agent_option,
+                     scenario_files, &exit_code]() {
+    RunRequest& run = request->run;
+    request->paths.insert(request->paths.end(), scenario_files->begin(), scenario_files->end());
+    run.batch.agents = AgentsOf(*agent);
+    run.batch.agents_from_sweep = agent_option->count() == 0;
+    if (seed_option->count() > 0) run.batch.first_seed = *seed;
+    run.detail = ConsoleDetail::kTotals;
+    run.command = "bench";
+    exit_code = FinishRequest(run, *shard, threads_option)
+                    ? RunSuite(*request, std::cout, std::cerr, ProgressStream(run.detail))
+                    : 2;
+  });
 }
 
 }  // namespace ecaif::bench

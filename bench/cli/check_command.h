@@ -86,8 +86,7 @@ std::vector<CheckLine> CheckSuccessRates(const CsvTable& summary,
 // without a folder. Throws std::runtime_error (CsvError, ExpectationError) naming the file on
 // unreadable or malformed input, and for a `cases:` file given for a suite folder.
 std::vector<CheckLine> CheckFolder(const std::filesystem::path& dir,
-                                   const std::vector<SuccessBand>& bands,
-                                   const std::string& source,
+                                   const std::vector<SuccessBand>& bands, const std::string& source,
                                    const std::string& condition = "default");
 
 // Returns the table the command prints: one line per band with runs, rate, interval, band and

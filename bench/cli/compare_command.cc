@@ -48,8 +48,9 @@ bool ZeroOrOne(const CsvTable& table, std::size_t row, std::size_t column) {
 
 std::uint64_t Seed(const CsvTable& table, std::size_t row, std::size_t column) {
   const std::string& text = table.rows[row][column];
-  const bool digits = !text.empty() && text.size() <= 19 &&
-                      std::all_of(text.begin(), text.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+  const bool digits =
+      !text.empty() && text.size() <= 19 &&
+      std::all_of(text.begin(), text.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
   if (!digits) FailCell(table, row, column, "a seed (an integer >= 0)");
   return std::strtoull(text.c_str(), nullptr, 10);
 }
@@ -110,8 +111,10 @@ std::pair<std::string, std::string> ParseAgents(const std::string& text) {
   const std::string a = text.substr(0, comma);
   const std::string b = comma == std::string::npos ? "" : text.substr(comma + 1);
   if (a.empty() || b.empty() || b.find(',') != std::string::npos || a == b) {
-    throw std::invalid_argument("--agents: expected two different agents A,B (e.g. ecaif,aif), "
-                                "found '" + text + "'");
+    throw std::invalid_argument(
+        "--agents: expected two different agents A,B (e.g. ecaif,aif), "
+        "found '" +
+        text + "'");
   }
   return {a, b};
 }
@@ -201,8 +204,8 @@ std::string FormatComparison(const std::vector<ComparisonLine>& lines) {
   }
   char buffer[256];
   std::snprintf(buffer, sizeof buffer, "%-8s %5s %7s %7s %6s  %-16s  %6s %6s %9s  %s\n", "case",
-                "pairs", "rate_a", "rate_b", "diff", "95% interval", "A only", "B only", "McNemar p",
-                "left out");
+                "pairs", "rate_a", "rate_b", "diff", "95% interval", "A only", "B only",
+                "McNemar p", "left out");
   out << buffer;
   std::string last_condition;
   for (const ComparisonLine& l : lines) {
@@ -279,8 +282,9 @@ void AddCompareCommand(CLI::App& app, int& exit_code) {
       "compare",
       "Compare two agents of a run pairwise on the same seeds (Newcombe interval of the "
       "difference, McNemar exact p); writes DIR/compare.csv");
-  command->add_option("DIR", *dir,
-                      "Run folder with episodes.csv, or suite folder (ecaif bench): each scenario")
+  command
+      ->add_option("DIR", *dir,
+                   "Run folder with episodes.csv, or suite folder (ecaif bench): each scenario")
       ->required();
   command->add_option("--agents", *agents,
                       "The two agents A,B, compared as A minus B (default: ecaif,aif)");

@@ -86,7 +86,8 @@ void AddDoctorCommand(CLI::App& app, int& exit_code) {
   auto scene =
       std::make_shared<std::string>(std::string(ECAIF_SOURCE_DIR) + "/scenarios/data/paper.yaml");
   CLI::App* command = app.add_subcommand(
-      "doctor", "Check what works here: MuJoCo, the scene, OSMesa, OMPL, the video encoder, threads");
+      "doctor",
+      "Check what works here: MuJoCo, the scene, OSMesa, OMPL, the video encoder, threads");
   command->add_option("--scenario", *scene, "Scenario whose MuJoCo cell to assemble and render")
       ->capture_default_str();
   command->callback([scene, &exit_code]() {

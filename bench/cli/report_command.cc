@@ -69,7 +69,8 @@ void AddReportCommand(CLI::App& app, int& exit_code) {
   CLI::App* command = app.add_subcommand(
       "report",
       "Rebuild placements.csv, summary.csv and figures/ of a run folder from its CSV files");
-  command->add_option("DIR", *dir, "Run folder (ecaif run --out) or suite folder (ecaif bench)")->required();
+  command->add_option("DIR", *dir, "Run folder (ecaif run --out) or suite folder (ecaif bench)")
+      ->required();
   command->callback([dir, &exit_code]() { exit_code = RebuildReport(*dir, std::cout, std::cerr); });
 }
 

@@ -149,7 +149,7 @@ void AddRunCommand(CLI::App& app, int& exit_code) {
   command->add_option("SCENARIO", batch.scenario_path,
                       "Scenario file (YAML); required unless --resume is given");
   command->add_option("--case", batch.cases, "Case(s) to run, in this order (default: all)");
-  AddAgentOptions(command, *agent, request->batch.agent_timeout_s);
+  CLI::Option* agent_option = AddAgentOptions(command, *agent, request->batch.agent_timeout_s);
   command->add_option("--backend", batch.backend, "World backend: symbolic (default) or mujoco");
   CLI::Option* seed_option =
       command->add_option("--seed", *seed, "First seed (default: the scenario's seed)");
@@ -171,9 +171,10 @@ void AddRunCommand(CLI::App& app, int& exit_code) {
   AddVideoOptions(command, batch);
   AddSkipReachCheckFlag(command, batch);
   AddScaleOutOptions(command, *request, *shard);
-  command->callback([request, agent, seed, seed_option, verbose, shard, threads_option,
-                     &exit_code]() {
+  command->callback([request, agent, agent_option, seed, seed_option, verbose, shard,
+                     threads_option, &exit_code]() {
     request->batch.agents = AgentsOf(*agent);
+    request->batch.agents_from_sweep = agent_option->count() == 0;
     if (seed_option->count() > 0) request->batch.first_seed = *seed;
     request->detail = *verbose || request->batch.seeds == 1 ? ConsoleDetail::kDecisions
                                                             : ConsoleDetail::kEpisodes;

@@ -1,9 +1,9 @@
 #pragma once
 
-// `ecaif run SCENARIO` (and each scenario of `ecaif bench`, bench/cli/bench_command.h): batches of scenario cases with EC-AIF and/or the
-// agent-centric baseline (bench/run/batch.h), the traces on the console
-// (bench/output/console_reporter.h) and, with --out, the run folder (episodes.csv, decisions.csv,
-// placements.csv, summary.csv, scenario.yaml, manifest.json, figures/).
+// `ecaif run SCENARIO` (and each scenario of `ecaif bench`, bench/cli/bench_command.h): batches of
+// scenario cases with EC-AIF and/or the agent-centric baseline (bench/run/batch.h), the traces on
+// the console (bench/output/console_reporter.h) and, with --out, the run folder (episodes.csv,
+// decisions.csv, placements.csv, summary.csv, scenario.yaml, manifest.json, figures/).
 
 #include <iosfwd>
 #include <optional>
@@ -58,8 +58,8 @@ int PrepareRunFolder(const RunRequest& request, const PreparedRun& prepared, std
 // Runs a prepared run with the console reporter (request.detail) and, with an output folder, the
 // files reporter. Returns 0, 1 or 2 as RunScenarios; `totals`, when not null, receives the
 // batch's totals when it ran.
-int StartRun(const RunRequest& request, PreparedRun prepared, std::ostream& out,
-             std::ostream& err, std::ostream* progress, BatchTotals* totals = nullptr);
+int StartRun(const RunRequest& request, PreparedRun prepared, std::ostream& out, std::ostream& err,
+             std::ostream* progress, BatchTotals* totals = nullptr);
 
 // Runs `request`, printing to `out` and problems to `err`; `progress`, when not null, receives
 // the progress line (bench/run/batch.h). Checks the input, then the output folder, before any

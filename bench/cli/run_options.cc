@@ -18,28 +18,31 @@ std::vector<agents::AgentSpec> AgentsOf(const std::vector<std::string>& values) 
   return specs;
 }
 
-void AddAgentOptions(CLI::App* command, std::vector<std::string>& agent, double& timeout_s) {
+CLI::Option* AddAgentOptions(CLI::App* command, std::vector<std::string>& agent,
+                             double& timeout_s) {
   std::string list;
   for (const agents::BuiltinAgent& a : agents::BuiltinAgents()) {
     list += (list.empty() ? "" : ", ") + std::string(a.name);
   }
-  command
-      ->add_option("--agent", agent,
-                   "agents, comma-separated (" + list +
-                       "), both (the default: ecaif,aif), all (the built-ins), or "
-                       "NAME=exec:COMMAND, a process speaking docs/agent-protocol.md (it takes "
-                       "the rest of the value; repeatable)")
-      ->check([](const std::string& value) -> std::string {
-        try {
-          agents::ParseAgentList(value);
-        } catch (const std::invalid_argument& e) {
-          return e.what();
-        }
-        return "";
-      });
+  CLI::Option* option = command->add_option(
+      "--agent", agent,
+      "agents, comma-separated (" + list +
+          "), both (the default: ecaif,aif), all (the built-ins), or "
+          "NAME=exec:COMMAND, a process speaking docs/agent-protocol.md (it takes "
+          "the rest of the value; repeatable); default: a --sweep file's agents:, "
+          "else both");
+  option->check([](const std::string& value) -> std::string {
+    try {
+      agents::ParseAgentList(value);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  });
   command->add_option("--agent-timeout", timeout_s,
                       "Seconds a process agent may take for each answer (default 60); past it "
                       "the episode fails with cause agent_error");
+  return option;
 }
 
 std::ostream* ProgressStream(ConsoleDetail detail) {

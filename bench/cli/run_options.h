@@ -22,7 +22,8 @@ std::vector<agents::AgentSpec> AgentsOf(const std::vector<std::string>& values);
 
 // Adds --agent (repeatable; see AgentsOf), stored in `agent` and checked, and --agent-timeout S
 // (a process agent's time for each answer), stored in `timeout_s`.
-void AddAgentOptions(CLI::App* command, std::vector<std::string>& agent, double& timeout_s);
+// Returns the --agent option (its count() tells whether the command line gave one).
+CLI::Option* AddAgentOptions(CLI::App* command, std::vector<std::string>& agent, double& timeout_s);
 
 // Returns the stream for the progress line: stderr when it is a terminal and stdout does not
 // share the terminal with per-episode lines (`detail` other than kTotals); else null.

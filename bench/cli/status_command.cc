@@ -34,12 +34,14 @@ int PrintFolderStatus(const std::string& dir, std::ostream& out, std::ostream& e
 
 void AddStatusCommand(CLI::App& app, int& exit_code) {
   auto dir = std::make_shared<std::string>();
-  CLI::App* command = app.add_subcommand(
-      "status", "Print the status of a run or suite folder: running (started, not ended: "
-                "running or resumable) or complete");
+  CLI::App* command =
+      app.add_subcommand("status",
+                         "Print the status of a run or suite folder: running (started, not ended: "
+                         "running or resumable) or complete");
   command->add_option("DIR", *dir, "Run folder (ecaif run --out) or suite folder (ecaif bench)")
       ->required();
-  command->callback([dir, &exit_code]() { exit_code = PrintFolderStatus(*dir, std::cout, std::cerr); });
+  command->callback(
+      [dir, &exit_code]() { exit_code = PrintFolderStatus(*dir, std::cout, std::cerr); });
 }
 
 }  // namespace ecaif::bench

@@ -160,9 +160,19 @@ BatchInfo ResolveBatch(const BatchRequest& request) {
       throw BatchInputError(std::string("--case: ") + e.what());
     }
   }
-  // agents: the built-ins in registry order (EC-AIF first), then the process agents
+  // agents: a sweep's when the command line named none; the built-ins in registry order (EC-AIF
+  // first), then the process agents
+  if (request.agents_from_sweep && !request.sweep_path.empty()) {
+    try {
+      const std::vector<agents::AgentSpec> from_sweep = LoadSweepAgents(request.sweep_path);
+      if (!from_sweep.empty()) info.request.agents = from_sweep;
+    } catch (const SweepError& e) {
+      throw BatchInputError(std::string("--sweep: ") + e.what());
+    }
+  }
+  info.request.agents_from_sweep = false;
   try {
-    info.agents = agents::CanonicalAgentOrder(request.agents);
+    info.agents = agents::CanonicalAgentOrder(info.request.agents);
   } catch (const std::invalid_argument& e) {
     throw BatchInputError(std::string("--agent: ") + e.what());
   }

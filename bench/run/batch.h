@@ -58,6 +58,9 @@ struct BatchRequest {
   // agents::CanonicalAgentOrder (the built-ins in registry order, EC-AIF first, then the
   // process agents as given), whatever the order here. Default: ecaif and aif.
   std::vector<agents::AgentSpec> agents = {{"ecaif", ""}, {"aif", ""}};
+  // True when `agents` is only the default (the command line named none): a sweep file's
+  // `agents:` list (bench/run/sweep.h) then replaces it. Default false.
+  bool agents_from_sweep = false;
   // How long a process agent may take for each answer, seconds (> 0, else BatchInputError);
   // past it the episode ends as a failed row with cause agent_error. Default 60.
   double agent_timeout_s = 60.0;

@@ -58,7 +58,42 @@ Parameter ReadParameter(const std::string& label, const YAML::Node& key, const Y
   return p;
 }
 
+// the agents of an `agents:` list (each item as --agent takes it), checked
+std::vector<agents::AgentSpec> ReadAgents(const std::string& label, const YAML::Node& node) {
+  if (!node.IsSequence() || node.size() == 0) {
+    Fail(label, node.Mark(),
+         "agents: expected a list of agents (ecaif, aif, NAME=exec:COMMAND, ...), found " +
+             Found(node));
+  }
+  std::vector<agents::AgentSpec> specs;
+  for (const YAML::Node& item : node) {
+    if (!item.IsScalar())
+      Fail(label, item.Mark(), "agents: expected an agent, found " + Found(item));
+    try {
+      for (agents::AgentSpec& spec : agents::ParseAgentList(item.Scalar())) {
+        specs.push_back(std::move(spec));
+      }
+    } catch (const std::invalid_argument& e) {
+      Fail(label, item.Mark(), std::string("agents: ") + e.what());
+    }
+  }
+  return specs;
+}
+
 }  // namespace
+
+std::vector<agents::AgentSpec> ParseSweepAgents(const std::string& text, const std::string& label) {
+  ParseSweep(text, label);  // the whole file is checked
+  const YAML::Node root = YAML::Load(text);
+  if (!root["agents"]) return {};
+  return ReadAgents(label, root["agents"]);
+}
+
+std::vector<agents::AgentSpec> LoadSweepAgents(const std::string& path) {
+  const std::optional<std::string> text = common::ReadWholeFile(path);
+  if (!text) throw SweepError(path + ": cannot be read (missing or not permitted)");
+  return ParseSweepAgents(*text, path);
+}
 
 std::vector<SweepCombination> ParseSweep(const std::string& text, const std::string& label) {
   YAML::Node root;
@@ -83,8 +118,11 @@ std::vector<SweepCombination> ParseSweep(const std::string& text, const std::str
       has_format = true;
     } else if (key == "parameters") {
       parameters_node = entry.second;
+    } else if (key == "agents") {
+      ReadAgents(label, entry.second);
     } else {
-      Fail(label, entry.first.Mark(), "unknown key '" + key + "', expected format or parameters");
+      Fail(label, entry.first.Mark(),
+           "unknown key '" + key + "', expected format, parameters or agents");
     }
   }
   if (!has_format) {

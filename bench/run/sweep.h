@@ -11,11 +11,15 @@
 //
 // Keys are scenario override keys (scenarios::LoadScenario) under `agent.` or `faults.`: the
 // settings that may differ between conditions while the grid, robots and cases stay the same.
-// Values are YAML scalars, written into the override as they appear in the file.
+// Values are YAML scalars, written into the override as they appear in the file. An optional
+// `agents:` list names the agents the batch runs when the command line names none (each item as
+// --agent takes it: `ecaif`, `both`, `mine=exec:python3 my_agent.py`).
 
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "agents/registry.h"
 
 namespace ecaif::bench {
 
@@ -47,5 +51,13 @@ std::vector<SweepCombination> LoadSweep(const std::string& path);
 
 // Parses a sweep from YAML `text`; `label` names it in messages. Otherwise as LoadSweep.
 std::vector<SweepCombination> ParseSweep(const std::string& text, const std::string& label);
+
+// Returns the agents of the sweep at `path` (its `agents:` list, in file order; none when it has
+// none). Throws SweepError as LoadSweep does, and for an `agents:` that is not a non-empty list
+// of agents (agents::ParseAgentList).
+std::vector<agents::AgentSpec> LoadSweepAgents(const std::string& path);
+
+// Parses the agents of a sweep from YAML `text`; otherwise as LoadSweepAgents.
+std::vector<agents::AgentSpec> ParseSweepAgents(const std::string& text, const std::string& label);
 
 }  // namespace ecaif::bench

@@ -94,14 +94,12 @@ TEST(ModelFileTest, UnknownKeysAreRefusedWithThePathAndTheNearestKnownKey) {
   EXPECT_EQ(
       ErrorOf(Replace(ValidFile(), "\"name\": \"tiny\",", "\"name\": \"tiny\", \"step\": [],")),
       "bad.json: step: unknown key (did you mean steps?)");
-  // sophisticated inference: known, refused by name until it is supported
-  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "\"policy_len\": 2", "\"si_horizon\": 2")),
-            "bad.json: agent.si_horizon: sophisticated inference is not supported yet (leave the "
-            "key out)");
+  // sophisticated inference's keys are known (its own tests check their values), and a
+  // misspelt one is refused like any other
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "\"policy_len\": 2", "\"si_horizon\": 2")), "");
   EXPECT_EQ(ErrorOf(Replace(ValidFile(), "\"policy_len\": 2", "\"sophisticated\": false")), "");
-  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "\"policy_len\": 2", "\"sophisticated\": true")),
-            "bad.json: agent.sophisticated: expected false: sophisticated inference is not "
-            "supported yet");
+  EXPECT_EQ(ErrorOf(Replace(ValidFile(), "\"policy_len\": 2", "\"si_horizn\": 2")),
+            "bad.json: agent.si_horizn: unknown key (did you mean si_horizon?)");
 }
 
 // ValidFile() with Dirichlet concentrations of A, B and D and the learning options.

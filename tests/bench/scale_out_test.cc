@@ -205,7 +205,13 @@ TEST(SweepTest, BadSweepFilesNameTheLineAndWhatWasExpected) {
       {"format: ecaif-sweep/1\nparameters:\n  agent.gamma: 4\n",
        "sweep.yaml:3:16: agent.gamma: expected a non-empty list of values, found '4'"},
       {"format: ecaif-sweep/1\nseeds: 3\n",
-       "sweep.yaml:2:1: unknown key 'seeds', expected format or parameters"},
+       "sweep.yaml:2:1: unknown key 'seeds', expected format, parameters or agents"},
+      {"format: ecaif-sweep/1\nparameters: {agent.gamma: [1]}\nagents: [ecaf]\n",
+       "sweep.yaml:3:10: agents: expected an agent name (ecaif, aif, aif_every_robot, optimal) "
+       "or NAME=exec:COMMAND, found 'ecaf'"},
+      {"format: ecaif-sweep/1\nparameters: {agent.gamma: [1]}\nagents: ecaif\n",
+       "sweep.yaml:3:9: agents: expected a list of agents (ecaif, aif, NAME=exec:COMMAND, ...), "
+       "found 'ecaif'"},
       {"format: ecaif-sweep/1\n",
        "sweep.yaml:1:1: parameters: expected a mapping from override "
        "key to a list of values"},
@@ -246,6 +252,32 @@ TEST(SweepTest, EveryCombinationIsAConditionOfTheOutputs) {
   EXPECT_EQ(err.str().rfind("ecaif run: --sweep: " + sweep.string() + ":3:25: ", 0), 0u)
       << err.str();
   EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
+}
+
+TEST(SweepTest, ASweepsAgentsRunWhenTheCommandLineNamesNone) {
+  const std::string text =
+      "format: ecaif-sweep/1\nparameters:\n  agent.gamma: [16]\n"
+      "agents: [optimal, \"mine=exec:python3 examples/agents/optimal_agent.py\"]\n";
+  const std::vector<agents::AgentSpec> specs = ParseSweepAgents(text, "sweep.yaml");
+  ASSERT_EQ(specs.size(), 2U);
+  EXPECT_EQ(specs[1].command, "python3 examples/agents/optimal_agent.py");
+  const std::filesystem::path dir = FreshDir("ecaif_sweep_agents");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "sweep.yaml") << text;
+  BatchRequest request;
+  request.scenario_path = testing_files::kPaper;
+  request.sweep_path = (dir / "sweep.yaml").string();
+  request.agents_from_sweep = true;
+  BatchInfo info = ResolveBatch(request);
+  ASSERT_EQ(info.agents.size(), 2U);
+  EXPECT_EQ(info.agents[0].name, "optimal");
+  EXPECT_EQ(info.agents[1].name, "mine");
+  // the command line's agents win
+  request.agents_from_sweep = false;
+  info = ResolveBatch(request);
+  ASSERT_EQ(info.agents.size(), 2U);
+  EXPECT_EQ(info.agents[0].name, "ecaif");
+  EXPECT_EQ(info.agents[1].name, "aif");
 }
 
 }  // namespace
