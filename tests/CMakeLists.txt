@@ -35,3 +35,12 @@ if(ECAIF_SLURM_TESTS)
   set_tests_properties(slurm_integration PROPERTIES LABELS "integration;slurm" TIMEOUT 1800
                        SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 endif()
+
+# The direction of the rooms (cmake/layers.txt) against every source file's includes.
+find_program(ECAIF_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(ECAIF_PYTHON3)
+  add_test(NAME include_direction
+           COMMAND ${ECAIF_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/architecture/include_direction_test.py
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(include_direction PROPERTIES LABELS "architecture")
+endif()
