@@ -414,6 +414,11 @@ core::AgentOptions MakeAgentOptions(const AgentSettings& settings) {
   options.planner.use_states_info_gain = settings.use_states_info_gain;
   options.planner.prune_mass = settings.prune_mass;
   options.planner.kind = settings.planner;
+  options.planner.si.horizon = settings.si_horizon;
+  options.planner.si.window = settings.si_window;
+  options.planner.si.policy_prune_threshold = settings.si_policy_prune_threshold;
+  options.planner.si.state_prune_threshold = settings.si_state_prune_threshold;
+  options.planner.si.prune_penalty = settings.si_prune_penalty;
   options.selection = settings.selection;
   options.alpha = settings.alpha;
   return options;

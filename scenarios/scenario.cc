@@ -259,6 +259,16 @@ Scenario ParseScenario(const std::string& yaml, const std::string& label,
   ParseText(yaml, label, base_dir, 0, &state);
   for (const std::string& text : overrides) ApplyOverride(text, base_dir, &state);
   FinishCases(label, &state);
+  const core::PlannerKind planner = scenario.agent.planner;
+  if ((planner == core::PlannerKind::kSophisticated ||
+       planner == core::PlannerKind::kSophisticatedPymdp) &&
+      scenario.agent.policy_len != 1) {
+    FailAtStart(label, "expected agent.policy_len 1 with agent.planner " +
+                           core::PlannerName(planner) +
+                           " (the search plans one action per step, to a depth of "
+                           "agent.si_horizon), found policy_len " +
+                           std::to_string(scenario.agent.policy_len));
+  }
   scenario.format = std::string(kScenarioFormat);
   return scenario;
 }

@@ -214,8 +214,20 @@ struct AgentSettings {
   double alpha = 16.0;
   // pymdp's action selection: argmax (first on ties) or a sample at precision alpha.
   core::SelectionMode selection = core::SelectionMode::kDeterministic;
-  // Policy inference: the tree planner or pymdp's enumeration (the same numbers).
+  // Policy inference: the tree planner or pymdp's enumeration (the same numbers), or
+  // sophisticated inference (core/sophisticated.h): si_pymdp, pymdp.legacy's search, or si, the
+  // same search at the agent's gamma with a window relative to the best action. Both need
+  // policy_len 1 (ParseScenario refuses any other).
   core::PlannerKind planner = core::PlannerKind::kTree;
+  // Sophisticated inference only (written only with an SI planner): the depth of the search
+  // in steps (pymdp si_horizon), in [1, 64]; the window of si (a policy is searched when its q
+  // is >= max q / si_window), >= 1; pymdp's absolute thresholds on a policy's q (si_pymdp) and
+  // on an outcome's probability (both), in [0, 1]; and the penalty on a policy not searched, >= 0.
+  int si_horizon = 3;
+  double si_window = 16.0;
+  double si_policy_prune_threshold = 1.0 / 16.0;
+  double si_state_prune_threshold = 1.0 / 16.0;
+  double si_prune_penalty = 512.0;
   // Expected-free-energy terms (pymdp use_utility, use_states_info_gain).
   bool use_utility = true;
   bool use_states_info_gain = true;

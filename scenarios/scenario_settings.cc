@@ -30,6 +30,12 @@ Codec<DisplacedObjects> DisplacedSetting() {
           }};
 }
 
+// true when the agents plan by sophisticated inference (si or si_pymdp)
+bool UsesSi(const AgentSettings& a, const Scenario&) {
+  return a.planner == core::PlannerKind::kSophisticated ||
+         a.planner == core::PlannerKind::kSophisticatedPymdp;
+}
+
 const Fields<AgentSettings>& AgentFields() {
   using A = AgentSettings;
   static const Fields<A> fields = {
@@ -58,12 +64,27 @@ const Fields<AgentSettings>& AgentFields() {
               a->planner = core::ParsePlannerKind(kind);
             } catch (const std::invalid_argument&) {
               Fail(k.ctx, k.value,
-                   "expected tree or enumerate for " + k.path + ", found '" + kind + "'");
+                   "expected tree, enumerate, si or si_pymdp for " + k.path + ", found '" + kind +
+                       "'");
             }
           },
           [](YAML::Emitter& out, const A& a, const Scenario&) {
             out << core::PlannerName(a.planner);
           }),
+      // sophisticated inference's settings only with an SI planner, so that other runs write
+      // what they wrote before it
+      Member("si_horizon", Need::kOptional, &A::si_horizon, Integer(1, 64)).When(UsesSi),
+      Member("si_window", Need::kOptional, &A::si_window, RealIn(1.0, false, 1e300, false))
+          .When(UsesSi),
+      Member("si_policy_prune_threshold", Need::kOptional, &A::si_policy_prune_threshold,
+             Probability())
+          .When(UsesSi),
+      Member("si_state_prune_threshold", Need::kOptional, &A::si_state_prune_threshold,
+             Probability())
+          .When(UsesSi),
+      Member("si_prune_penalty", Need::kOptional, &A::si_prune_penalty,
+             RealIn(0.0, false, 1e300, false))
+          .When(UsesSi),
       Member("use_utility", Need::kOptional, &A::use_utility, Boolean()),
       Member("use_states_info_gain", Need::kOptional, &A::use_states_info_gain, Boolean()),
       Member("a_noise", Need::kOptional, &A::a_noise, RealIn(0.0, false, 1.0, true)),
