@@ -10,6 +10,11 @@ pymdp's behaviour is kept where it surprises: the prior of a step after the firs
 ``B[f][:, :, action[f]] @ qs[f]`` of the last posterior and the last action, also after
 ``reset()``, which resets ``qs`` to uniform but keeps ``action``; ``inference_params`` is
 ignored (VANILLA always runs 10 iterations with ``dF_tol`` 0.001, as pymdp's Agent does).
+
+Parameter learning (``pA``, ``pB``, ``pD`` and ``update_A``, ``update_B``, ``update_D``) changes
+the agent's own core model in place (core/learning.h); ``A``, ``B``, ``pA`` and ``pB`` are then
+read back from it as dense arrays on first access. Sophisticated inference takes pymdp.legacy
+1.0.2's arguments (``sophisticated``, ``si_*``, ``H``, ``ii_*``; core/sophisticated.h).
 """
 
 import warnings
@@ -27,6 +32,16 @@ _VANILLA_PARAMS = {"num_iter": 10, "dF": 1.0, "dF_tol": 0.001}
 # out 160,000 policies' G and q_pi (the paper's model at policy_len 4) costs more than the
 # decision: about 7 ms against 0.3 ms.
 DEFAULT_MAX_POLICIES = 100_000
+
+# update_A and update_B return the new concentrations (as pymdp does) when the dense array has at
+# most this many entries, else None: the paper's 3375-state B would take 1.8 GB per call. The
+# attributes pA and pB are always there, built on first access.
+DENSE_RETURN_LIMIT = 10_000_000
+
+# The planner names of the ``planner`` keyword: the classic ones, and the two sophisticated ones
+# (pymdp.legacy's search, which ``sophisticated=True`` selects, and the in-depth search).
+_PLANNERS = ("tree", "enumerate", "si_pymdp", "si")
+_SOPHISTICATED_PLANNERS = ("si_pymdp", "si")
 
 # The ``policies`` and ``E`` attributes, lists of one entry per policy, are built (on first use)
 # up to this many policies: the core's own bound on enumerating policies.
@@ -86,22 +101,33 @@ class Agent:
     """An active-inference agent with pymdp 0.0.7.1's Agent interface, on ecaif's core.
 
     Arguments are pymdp's (see its documentation for their meaning). Supported: A, B, C, D, E,
-    pD (the source of D when D is None), num_controls (equal to B's), policy_len, control_fac_idx,
-    policies (only the full construct_policies list), gamma, alpha, use_utility,
-    use_states_info_gain, action_selection ("deterministic", "stochastic"), sampling_mode
-    ("marginal", "full"), inference_algo ("VANILLA" or None); accepted and inert as in pymdp for
-    VANILLA: inference_horizon, inference_params (ignored, as pymdp's Agent ignores it),
-    modalities_to_learn, lr_pA, factors_to_learn, lr_pB, lr_pD, use_BMA, policy_sep_prior,
+    pA, pB, pD (Dirichlet concentrations shaped like A, B and D, positive exactly where they
+    are, with A = norm(pA), B = norm(pB), D = norm(pD) within 1e-6; pD is also the source of D
+    when D is None), num_controls (equal to B's), policy_len, control_fac_idx, policies (only
+    the full construct_policies list), gamma, alpha, use_utility, use_states_info_gain,
+    use_param_info_gain, action_selection ("deterministic", "stochastic"), sampling_mode
+    ("marginal", "full"), inference_algo ("VANILLA" or None), modalities_to_learn,
+    factors_to_learn ("all" or a list of indices; factors_to_learn selects B's and D's), lr_pA,
+    lr_pB, lr_pD (rates >= 0); accepted and inert as in pymdp for VANILLA: inference_horizon,
+    inference_params (ignored, as pymdp's Agent ignores it), use_BMA, policy_sep_prior,
     save_belief_hist (keeps qs_hist and q_pi_hist). Raises ValueError naming the argument for
-    what the core does not support: pA, pB (parameter learning), use_param_info_gain=True,
-    inference_algo "MMP" or other, time-dependent C (2-D), a custom policies list, E with
-    entries <= 0, sophisticated=True.
+    what the core does not support: inference_algo "MMP" or other, time-dependent C (2-D), a
+    custom policies list, E with entries <= 0, concentrations that do not fit their array.
+
+    pymdp.legacy 1.0.2's keyword arguments (keyword-only here): sophisticated (True: its
+    sophisticated inference, policy_len 1), si_horizon, si_policy_prune_threshold,
+    si_state_prune_threshold, si_prune_penalty, and inductive planning with H (a goal prior
+    per factor, as D), ii_depth and ii_threshold (sophisticated planners only).
 
     ecaif's own keyword arguments: ``planner`` ("tree", the default, or "enumerate": the same
-    numbers), ``components`` (the joint state's component sizes, core/component_layout.h; None
-    finds them in A, docs/python.md) and ``max_policies`` (G and q_pi are returned up to this
-    many policies, DEFAULT_MAX_POLICIES = 100,000; above it infer_policies returns (None, None)
-    and only marginal sampling works; pass a larger one to get them, as pymdp would).
+    numbers; "si_pymdp", as sophisticated=True; "si", the in-depth sophisticated search at the
+    agent's gamma, which searches a policy when its q is within ``si_window`` of the best),
+    ``si_window`` (16), ``si_reference`` (run the reference search of the sophisticated
+    planners: the same numbers within 1e-9), ``components`` (the joint state's component sizes,
+    core/component_layout.h; None finds them in A, docs/python.md) and ``max_policies`` (G and
+    q_pi are returned up to this many policies, DEFAULT_MAX_POLICIES = 100,000; above it
+    infer_policies returns (None, None) and only marginal sampling works; pass a larger one to
+    get them, as pymdp would).
     """
 
     def __init__(
@@ -137,38 +163,40 @@ class Agent:
         policy_sep_prior=False,
         save_belief_hist=False,
         *,
+        H=None,
         sophisticated=False,
+        si_horizon=3,
+        si_policy_prune_threshold=1 / 16,
+        si_state_prune_threshold=1 / 16,
+        si_prune_penalty=512,
+        ii_depth=10,
+        ii_threshold=1 / 16,
         planner="tree",
+        si_window=16.0,
+        si_reference=False,
         components=None,
         max_policies=DEFAULT_MAX_POLICIES,
     ):
         # what the core does not do
-        if pA is not None:
-            raise _unsupported("pA", "parameter learning of A (pA, lr_pA, update_A)")
-        if pB is not None:
-            raise _unsupported("pB", "parameter learning of B (pB, lr_pB, update_B)")
-        if use_param_info_gain:
-            raise _unsupported("use_param_info_gain", "the parameter information gain term")
-        if sophisticated:
-            raise _unsupported("sophisticated", "sophisticated inference")
         if inference_algo not in (None, "VANILLA"):
             raise _unsupported("inference_algo", f"{inference_algo!r}; only 'VANILLA' is")
         _check_choice("action_selection", action_selection, ("deterministic", "stochastic"))
         _check_choice("sampling_mode", sampling_mode, ("marginal", "full"))
-        _check_choice("planner", planner, ("tree", "enumerate"))
+        _check_choice("planner", planner, _PLANNERS)
+        self._core_planner = _core_planner(planner, sophisticated, policy_len, policies)
 
         # the model, as pymdp's attributes
-        self.A = _obj_array(_arrays(A, "A"))
-        self.B = _obj_array(_arrays(B, "B"))
-        for f, b in enumerate(self.B):
+        A = _obj_array(_arrays(A, "A"))
+        B = _obj_array(_arrays(B, "B"))
+        for f, b in enumerate(B):
             if b.ndim != 3:
                 raise ValueError(f"B[{f}]: expected [num_states, num_states, num_controls], "
                                  f"found shape {b.shape}")
-        self.num_obs = [int(a.shape[0]) for a in self.A]
+        self.num_obs = [int(a.shape[0]) for a in A]
         self.num_modalities = len(self.num_obs)
-        self.num_states = [int(b.shape[0]) for b in self.B]
+        self.num_states = [int(b.shape[0]) for b in B]
         self.num_factors = len(self.num_states)
-        b_controls = [int(b.shape[2]) for b in self.B]
+        b_controls = [int(b.shape[2]) for b in B]
         if num_controls is not None and list(num_controls) != b_controls:
             raise _unsupported("num_controls", f"{list(num_controls)} differs from B's "
                                f"{b_controls}")
@@ -191,13 +219,15 @@ class Agent:
                 if c.ndim != 1:
                     raise _unsupported(f"C[{m}]", f"time-dependent preferences (shape "
                                        f"{c.shape}); give one vector per modality")
+        pA = None if pA is None else _obj_array(_arrays(pA, "pA"))
+        pB = None if pB is None else _obj_array(_arrays(pB, "pB"))
+        self.pD = None if pD is None else _obj_array(_arrays(pD, "pD"))
         if D is not None:
             self.D = _obj_array(_arrays(D, "D"))
-        elif pD is not None:
-            self.D = _obj_array([d / d.sum(axis=0) for d in _arrays(pD, "pD")])
+        elif self.pD is not None:
+            self.D = _obj_array([d / d.sum(axis=0) for d in self.pD])
         else:
             self.D = _obj_array([np.full(n, 1.0 / n) for n in self.num_states])
-        self.pA, self.pB, self.pD = pA, pB, pD
 
         # the policies: pymdp's construct_policies order, of the given list's horizon if any
         self.policy_len = policy_len
@@ -225,9 +255,25 @@ class Agent:
                                      f"{self.num_policies} policies exceed max_policies "
                                      f"({self._max_policies})")
 
-        self._model = _ecaif.Model(list(self.A), list(self.B), list(self.C), list(self.D),
-                                   E_core, components)
+        self._model = _ecaif.Model(list(A), list(B), list(self.C), list(self.D), E_core,
+                                   components, pA=_list_or_none(pA), pB=_list_or_none(pB),
+                                   pD=_list_or_none(self.pD))
         self._C_used = [np.array(c) for c in self.C]
+        # the dense A, B, pA, pB as given, until learning changes them
+        self._dense = {"A": A, "B": B, "pA": pA, "pB": pB}
+
+        # sophisticated inference and inductive planning (pymdp.legacy's H, I)
+        self._set_sophisticated(sophisticated, si_horizon, si_policy_prune_threshold,
+                                si_state_prune_threshold, si_prune_penalty, si_window,
+                                si_reference)
+        self.H = None if H is None else _obj_array(_arrays(H, "H"))
+        self.I = None
+        if self.H is not None:
+            if self._core_planner not in _SOPHISTICATED_PLANNERS:
+                raise _unsupported("H", "inductive planning with the classic planners; it "
+                                   "needs sophisticated=True or planner='si'")
+            self.I = _obj_array(_ecaif.backwards_induction(self._model, list(self.H),
+                                                           float(ii_threshold), int(ii_depth)))
 
         # the other settings, stored as pymdp stores them
         self.gamma = gamma
@@ -243,6 +289,7 @@ class Agent:
         self.factors_to_learn = factors_to_learn
         self.lr_pB = lr_pB
         self.lr_pD = lr_pD
+        self._learning_indices()  # checks the selections now, as ValueError
         self.edge_handling_params = {"use_BMA": use_BMA, "policy_sep_prior": policy_sep_prior}
         if policy_sep_prior and use_BMA:
             warnings.warn("policy_sep_prior=True turns use_BMA off (both are inert for "
@@ -262,6 +309,59 @@ class Agent:
         self.reset()
         self.action = None
         self.prev_actions = None
+
+    # --- the model, read back from the core after learning ---
+
+    @property
+    def A(self):
+        """The likelihood, an object array of [num_obs, num_states...] float64 arrays: as given,
+        or norm(pA) after learning (read from the core on first access after an update)."""
+        return self._dense_array("A")
+
+    @A.setter
+    def A(self, value):
+        raise _unsupported("A", "changing the model after construction; make a new Agent")
+
+    @property
+    def B(self):
+        """The transitions, an object array of [n, n, num_controls] float64 arrays: as given, or
+        norm(pB) after learning (read from the core on first access after an update)."""
+        return self._dense_array("B")
+
+    @B.setter
+    def B(self, value):
+        raise _unsupported("B", "changing the model after construction; make a new Agent")
+
+    @property
+    def pA(self):
+        """The Dirichlet concentrations of A (shaped like A), or None when A is not learned."""
+        return self._dense_array("pA")
+
+    @pA.setter
+    def pA(self, value):
+        raise _unsupported("pA", "changing the concentrations after construction")
+
+    @property
+    def pB(self):
+        """The Dirichlet concentrations of B (shaped like B), or None when B is not learned."""
+        return self._dense_array("pB")
+
+    @pB.setter
+    def pB(self, value):
+        raise _unsupported("pB", "changing the concentrations after construction")
+
+    def _dense_array(self, name):
+        """Returns the object array of `name` (A, B, pA or pB): the cached one, else the core
+        model's, converted to dense arrays (None for concentrations the model has not)."""
+        if name not in self._dense:
+            arrays = getattr(self._model, name)
+            self._dense[name] = None if arrays is None else _obj_array(arrays)
+        return self._dense[name]
+
+    def _learned(self, *names):
+        """Forgets the cached dense arrays of `names`, which an update has changed."""
+        for name in names:
+            self._dense.pop(name, None)
 
     # --- attributes built on demand (pymdp builds them eagerly) ---
 
@@ -341,10 +441,16 @@ class Agent:
         Also sets q_pi, G and action_marginals (one vector per factor). Uses the C the
         attribute holds now, as pymdp does (a script may change its preferences)."""
         self._sync_preferences()
-        result = _ecaif.infer_policies(self._model, list(self.qs), self._horizon,
-                                       float(self.gamma), bool(self.use_utility),
-                                       bool(self.use_states_info_gain), self.planner,
-                                       self._max_policies)
+        result = _ecaif.infer_policies(
+            self._model, list(self.qs), self._horizon, float(self.gamma),
+            bool(self.use_utility), bool(self.use_states_info_gain), self._core_planner,
+            self._max_policies, use_param_info_gain=bool(self.use_param_info_gain),
+            si_horizon=int(self.si_horizon),
+            si_policy_prune_threshold=float(self.si_policy_prune_threshold),
+            si_state_prune_threshold=float(self.si_state_prune_threshold),
+            si_prune_penalty=float(self.si_prune_penalty), si_window=float(self.si_window),
+            si_reference=bool(self.si_reference),
+            inductive=[] if self.I is None else list(self.I))
         if result["materialized"]:
             q_pi, G = result["q_pi"], result["G"]
         else:
@@ -375,18 +481,115 @@ class Agent:
         return action
 
     def update_A(self, obs):
-        """Not supported: parameter learning."""
-        raise NotImplementedError("update_A: parameter learning is not supported by ecaif.Agent")
+        """pymdp's update_A: for every modality to learn, pA[m] += lr_pA * onehot(obs[m]) x qs
+        (the posterior just inferred) where A[m] > 0, then A = norm(pA). Returns the new pA (an
+        object array; None when it has more than DENSE_RETURN_LIMIT entries, see the pA
+        attribute). Raises ValueError without pA, or on a bad observation."""
+        if not self._model.has_pA:
+            raise ValueError("update_A: the agent has no pA (pass pA to learn A)")
+        obs = _observation(obs, self.num_modalities)
+        modalities, _ = self._learning_indices()
+        self._model.learn_A(obs, _arrays(self.qs, "qs"), float(self.lr_pA), modalities)
+        self._learned("A", "pA")
+        return self._returned("pA")
 
     def update_B(self, qs_prev):
-        """Not supported: parameter learning."""
-        raise NotImplementedError("update_B: parameter learning is not supported by ecaif.Agent")
+        """pymdp's update_B: for every factor to learn, with u the last action's control,
+        pB[f][:, :, u] += lr_pB * outer(qs[f], qs_prev[f]) where B[f][:, :, u] > 0, then
+        B = norm(pB). Call it after infer_states and before sample_action, as pymdp needs.
+        Returns the new pB (None above DENSE_RETURN_LIMIT entries). Raises ValueError without
+        pB, before the first action, or on a bad qs_prev."""
+        if not self._model.has_pB:
+            raise ValueError("update_B: the agent has no pB (pass pB to learn B)")
+        if self.action is None:
+            raise ValueError("update_B: no action yet (the update learns the transition under "
+                             "the last action)")
+        _, factors = self._learning_indices()
+        action = [int(a) for a in np.asarray(self.action).ravel()]
+        self._model.learn_B(_arrays(self.qs, "qs"), _arrays(qs_prev, "qs_prev"), action,
+                            float(self.lr_pB), factors)
+        self._learned("B", "pB")
+        return self._returned("pB")
 
     def update_D(self, qs_t0=None):
-        """Not supported: parameter learning."""
-        raise NotImplementedError("update_D: parameter learning is not supported by ecaif.Agent")
+        """pymdp's update_D: for every factor to learn, pD[f] += lr_pD * qs_t0[f] where
+        pD[f] > 0, then D = norm(pD) for every factor. qs_t0 None takes qs_hist[0] (with
+        save_belief_hist). Returns the new pD. Raises ValueError without pD or qs_t0."""
+        if self.pD is None:
+            raise ValueError("update_D: the agent has no pD (pass pD to learn D)")
+        if qs_t0 is None:
+            if not getattr(self, "qs_hist", None):
+                raise ValueError("update_D: qs_t0 must be passed, or save_belief_hist set and "
+                                 "a belief inferred")
+            qs_t0 = self.qs_hist[0]
+        _, factors = self._learning_indices()
+        self._model.learn_D(_arrays(qs_t0, "qs_t0"), float(self.lr_pD), factors)
+        self.pD = _obj_array(self._model.pD)
+        self.D = _obj_array(self._model.D)
+        return self.pD
 
     # --- helpers ---
+
+    def _returned(self, name):
+        """Returns the concentrations `name` (pA or pB) as update_A / update_B return them: the
+        object array, or None when it has more than DENSE_RETURN_LIMIT entries."""
+        joint = int(np.prod(self.num_states))
+        if name == "pA":
+            entries = sum(n * joint for n in self.num_obs)
+        else:
+            entries = sum(n * n * u for n, u in zip(self.num_states, self.num_controls))
+        if entries > DENSE_RETURN_LIMIT:
+            return None
+        return self._dense_array(name)
+
+    def _learning_indices(self):
+        """Returns (modalities, factors) to learn, None standing for "all"; raises ValueError
+        naming modalities_to_learn or factors_to_learn when one is neither "all" nor a list of
+        valid indices, and naming a rate that is not finite and >= 0."""
+        out = []
+        for name, count in (("modalities_to_learn", self.num_modalities),
+                            ("factors_to_learn", self.num_factors)):
+            value = getattr(self, name)
+            if isinstance(value, str) and value == "all":
+                out.append(None)
+                continue
+            try:
+                indices = [int(i) for i in value]
+            except (TypeError, ValueError):
+                raise ValueError(f"{name}: expected 'all' or a list of indices, found "
+                                 f"{value!r}") from None
+            if any(not 0 <= i < count for i in indices):
+                raise ValueError(f"{name}: expected indices in 0..{count - 1}, found {indices}")
+            out.append(indices)
+        for name in ("lr_pA", "lr_pB", "lr_pD"):
+            rate = getattr(self, name)
+            if not (np.isfinite(rate) and rate >= 0):
+                raise ValueError(f"{name}: expected a finite rate >= 0, found {rate!r}")
+        return out[0], out[1]
+
+    def _set_sophisticated(self, sophisticated, si_horizon, si_policy_prune_threshold,
+                           si_state_prune_threshold, si_prune_penalty, si_window, si_reference):
+        """Stores the sophisticated-inference settings, as pymdp.legacy's attributes, checked:
+        raises ValueError naming a horizon < 1, a threshold outside [0, 1], a negative penalty
+        or a window < 1."""
+        self.sophisticated = self._core_planner in _SOPHISTICATED_PLANNERS
+        if int(si_horizon) != si_horizon or si_horizon < 1:
+            raise ValueError(f"si_horizon: expected an int >= 1, found {si_horizon!r}")
+        for name, value in (("si_policy_prune_threshold", si_policy_prune_threshold),
+                            ("si_state_prune_threshold", si_state_prune_threshold)):
+            if not 0 <= value <= 1:
+                raise ValueError(f"{name}: expected a value in [0, 1], found {value!r}")
+        if not (np.isfinite(si_prune_penalty) and si_prune_penalty >= 0):
+            raise ValueError(f"si_prune_penalty: expected a finite value >= 0, found "
+                             f"{si_prune_penalty!r}")
+        if not si_window >= 1:
+            raise ValueError(f"si_window: expected a value >= 1, found {si_window!r}")
+        self.si_horizon = si_horizon
+        self.si_policy_prune_threshold = si_policy_prune_threshold
+        self.si_state_prune_threshold = si_state_prune_threshold
+        self.si_prune_penalty = si_prune_penalty
+        self.si_window = si_window
+        self.si_reference = bool(si_reference)
 
     def _sync_preferences(self):
         """Gives the core model the C of the attribute when it changed since the last call."""
@@ -439,21 +642,31 @@ class Agent:
     def _init_from_model(self, model, arguments):
         """Sets the attributes of __init__ for an already built core model."""
         unknown = set(arguments) - {"policy_len", "gamma", "alpha", "use_utility",
-                                    "use_states_info_gain", "action_selection",
-                                    "sampling_mode", "planner", "max_policies"}
+                                    "use_states_info_gain", "use_param_info_gain",
+                                    "action_selection", "sampling_mode", "planner",
+                                    "max_policies", "lr_pA", "lr_pB", "lr_pD",
+                                    "modalities_to_learn", "factors_to_learn", "sophisticated",
+                                    "si_horizon", "si_policy_prune_threshold",
+                                    "si_state_prune_threshold", "si_prune_penalty",
+                                    "si_window", "si_reference", "I"}
         if unknown:
             raise ValueError(f"from_model_file: unsupported arguments {sorted(unknown)}")
         _check_choice("action_selection", arguments.get("action_selection", "deterministic"),
                       ("deterministic", "stochastic"))
+        self.planner = arguments.get("planner", "tree")
+        _check_choice("planner", self.planner, _PLANNERS)
+        self.policy_len = int(arguments.get("policy_len", 1))
+        self._core_planner = _core_planner(self.planner, arguments.get("sophisticated", False),
+                                           self.policy_len, None)
         self._model = model
-        self.A = self.B = None
+        # A, B, pA and pB are read from the core (dense) on first access
+        self._dense = {}
         self.num_obs = list(model.num_obs)
         self.num_modalities = len(self.num_obs)
         self.num_states = list(model.num_states)
         self.num_factors = len(self.num_states)
         self.num_controls = list(model.num_controls)
         self.control_fac_idx = [f for f, n in enumerate(self.num_controls) if n > 1]
-        self.policy_len = int(arguments.get("policy_len", 1))
         self._horizon = self.policy_len
         self._max_policies = int(arguments.get("max_policies", DEFAULT_MAX_POLICIES))
         self._policies = None
@@ -463,11 +676,25 @@ class Agent:
         self.alpha = arguments.get("alpha", 16.0)
         self.use_utility = arguments.get("use_utility", True)
         self.use_states_info_gain = arguments.get("use_states_info_gain", True)
-        self.use_param_info_gain = False
+        self.use_param_info_gain = arguments.get("use_param_info_gain", False)
         self.action_selection = arguments.get("action_selection", "deterministic")
         self.sampling_mode = arguments.get("sampling_mode", "marginal")
-        self.planner = arguments.get("planner", "tree")
-        self.pA = self.pB = self.pD = None
+        self.modalities_to_learn = arguments.get("modalities_to_learn", "all")
+        self.factors_to_learn = arguments.get("factors_to_learn", "all")
+        self.lr_pA = arguments.get("lr_pA", 1.0)
+        self.lr_pB = arguments.get("lr_pB", 1.0)
+        self.lr_pD = arguments.get("lr_pD", 1.0)
+        self._learning_indices()
+        self._set_sophisticated(arguments.get("sophisticated", False),
+                                arguments.get("si_horizon", 3),
+                                arguments.get("si_policy_prune_threshold", 1 / 16),
+                                arguments.get("si_state_prune_threshold", 1 / 16),
+                                arguments.get("si_prune_penalty", 512),
+                                arguments.get("si_window", 16.0),
+                                arguments.get("si_reference", False))
+        self.H = None
+        self.I = None if arguments.get("I") is None else _obj_array(arguments["I"])
+        self.pD = None if model.pD is None else _obj_array(model.pD)
         self.edge_handling_params = {"use_BMA": True, "policy_sep_prior": False}
         self.inference_algo = "VANILLA"
         self.inference_params = dict(_VANILLA_PARAMS)
@@ -483,6 +710,29 @@ class Agent:
         self.D = _obj_array(model.D)
         self.C = _obj_array(model.C)
         self._C_used = [np.array(c) for c in self.C]
+
+
+def _list_or_none(arrays):
+    """Returns list(arrays), or None for None."""
+    return None if arrays is None else list(arrays)
+
+
+def _core_planner(planner, sophisticated, policy_len, policies):
+    """Returns the core's planner name of the Agent's planner and sophisticated arguments:
+    sophisticated=True with a classic planner selects pymdp.legacy's search ("si_pymdp").
+    Raises ValueError when a sophisticated planner meets a policy_len (or policies) other
+    than 1, as pymdp.legacy asserts."""
+    kind = planner
+    if sophisticated and planner in ("tree", "enumerate"):
+        kind = "si_pymdp"
+    if kind in _SOPHISTICATED_PLANNERS:
+        horizon = policy_len
+        if policies is not None and len(policies) > 0:
+            horizon = int(np.shape(policies[0])[0])
+        if horizon != 1:
+            raise ValueError(f"policy_len: sophisticated inference needs 1 (its depth is "
+                             f"si_horizon), found {horizon}")
+    return kind
 
 
 def _check_choice(name, value, choices):

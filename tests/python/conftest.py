@@ -34,6 +34,19 @@ def obj_array(arrays):
 
 
 @functools.lru_cache(maxsize=None)
+def concentrations(name):
+    """Returns (pA, pB, pD) of fixture `name` as object arrays, each None when the file's model
+    has no such key (that parameter is not learned)."""
+    with open(FIXTURES / f"{name}.json") as f:
+        model = json.load(f)["model"]
+    pA = None if "pA" not in model else obj_array([dense(a) for a in model["pA"]])
+    pB = None if "pB" not in model else obj_array([dense(b) for b in model["pB"]])
+    pD = None if "pD" not in model else obj_array(
+        [np.asarray(d, dtype=np.float64) for d in model["pD"]])
+    return pA, pB, pD
+
+
+@functools.lru_cache(maxsize=None)
 def load(name):
     """Returns (fixture dict, A, B, C, D, E) of fixture `name`, A to D as object arrays."""
     with open(FIXTURES / f"{name}.json") as f:

@@ -1,34 +1,92 @@
-"""ecaif.Agent driven as a pymdp script drives pymdp's Agent, on every pymdp 0.0.7.1 fixture:
-qs, G, q_pi and the action of every step within 1e-9 (the action exactly), with pymdp's
-shapes and dtypes, for both planners."""
+"""ecaif.Agent driven as a pymdp script drives pymdp's Agent, on every pymdp fixture (0.0.7.1's,
+with its learning loop for the learning files, and pymdp.legacy 1.0.2's sophisticated
+inference): qs, G, q_pi and the action of every step within 1e-9 (the action exactly), and the
+learned pA, pB, pD, A, B, D where the file has them, with pymdp's shapes and dtypes, for both
+planners (tree and enumerate; for the SI files, the fast and the reference search)."""
 
 import numpy as np
 import pytest
 
 import ecaif
-from conftest import FIXTURE_NAMES, FIXTURES, agent_arguments, load
+from conftest import FIXTURE_NAMES, FIXTURES, agent_arguments, concentrations, dense, load
 
 TOLERANCE = 1e-9
 
 
-def run_like_pymdp(agent, steps):
+def run_like_pymdp(agent, steps, learned=None):
     """Runs the pymdp loop over the fixture's steps; returns [(qs, q_pi, G, action,
-    action_marginals)]."""
+    action_marginals)]. With `learned` (a list), runs the file's learning_loop as well: per
+    step infer_states, update_A if pA, update_B(qs_prev) from a trial's second step on if pB,
+    infer_policies, sample_action; on new_trial first update_D(qs_first) if pD, then reset().
+    Appends the step's learned arrays to `learned`, a dict of object arrays per step."""
     results = []
+    qs_prev = qs_first = None
     for step in steps:
+        values = {}
+        if learned is not None and step.get("new_trial"):
+            if agent.pD is not None:
+                returned = agent.update_D(qs_first)
+                assert returned is agent.pD
+            agent.reset()
+            qs_prev = None
+            values["pD"], values["D"] = agent.pD, agent.D
         qs = agent.infer_states(step["obs"])
+        if learned is not None:
+            if qs_prev is None:
+                qs_first = qs
+            if agent.pA is not None:
+                values["pA"] = agent.update_A(step["obs"])
+                values["A"] = agent.A
+            if agent.pB is not None:
+                if qs_prev is not None:
+                    values["pB"] = agent.update_B(qs_prev)
+                values.setdefault("pB", agent.pB)
+                values["B"] = agent.B
+            qs_prev = qs
+            learned.append(values)
         q_pi, G = agent.infer_policies()
         action = agent.sample_action()
         results.append((qs, q_pi, G, action, agent.action_marginals))
     return results
 
 
-@pytest.mark.parametrize("planner", ["tree", "enumerate"])
-@pytest.mark.parametrize("name", FIXTURE_NAMES)
-def test_reproduces_pymdp_step_by_step(name, planner):
+def planners_of(name):
+    """The planner keyword arguments a fixture runs with: tree and enumerate, or for a
+    sophisticated-inference file pymdp.legacy's search, fast and reference."""
+    if name.startswith("si_"):
+        return [{"si_reference": False}, {"si_reference": True}]
+    return [{"planner": "tree"}, {"planner": "enumerate"}]
+
+
+CASES = [(name, k) for name in FIXTURE_NAMES for k in range(2)]
+
+
+def make_agent(name, **extra):
+    """Returns (fixture, Agent) of fixture `name` with its arguments and concentrations."""
     fixture, A, B, C, D, E = load(name)
-    agent = ecaif.Agent(A=A, B=B, C=C, D=D, E=E, planner=planner, **agent_arguments(fixture))
-    results = run_like_pymdp(agent, fixture["steps"])
+    pA, pB, pD = concentrations(name)
+    agent = ecaif.Agent(A=A, B=B, C=C, D=D, E=E, pA=pA, pB=pB, pD=pD,
+                        **agent_arguments(fixture), **extra)
+    return fixture, agent
+
+
+def assert_arrays(got, expected, shape_like, what):
+    """Asserts that the object array `got` holds float64 arrays of `shape_like`'s shapes equal
+    to `expected`'s (model-file arrays or plain lists) within TOLERANCE."""
+    assert isinstance(got, np.ndarray) and got.dtype == object and len(got) == len(expected)
+    for i, (g, e) in enumerate(zip(got, expected)):
+        e = dense(e) if isinstance(e, dict) else np.asarray(e, dtype=np.float64)
+        assert g.dtype == np.float64 and g.shape == shape_like[i].shape == e.shape, what
+        np.testing.assert_allclose(g, e, rtol=0, atol=TOLERANCE, err_msg=f"{what}[{i}]")
+
+
+@pytest.mark.parametrize("name, planner", CASES)
+def test_reproduces_pymdp_step_by_step(name, planner):
+    fixture, agent = make_agent(name, **planners_of(name)[planner])
+    A, B, D = load(name)[1], load(name)[2], load(name)[4]
+    learns = "learning_loop" in fixture
+    learned = [] if learns else None
+    results = run_like_pymdp(agent, fixture["steps"], learned)
     assert len(results) == len(fixture["steps"]) > 0
     for k, (step, (qs, q_pi, G, action, marginals)) in enumerate(zip(fixture["steps"], results)):
         # pymdp's types: qs an object array of per-factor vectors, q_pi and G 1-D float64,
@@ -47,8 +105,28 @@ def test_reproduces_pymdp_step_by_step(name, planner):
         for f, expected in enumerate(step["action_marginals"]):
             np.testing.assert_allclose(marginals[f], expected, rtol=0,
                                        atol=TOLERANCE, err_msg=f"step {k} marginals[{f}]")
-    assert agent.curr_timestep == len(fixture["steps"])
+        if learns:
+            for key, like in (("pA", A), ("A", A), ("pB", B), ("B", B), ("pD", D), ("D", D)):
+                if key in step:
+                    assert key in learned[k], f"step {k} {key}"
+                    assert_arrays(learned[k][key], step[key], like, f"step {k} {key}")
+    if learns:
+        # every learned array the file holds was compared, and learning changed something
+        assert any("pA" in s or "pB" in s for s in fixture["steps"])
+    # reset() sets the time to 0 at the last trial's start
+    starts = [0] + [k for k, s in enumerate(fixture["steps"]) if s.get("new_trial")]
+    assert agent.curr_timestep == len(fixture["steps"]) - starts[-1]
     assert agent.prev_actions[-1] is agent.action
+
+
+def test_the_learning_fixtures_learn_what_their_loop_says():
+    # the learning files cover A, B and D, a subset of modalities and factors, several trials
+    # and the parameter information gain
+    names = [n for n in FIXTURE_NAMES if "learning_loop" in load(n)[0]]
+    assert len(names) >= 3
+    assert any(load(n)[0]["agent"].get("use_param_info_gain") for n in names)
+    assert any(load(n)[0]["agent"].get("factors_to_learn") != "all" for n in names)
+    assert any(concentrations(n)[2] is not None for n in names)
 
 
 @pytest.mark.parametrize("name", FIXTURE_NAMES)
