@@ -71,8 +71,16 @@ def test_defaults_are_pymdps():
     [
         ({"inference_algo": "MMP"}, "inference_algo"),
         ({"inference_algo": "VMP"}, "inference_algo"),
-        ({"use_param_info_gain": True}, "use_param_info_gain"),
-        ({"sophisticated": True}, "sophisticated"),
+        ({"sophisticated": True, "policy_len": 2}, "policy_len"),
+        ({"planner": "si", "policy_len": 2}, "policy_len"),
+        ({"H": [np.ones(4) / 4, np.ones(1)]}, "H: inductive planning"),
+        ({"si_horizon": 0, "sophisticated": True}, "si_horizon"),
+        ({"si_state_prune_threshold": 1.5}, "si_state_prune_threshold"),
+        ({"si_prune_penalty": -1.0}, "si_prune_penalty"),
+        ({"si_window": 0.5, "planner": "si"}, "si_window"),
+        ({"modalities_to_learn": [3]}, "modalities_to_learn"),
+        ({"factors_to_learn": "some"}, "factors_to_learn"),
+        ({"lr_pB": -0.5}, "lr_pB"),
         ({"action_selection": "softmax"}, "action_selection"),
         ({"sampling_mode": "posterior"}, "sampling_mode"),
         ({"planner": "beam"}, "planner"),
@@ -90,17 +98,16 @@ def test_unsupported_arguments_raise_value_error_naming_them(arguments, named):
         ecaif.Agent(A=A, B=B, C=C, D=D, **arguments)
 
 
-def test_learning_arguments_raise_value_error_naming_them():
+def test_learning_methods_raise_value_error_without_their_concentrations():
     fixture, A, B, C, D, E = load("tmaze_L2")
-    with pytest.raises(ValueError, match="pA"):
-        ecaif.Agent(A=A, B=B, pA=A, lr_pA=0.5)
-    with pytest.raises(ValueError, match="pB"):
-        ecaif.Agent(A=A, B=B, pB=B)
     agent = ecaif.Agent(A=A, B=B)
-    for method, argument in ((agent.update_A, [0, 0, 0]), (agent.update_B, D),
-                             (agent.update_D, D)):
-        with pytest.raises(NotImplementedError, match="learning"):
+    agent.infer_states([0, 0, 0])
+    for method, argument, named in ((agent.update_A, [0, 0, 0], "pA"),
+                                    (agent.update_B, agent.qs, "pB"),
+                                    (agent.update_D, agent.qs, "pD")):
+        with pytest.raises(ValueError, match=named):
             method(argument)
+    assert agent.pA is None and agent.pB is None and agent.pD is None
 
 
 def test_model_errors_raise_value_error_naming_the_array():
