@@ -11,6 +11,7 @@ ecaif_add_test(ecaif_bench_tests
     model_file_test.cc
     paired_statistics_test.cc
     process_agent_test.cc
+    process_python_agent_test.cc
     reporters_test.cc
     resume_test.cc
     run_command_test.cc
@@ -20,3 +21,7 @@ ecaif_add_test(ecaif_bench_tests
   LIBS ecaif_bench PkgConfig::CAIRO PkgConfig::LIBAV)
 target_compile_definitions(ecaif_bench_tests PRIVATE ECAIF_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(ecaif_bench_tests ecaif)
+# process_python_agent_test runs the Python package's example agent: build the package first
+if(TARGET ecaif_python_env)
+  add_dependencies(ecaif_bench_tests ecaif_python_module ecaif_python_env)
+endif()
