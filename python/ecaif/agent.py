@@ -27,11 +27,13 @@ from . import _ecaif
 _VANILLA_PARAMS = {"num_iter": 10, "dF": 1.0, "dF_tol": 0.001}
 
 # Up to this many policies (the default of the max_policies argument), infer_policies returns G
-# and q_pi for every policy; above it only the action marginals are computed (the tree planner
-# does not enumerate policies), as `ecaif infer` prints G and q_pi only up to 100,000. Writing
-# out 160,000 policies' G and q_pi (the paper's model at policy_len 4) costs more than the
-# decision: about 7 ms against 0.3 ms.
-DEFAULT_MAX_POLICIES = 100_000
+# and q_pi for every policy, as pymdp does, so that a pymdp script gets the same numbers; above
+# it (where pymdp could not hold its policies either: 10 million policies of 8 steps are 640 MB)
+# only the action marginals are computed, since the tree planner does not enumerate policies.
+# Writing out every policy's G and q_pi costs more than the decision itself on a large model
+# (the paper's at policy_len 4: 160,000 policies, about 7 ms against 0.3 ms): a smaller
+# max_policies buys that time back.
+DEFAULT_MAX_POLICIES = 10_000_000
 
 # update_A and update_B return the new concentrations (as pymdp does) when the dense array has at
 # most this many entries, else None: the paper's 3375-state B would take 1.8 GB per call. The
@@ -125,7 +127,7 @@ class Agent:
     ``si_window`` (16), ``si_reference`` (run the reference search of the sophisticated
     planners: the same numbers within 1e-9), ``components`` (the joint state's component sizes,
     core/component_layout.h; None finds them in A, docs/python.md) and ``max_policies`` (G and
-    q_pi are returned up to this many policies, DEFAULT_MAX_POLICIES = 100,000; above it
+    q_pi are returned up to this many policies, DEFAULT_MAX_POLICIES = 10 million; above it
     infer_policies returns (None, None) and only marginal sampling works; pass a larger one to
     get them, as pymdp would).
     """

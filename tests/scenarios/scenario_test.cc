@@ -133,6 +133,31 @@ TEST(ScenarioTest, SaveGivesBackTheSameScenario) {
   EXPECT_EQ(FindCase(again, "S2c").events[0].posture, 1);
 }
 
+TEST(ScenarioTest, SophisticatedInferenceSettingsAreReadSavedOnlyWithItAndNeedPolicyLenOne) {
+  const Scenario si = LoadScenario(kPaper, {"agent.planner=si", "agent.policy_len=1",
+                                            "agent.si_horizon=4", "agent.si_window=8"});
+  EXPECT_EQ(si.agent.planner, core::PlannerKind::kSophisticated);
+  EXPECT_EQ(si.agent.si_horizon, 4);
+  EXPECT_EQ(si.agent.si_window, 8.0);
+  const std::string text = SaveScenario(si);
+  EXPECT_NE(text.find("si_horizon: 4"), std::string::npos) << text;
+  EXPECT_EQ(SaveScenario(ParseScenario(text, "saved.yaml", "/")), text);
+  // without an SI planner the settings are not written: the paper's scenario.yaml is unchanged
+  EXPECT_EQ(SaveScenario(LoadScenario(kPaper)).find("si_horizon"), std::string::npos);
+  try {
+    LoadScenario(kPaper, {"agent.planner=si_pymdp"});
+    ADD_FAILURE() << "policy_len 4 with si_pymdp was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected agent.policy_len 1 with agent.planner "
+                                         "si_pymdp"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(
+      LoadScenario(kPaper, {"agent.planner=si", "agent.policy_len=1", "agent.si_window=0.5"}),
+      ScenarioError);
+}
+
 TEST(ScenarioTest, KeepsThePhysicalKeys) {
   const std::string text = Replace(Replace(Tiny(), "  - name: R1\n",
                                            "  - name: R1\n    model: arms/r1.xml\n    base: {xyz: "
@@ -394,7 +419,8 @@ TEST(ScenarioTest, OverrideErrorsNameTheOverride) {
   EXPECT_EQ(
       ErrorOf(Tiny(), {"agent.horizon=3"}),
       "override \"agent.horizon=3\":1:1: expected one of policy_len, gamma, alpha, selection, "
-      "planner, use_utility, use_states_info_gain, a_noise, c_value, prune_mass, "
+      "planner, si_horizon, si_window, si_policy_prune_threshold, si_state_prune_threshold, "
+      "si_prune_penalty, use_utility, use_states_info_gain, a_noise, c_value, prune_mass, "
       "displaced_objects, displacement_probability, drop_probability, baseline_schedule in agent, "
       "found unknown "
       "key 'horizon'");
