@@ -31,6 +31,9 @@ CLI::Option* AddAgentOptions(CLI::App* command, std::vector<std::string>& agent,
           "NAME=exec:COMMAND, a process speaking docs/agent-protocol.md (it takes "
           "the rest of the value; repeatable); default: a --sweep file's agents:, "
           "else both");
+  // one value per --agent (a scenario file after it stays positional), each occurrence kept
+  option->expected(1)->allow_extra_args(false)->multi_option_policy(
+      CLI::MultiOptionPolicy::TakeAll);
   option->check([](const std::string& value) -> std::string {
     try {
       agents::ParseAgentList(value);

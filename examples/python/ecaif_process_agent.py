@@ -158,7 +158,12 @@ class CaseModels:
                          use_utility=bool(settings["use_utility"]),
                          use_states_info_gain=bool(settings["use_states_info_gain"]),
                          action_selection=str(settings["selection"]),
-                         planner=str(settings["planner"]))
+                         planner=str(settings["planner"]),
+                         # the built-in agent's path: the marginals of the tree, without every
+                         # policy's G and q_pi above 100,000 policies (the paper's model has
+                         # 160,000 at policy_len 4); writing them out would cost ten times the
+                         # decision and, on near-ties, its last bits can break a tie otherwise
+                         max_policies=100_000)
         self.templates = []    # templates[r]: robot r's controller before its first decision
         self.components = []   # components[r]: (what, name, values) per modality of r's model
         self.controls = []     # controls[r][u]: (kind, robot, point) of control u of r's model
