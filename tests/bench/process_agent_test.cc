@@ -3,18 +3,10 @@
 // processes give failed rows with cause and message while the batch completes, and a run with a
 // process agent killed part way resumes to the same files.
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <map>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -99,12 +91,12 @@ TEST(ProcessAgentTest, AFailingProcessFailsItsEpisodeAndIsRestartedForTheNext) {
        "closed its output before answering the step message of timestep 1 (the process "
        "exited with status 139, the shell's report of signal 11 (Segmentation fault))"},
       {"exit", "(the process exited with status 3)"},
-      {"hang", "no answer to the step message of timestep 1 within 0.5 s (the decision timeout)"},
+      {"hang", "no answer to the step message of timestep 1 within 3 s (the decision timeout)"},
       {"garbage", "expected one JSON object per line, found 'hello, harness'"},
       {"illegal",
        "expected an action of the scenario such as Move(UR5e,P1) or Stop(COBOTTA), or "
        "null, found 'Fly(UR5e,P7)'"},
-      {"quiet", "no answer to the step message of timestep 1 within 0.5 s"},
+      {"quiet", "no answer to the step message of timestep 1 within 3 s"},
       // `exec`: the agent is the process itself, so its signal and closed output are seen
       {"crash exec", "(the process was killed by signal 11 (Segmentation fault))"},
       {"quiet exec", "closed its output before answering the step message of timestep 1"},
@@ -117,7 +109,7 @@ TEST(ProcessAgentTest, AFailingProcessFailsItsEpisodeAndIsRestartedForTheNext) {
     request.batch.agents = {{"faulty", (exec ? "exec " : "") + std::string(kFaulty) + " " +
                                            mode.substr(0, mode.find(' '))}};
     request.batch.seeds = 3;
-    request.batch.agent_timeout_s = 0.5;
+    request.batch.agent_timeout_s = 3;  // room for a Python start on a loaded machine
     const fs::path dir =
         FreshDir("ecaif_process_agent_" + mode.substr(0, mode.find(' ')) + (exec ? "_exec" : ""));
     // failed episodes: exit code 1, and the batch completes
@@ -174,30 +166,9 @@ TEST(ProcessAgentTest, ARunWithAProcessAgentKilledPartWayResumesToTheSameFiles) 
                                          "2",
                                          "--out",
                                          killed.string()};
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, STDOUT_FILENO);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
   // kill it once a process agent's first episode is on disk (EC-AIF's 12 come first)
-  const auto lines = [&] {
-    const std::string text = ReadAll(killed / "episodes.csv.partial");
-    return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-  };
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (lines() < 14 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  ASSERT_EQ(::kill(pid, SIGKILL), 0);
-  int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
+  ASSERT_TRUE(run_folders::KillOnceLinesAreWritten(args, killed / "episodes.csv.partial", 14))
+      << "the run ended before it was killed";
   EXPECT_FALSE(fs::exists(killed / "episodes.csv"));
 
   RunRequest resume;

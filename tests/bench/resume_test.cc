@@ -91,27 +91,9 @@ TEST(ResumeTest, ARunKilledWithSigkillIsCompletedWithTheSameFiles) {
                                          "2",
                                          "--out",
                                          killed.string()};
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const int null = ::open("/dev/null", O_WRONLY);
-    ::dup2(null, STDOUT_FILENO);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
   // kill it once three episodes are on disk
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (CompleteLineCount(killed / "episodes.csv.partial") < 4 &&
-         std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  ASSERT_EQ(::kill(pid, SIGKILL), 0);
-  int status = 0;
-  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
+  ASSERT_TRUE(run_folders::KillOnceLinesAreWritten(args, killed / "episodes.csv.partial", 4))
+      << "the run ended before it was killed";
   ASSERT_TRUE(fs::exists(killed / "episodes.csv.partial"));
   EXPECT_FALSE(fs::exists(killed / "episodes.csv"));
   const std::size_t done = CompleteLineCount(killed / "episodes.csv.partial") - 1;

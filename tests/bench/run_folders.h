@@ -3,11 +3,17 @@
 // Helpers of the bench tests that run batches into folders and compare them: temporary folders
 // removed at exit, and comparisons of run folders apart from the wall-clock columns.
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -77,6 +83,36 @@ inline void ExpectSameResults(const std::filesystem::path& a, const std::filesys
   }
   EXPECT_EQ(ReadAll(a / "placements.csv"), ReadAll(b / "placements.csv"));
   EXPECT_EQ(ReadAll(a / "scenario.yaml"), ReadAll(b / "scenario.yaml"));
+}
+
+// Runs `args` (a program and its arguments, the program's stdout to /dev/null) in a child process
+// and kills it with SIGKILL once the file at `file` holds at least `lines` complete lines (or
+// after 120 s). Returns true when the child was killed, false when it ended before.
+inline bool KillOnceLinesAreWritten(const std::vector<std::string>& args,
+                                    const std::filesystem::path& file, std::size_t lines) {
+  const pid_t pid = fork();
+  if (pid < 0) return false;
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, STDOUT_FILENO);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  const auto written = [&] {
+    const std::string text = ReadAll(file);
+    return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+  };
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (written() < lines && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFSIGNALED(status);
 }
 
 }  // namespace ecaif::bench::run_folders
