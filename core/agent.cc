@@ -15,19 +15,25 @@ Decision Decide(const GenerativeModel& model, const AgentOptions& options,
   Decision decision;
   decision.prior = EmpiricalPrior(model, beliefs);
   decision.qs = InferStates(model, obs, decision.prior, options.inference);
+  ChooseAction(model, options, rng, &decision);
+  return decision;
+}
+
+void ChooseAction(const GenerativeModel& model, const AgentOptions& options, Rng& rng,
+                  Decision* decision) {
   PlannerOptions planner = options.planner;
   planner.si.inference = options.inference;  // sophisticated inference infers as the agent does
-  decision.policies = InferPolicies(model, decision.qs, planner);
-  decision.action_probabilities =
-      ActionProbabilities(decision.policies.action_marginals, options.alpha);
-  decision.action = SelectAction(decision.policies.action_marginals, options.selection,
-                                 options.alpha, rng, options.tie_tolerance);
+  decision->policies = InferPolicies(model, decision->qs, planner);
+  decision->action_probabilities =
+      ActionProbabilities(decision->policies.action_marginals, options.alpha);
+  decision->action = SelectAction(decision->policies.action_marginals, options.selection,
+                                  options.alpha, rng, options.tie_tolerance);
+  decision->joint_action = 0;
   const std::vector<int> num_controls = NumControls(model);
   for (std::size_t f = 0; f < num_controls.size(); ++f) {
-    decision.joint_action = decision.joint_action * static_cast<std::size_t>(num_controls[f]) +
-                            static_cast<std::size_t>(decision.action[f]);
+    decision->joint_action = decision->joint_action * static_cast<std::size_t>(num_controls[f]) +
+                             static_cast<std::size_t>(decision->action[f]);
   }
-  return decision;
 }
 
 AgentBeliefs Remember(const Decision& decision, const Action& taken) {

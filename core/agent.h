@@ -55,6 +55,13 @@ struct Decision {
 Decision Decide(const GenerativeModel& model, const AgentOptions& options,
                 const AgentBeliefs& beliefs, const Observation& obs, Rng& rng);
 
+// Completes `decision`, whose qs is set, with the second half of a decision: the policy posterior
+// (InferPolicies; sophisticated inference infers outcomes with options.inference), the action
+// probabilities, the chosen action and its joint index. Decide and the learning agent
+// (core/learning_agent.h) both end with it. Draws from `rng` only in stochastic mode.
+void ChooseAction(const GenerativeModel& model, const AgentOptions& options, Rng& rng,
+                  Decision* decision);
+
 // Returns the beliefs after `decision` with `taken` as the action actually applied (usually
 // decision.action).
 AgentBeliefs Remember(const Decision& decision, const Action& taken);

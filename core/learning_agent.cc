@@ -24,16 +24,7 @@ Decision LearnAndDecide(LearnerState& state, const AgentOptions& options, const 
   }
   if (state.trial_step == 0) state.trial_first_qs = decision.qs;
 
-  decision.policies = InferPolicies(model, decision.qs, options.planner);
-  decision.action_probabilities =
-      ActionProbabilities(decision.policies.action_marginals, options.alpha);
-  decision.action = SelectAction(decision.policies.action_marginals, options.selection,
-                                 options.alpha, rng, options.tie_tolerance);
-  const std::vector<int> num_controls = NumControls(model);
-  for (std::size_t f = 0; f < num_controls.size(); ++f) {
-    decision.joint_action = decision.joint_action * static_cast<std::size_t>(num_controls[f]) +
-                            static_cast<std::size_t>(decision.action[f]);
-  }
+  ChooseAction(model, options, rng, &decision);
   return decision;
 }
 
