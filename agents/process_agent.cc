@@ -26,8 +26,9 @@ ProcessAgent::ProcessAgent(const scenarios::Scenario& scenario, std::string name
 void ProcessAgent::Fail(const std::string& message) {
   std::string how;
   if (process_) {
-    // a process that ended says how; one still running is killed with the object
-    const std::string exit = process_->ExitDescription(std::chrono::milliseconds(200));
+    // a process that ended says how (given a second to be reaped on a loaded machine); one
+    // still running is killed with the object
+    const std::string exit = process_->ExitDescription(std::chrono::milliseconds(1000));
     if (exit != "is still running") how = " (the process " + exit + ")";
   }
   process_.reset();
