@@ -32,22 +32,6 @@ std::vector<double> SortedColumnValues(const SparseMatrix& m, Eigen::Index col) 
   return values;
 }
 
-// Returns true when column `col` of `a` and column `k` of `compact` hold the same nonzero
-// entries at the same rows, bit for bit.
-bool SameColumn(const SparseMatrix& a, Eigen::Index col, const SparseMatrix& compact,
-                Eigen::Index k) {
-  SparseMatrix::InnerIterator x(a, col);
-  SparseMatrix::InnerIterator y(compact, k);
-  while (true) {
-    while (x && x.value() == 0.0) ++x;
-    while (y && y.value() == 0.0) ++y;
-    if (!x || !y) return !x && !y;
-    if (x.row() != y.row() || x.value() != y.value()) return false;
-    ++x;
-    ++y;
-  }
-}
-
 // Returns sum_o p(o) log(p(o) + exp(-16)) over the joint outcomes whose probability is the
 // product of one entry of each list (modality order), the per-state term of spm_MDP_G.
 double NegativeOutcomeEntropy(const std::vector<const std::vector<double>*>& lists) {
@@ -134,7 +118,7 @@ void MakeModality(const GenerativeModel& model, std::size_t m, ComponentLayout& 
   compact.makeCompressed();
   for (std::size_t s = 0; s < num_states; ++s) {
     const int k = ComponentValue(layout, m, s);
-    if (!SameColumn(a, static_cast<Eigen::Index>(s), compact, k)) {
+    if (!SameNonzeroColumns(a, static_cast<Eigen::Index>(s), compact, k)) {
       Fail("layout: A[" + std::to_string(m) + "] column " + std::to_string(s) +
            " differs from the column of its component value " + std::to_string(k) + " (state " +
            std::to_string(static_cast<std::size_t>(k) * layout.strides[m]) + "), so modality " +

@@ -312,4 +312,18 @@ SparseMatrix MakeOnPattern(const SparseMatrix& pattern, const SparseMatrix& valu
   return result;
 }
 
+bool SameNonzeroColumns(const SparseMatrix& a, Eigen::Index a_col, const SparseMatrix& b,
+                        Eigen::Index b_col) {
+  SparseMatrix::InnerIterator x(a, a_col);
+  SparseMatrix::InnerIterator y(b, b_col);
+  while (true) {
+    while (x && x.value() == 0.0) ++x;
+    while (y && y.value() == 0.0) ++y;
+    if (!x || !y) return !x && !y;
+    if (x.row() != y.row() || x.value() != y.value()) return false;
+    ++x;
+    ++y;
+  }
+}
+
 }  // namespace ecaif::core

@@ -116,4 +116,10 @@ SparseMatrix ToSparse(const Eigen::MatrixXd& dense);
 // has a nonzero entry where `pattern` stores none.
 SparseMatrix MakeOnPattern(const SparseMatrix& pattern, const SparseMatrix& values);
 
+// True when column a_col of `a` and column b_col of `b` hold the same nonzero entries at the
+// same rows, bit for bit; explicitly stored zeros count as absent. The two matrices may be the
+// same one and may differ in their number of columns, not of rows.
+bool SameNonzeroColumns(const SparseMatrix& a, Eigen::Index a_col, const SparseMatrix& b,
+                        Eigen::Index b_col);
+
 }  // namespace ecaif::core

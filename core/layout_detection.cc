@@ -23,20 +23,6 @@ std::uint64_t ColumnHash(const SparseMatrix& a, Eigen::Index col) {
   return h;
 }
 
-// True when columns x and y of `a` have the same nonzero entries.
-bool SameNonzeros(const SparseMatrix& a, Eigen::Index x_col, Eigen::Index y_col) {
-  SparseMatrix::InnerIterator x(a, x_col);
-  SparseMatrix::InnerIterator y(a, y_col);
-  while (true) {
-    while (x && x.value() == 0.0) ++x;
-    while (y && y.value() == 0.0) ++y;
-    if (!x || !y) return !x && !y;
-    if (x.row() != y.row() || x.value() != y.value()) return false;
-    ++x;
-    ++y;
-  }
-}
-
 // Returns per column of `a` an id, equal for exactly the columns with equal nonzero entries
 // (ids count up from 0 in order of first appearance).
 std::vector<int> ColumnIds(const SparseMatrix& a) {
@@ -47,7 +33,7 @@ std::vector<int> ColumnIds(const SparseMatrix& a) {
     std::vector<int>& candidates = ids_of_hash[ColumnHash(a, col)];
     int id = -1;
     for (int candidate : candidates) {
-      if (SameNonzeros(a, col, representative[static_cast<std::size_t>(candidate)])) {
+      if (SameNonzeroColumns(a, col, a, representative[static_cast<std::size_t>(candidate)])) {
         id = candidate;
         break;
       }

@@ -85,16 +85,7 @@ bool FitsLayout(const ComponentLayout& layout, std::size_t m, const SparseMatrix
                 Eigen::Index col) {
   const std::size_t num_components = layout.sizes.size();
   const Eigen::Index k = layout.values[static_cast<std::size_t>(col) * num_components + m];
-  SparseMatrix::InnerIterator x(a, col);
-  SparseMatrix::InnerIterator y(layout.likelihood[m], k);
-  while (true) {
-    while (x && x.value() == 0.0) ++x;
-    while (y && y.value() == 0.0) ++y;
-    if (!x || !y) return !x && !y;
-    if (x.row() != y.row() || x.value() != y.value()) return false;
-    ++x;
-    ++y;
-  }
+  return SameNonzeroColumns(a, col, layout.likelihood[m], k);
 }
 
 // Throws std::invalid_argument unless every index of `selected` is in 0 .. count - 1.

@@ -87,5 +87,20 @@ TEST(InferenceTest, PosteriorsAreNormalised) {
   }
 }
 
+TEST(GenerativeModelTest, SameNonzeroColumnsComparesRowsAndValuesNotStoredZeros) {
+  Eigen::MatrixXd a(3, 2);
+  a << 0.5, 0.5, 0.0, 0.0, 0.5, 0.5;
+  Eigen::MatrixXd b(3, 3);
+  b << 0.0, 0.5, 0.5, 1.0, 0.0, 0.0, 0.0, 0.5, 0.5 + 1e-16;
+  const SparseMatrix sa = ToSparse(a);
+  SparseMatrix sb = ToSparse(b);
+  EXPECT_TRUE(SameNonzeroColumns(sa, 0, sa, 1));
+  EXPECT_TRUE(SameNonzeroColumns(sa, 0, sb, 1));
+  EXPECT_FALSE(SameNonzeroColumns(sa, 0, sb, 0));  // other rows
+  EXPECT_FALSE(SameNonzeroColumns(sa, 1, sb, 2));  // one value differs in its last bits
+  sb.coeffRef(1, 1) = 0.0;                         // a stored zero counts as absent
+  EXPECT_TRUE(SameNonzeroColumns(sb, 1, sa, 0));
+}
+
 }  // namespace
 }  // namespace ecaif::core
