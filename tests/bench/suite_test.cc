@@ -33,8 +33,9 @@ using run_folders::FreshDir;
 using testing_files::kPaper;
 using testing_files::ReadAll;
 
-// two scenario files of the repository: the paper's cell and one that extends it
-const std::vector<std::string> kFiles = {kPaper, "scenarios/data/two_objects.yaml"};
+// two scenario files of the repository: the paper's cell and one that moves a base in it (both
+// quick on the symbolic backend: each test of this file runs the suite in its own process)
+const std::vector<std::string> kFiles = {kPaper, "scenarios/data/moved_base.yaml"};
 
 // the suite request of the tests: symbolic, 2 seeds, stochastic selection (the seeds matter)
 SuiteRequest SymbolicSuite(const std::filesystem::path& out, int threads = 2) {
@@ -141,7 +142,7 @@ TEST_F(SuiteTest, WritesOneRunFolderPerScenarioAndTheSuiteFiles) {
   }
   EXPECT_EQ(summary.rows.size(), rows);
   EXPECT_TRUE(std::filesystem::is_regular_file(*dir_ / "figures" / "success.png"));
-  EXPECT_NE(console_->find("suite: 2 scenarios, 44 episodes, 0 failed, "), std::string::npos)
+  EXPECT_NE(console_->find("suite: 2 scenarios, 36 episodes, 0 failed, "), std::string::npos)
       << *console_;
 }
 
@@ -311,13 +312,14 @@ TEST(SuiteInputTest, DuplicateScenarioNamesAreRefused) {
 
 TEST(SuiteInputTest, ASetKeyOneScenarioLacksIsRefusedBeforeAnyFile) {
   // an object that only the second file has
-  const scenarios::Scenario second = scenarios::LoadScenario(kFiles[1]);
+  const std::string two_objects = "scenarios/data/two_objects.yaml";
+  const scenarios::Scenario second = scenarios::LoadScenario(two_objects);
   const std::string object = second.objects.back().name;
   // its own start: a change of nothing in that file
   const std::string point = scenarios::PointLabel(second.grid, second.objects.back().start);
   const std::filesystem::path dir = FreshDir("ecaif_suite_bad_set");
   SuiteRequest request = SymbolicSuite(dir);
-  request.paths = {kFiles[1], kFiles[0]};
+  request.paths = {two_objects, kFiles[0]};
   request.run.batch.overrides = {"objects." + object + ".start=" + point};
   std::string err;
   EXPECT_EQ(RunSuiteOf(request, nullptr, &err), 2);
