@@ -5,6 +5,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <system_error>
+#include <vector>
 
 #include <cairo.h>
 
@@ -52,6 +53,10 @@ std::string H264EncoderDescription() {
          std::to_string((version >> 8) & 0xff) + "." + std::to_string(version & 0xff) + ")";
 }
 
+// zero bytes after a frame's pixels for swscale's reads past the end (valgrind: 16-byte reads
+// that start 12 bytes before the end of a 480 x 360 RGB frame)
+constexpr std::size_t kSourceSlack = 64;
+
 struct VideoWriter::Impl {
   std::filesystem::path path;
   std::filesystem::path temporary;
@@ -68,6 +73,9 @@ struct VideoWriter::Impl {
   AVFrame* frame = nullptr;
   AVPacket* packet = nullptr;
   SwsContext* scaler = nullptr;
+  // the frame being converted, with kSourceSlack zero bytes past its end: swscale's vector code
+  // reads up to 16 bytes beyond the last pixel it converts
+  std::vector<std::uint8_t> source;
 
   [[noreturn]] void Fail(const std::string& what, int code) const {
     throw std::runtime_error(path.string() + ": cannot write the video: " + what +
@@ -195,7 +203,9 @@ void VideoWriter::AddFrame(const std::vector<std::uint8_t>& rgb) {
   int code = av_frame_make_writable(v.frame);
   if (code < 0) v.Fail("reusing a frame", code);
   // the rows of the full width; an odd last column or row is left out by the encoded size
-  const std::uint8_t* source[1] = {rgb.data()};
+  v.source.resize(rgb.size() + kSourceSlack, 0);
+  std::copy(rgb.begin(), rgb.end(), v.source.begin());
+  const std::uint8_t* source[1] = {v.source.data()};
   const int source_stride[1] = {3 * v.width};
   sws_scale(v.scaler, source, source_stride, 0, v.encoded_height, v.frame->data, v.frame->linesize);
   v.frame->pts = v.frames;

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -157,6 +158,37 @@ TEST(VideoWriterTest, AVideoNotFinishedLeavesNoFile) {
   EXPECT_THROW(VideoWriter(dir / "x.mp4", 1, 32, 25), std::invalid_argument);
   EXPECT_THROW(VideoWriter(dir / "x.mp4", 32, 32, 0), std::invalid_argument);
   EXPECT_THROW(VideoWriter(dir / "no_such_folder" / "x.mp4", 32, 32, 25), std::runtime_error);
+}
+
+// a frame of a colour gradient whose vector holds 64 more bytes past its end, each `past`
+std::vector<std::uint8_t> GradientWithBytesPastTheEnd(int width, int height, int shift,
+                                                      std::uint8_t past) {
+  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(width) * height * 3 + 64, past);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 3;
+      rgb[i] = static_cast<std::uint8_t>((x + shift) % 256);
+      rgb[i + 1] = static_cast<std::uint8_t>((y * 2 + shift) % 256);
+      rgb[i + 2] = static_cast<std::uint8_t>((x + y) % 256);
+    }
+  }
+  rgb.resize(rgb.size() - 64);  // the capacity, and the bytes past the end, stay
+  return rgb;
+}
+
+TEST(VideoWriterTest, TheSameFramesGiveTheSameBytesWhateverLiesPastTheirEnd) {
+  // the cell's frame size: swscale's vector code reads past the last pixel of such a frame
+  const int width = 480, height = 360;
+  const std::filesystem::path dir = FreshDir("ecaif_video_bytes");
+  std::filesystem::create_directories(dir);
+  for (const auto& [name, past] : {std::pair<const char*, std::uint8_t>{"zeros.mp4", 0x00},
+                                   std::pair<const char*, std::uint8_t>{"ones.mp4", 0xff}}) {
+    VideoWriter writer(dir / name, width, height, 25);
+    for (int i = 0; i < 12; ++i)
+      writer.AddFrame(GradientWithBytesPastTheEnd(width, height, 3 * i, past));
+    writer.Finish();
+  }
+  EXPECT_EQ(testing_files::ReadAll(dir / "zeros.mp4"), testing_files::ReadAll(dir / "ones.mp4"));
 }
 
 TEST(VideoCaptionTest, DrawsTextOnADarkBoxAtTheTopLeft) {
