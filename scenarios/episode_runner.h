@@ -57,7 +57,7 @@ struct EpisodeOptions {
 // later ones, so that each trial meets its own draws of the world's randomness.
 std::uint64_t TrialSeed(std::uint64_t seed, int trial);
 
-// The stream of TrialSeed (scenarios/scenario.h, MixSeed).
+// The stream of TrialSeed (scenarios/scenario_settings.h, MixSeed).
 inline constexpr std::uint64_t kTrialStream = 0x747269616c730000ULL;
 
 // Thrown by RunEpisode when an episode runs past EpisodeOptions::wall_time_limit_s. what() is
@@ -77,8 +77,8 @@ struct ObservationFaultCounts {
 };
 
 // The random streams of the observation faults, one per fault, each a std::mt19937_64 seeded
-// from the episode seed and a constant of its own (MixSeed, scenarios/scenario.h), so that
-// turning one fault on does not change the draws of the other.
+// from the episode seed and a constant of its own (MixSeed, scenarios/scenario_settings.h), so
+// that turning one fault on does not change the draws of the other.
 struct ObservationFaultStreams {
   // Draws of observation_noise (whether, and which other point) and of dropped_observations.
   std::mt19937_64 noise;
