@@ -395,17 +395,16 @@ bool UnmodelledFacts::empty() const {
                      [](const std::vector<int>& points) { return points.empty(); });
 }
 
-Scenario TrueScenario(const Scenario& scenario) {
-  Scenario truth = scenario;
-  truth.obstacles = scenario.unmodelled.obstacles;
-  for (std::size_t r = 0; r < truth.robots.size() && r < scenario.unmodelled.unreachable.size();
+Scenario TrueScenario(Scenario scenario) {
+  scenario.obstacles = scenario.unmodelled.obstacles;
+  for (std::size_t r = 0; r < scenario.robots.size() && r < scenario.unmodelled.unreachable.size();
        ++r) {
-    std::vector<int>& reach = truth.robots[r].reach;
+    std::vector<int>& reach = scenario.robots[r].reach;
     const std::vector<int>& out = scenario.unmodelled.unreachable[r];
     reach.erase(std::remove_if(reach.begin(), reach.end(), [&](int p) { return Contains(out, p); }),
                 reach.end());
   }
-  return truth;
+  return scenario;
 }
 
 bool FaultsDisplaceObjects(const Scenario& scenario) {

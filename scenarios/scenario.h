@@ -276,7 +276,8 @@ bool ModelsDisplacedObjects(const Scenario& scenario);
 // unmodelled.unreachable points (unmodelled itself is kept, for the physical world's
 // obstacles). Equal to `scenario` when unmodelled is empty; applying it twice changes nothing
 // more. The symbolic and MuJoCo worlds and the optimal agent use it; the model builders never.
-Scenario TrueScenario(const Scenario& scenario);
+// Taken by value: a caller that keeps only the result moves its scenario in.
+Scenario TrueScenario(Scenario scenario);
 
 // Returns the targets of case `c` after all of its set_target events (one entry per object,
 // kNoTarget where none): what an episode that runs to T ends with.

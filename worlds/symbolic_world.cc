@@ -7,7 +7,7 @@
 namespace ecaif::worlds {
 
 SymbolicWorld::SymbolicWorld(scenarios::Scenario scenario)
-    : scenario_(scenarios::TrueScenario(scenario)) {
+    : scenario_(scenarios::TrueScenario(std::move(scenario))) {
   if (scenario_.cases.empty())
     throw std::invalid_argument("SymbolicWorld: the scenario has no case");
   Reset(scenario_.cases.front(), 0);
