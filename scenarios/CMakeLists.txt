@@ -5,6 +5,8 @@ add_library(ecaif_scenarios
   episode_runner.cc
   model_agent.cc
   model_builder.cc
+  model_options.cc
+  model_transitions.cc
   observation_model.cc
   optimal_agent.cc
   rules.cc

@@ -11,7 +11,7 @@
 
 #include "core/check.h"
 #include "core/component_layout.h"
-#include "scenarios/optimal_agent.h"
+#include "scenarios/model_transitions.h"
 
 namespace ecaif::scenarios {
 namespace {
@@ -39,6 +39,7 @@ std::string ComponentName(const Scenario& s, const StateComponent& c) {
 // the size of each component, slowest first
 std::vector<int> Sizes(const std::vector<StateComponent>& components) {
   std::vector<int> sizes;
+  sizes.reserve(components.size());
   for (const StateComponent& c : components) sizes.push_back(static_cast<int>(c.values.size()));
   return sizes;
 }
@@ -101,65 +102,6 @@ void SetPreference(const Scenario& s, const std::vector<int>& targets, Controlle
   }
 }
 
-// The states that follow `next` and their probabilities: `next` alone, or with
-// displaced-object values (ModelsDisplacedObjects) each object resting centred on a point (held by
-// no hand) becoming off-centre there with probability agent.displacement_probability, independently
-// (an unintended change the models expect, so that seeing one is not an impossible observation).
-std::vector<std::pair<DiscreteState, double>> WithDisplacements(const Scenario& s,
-                                                                const DiscreteState& next) {
-  std::vector<std::pair<DiscreteState, double>> out = {{next, 1.0}};
-  const double q = s.agent.displacement_probability;
-  if (!ModelsDisplacedObjects(s) || q <= 0.0) return out;
-  for (std::size_t o = 0; o < next.objects.size(); ++o) {
-    const int where = next.objects[o];
-    if (where == kNoPoint || IsOffCentre(where)) continue;
-    // a hand at the object's point holds it (Holds): a held object is not displaced
-    if (std::find(next.hands.begin(), next.hands.end(), where) != next.hands.end()) continue;
-    const std::size_t before = out.size();
-    for (std::size_t k = 0; k < before; ++k) {
-      DiscreteState displaced = out[k].first;
-      displaced.objects[o] = OffCentre(where);
-      out.emplace_back(std::move(displaced), out[k].second * q);
-      out[k].second *= 1.0 - q;
-    }
-  }
-  return out;
-}
-
-// The states a transition `t` from `before` may end in, and their probabilities: t.next alone,
-// or, when t is a carry (kPlaced) and the models have displaced-object values, with
-// agent.drop_probability the carried object dropped on the way instead: at any grid point,
-// centred or displaced, evenly (a point the component has no value for counts as the object
-// outside, when it has that value). The hands are as in t.next (a hand that lost its object
-// returns to rest). Another unintended change the models expect, so that seeing a dropped object
-// is not an impossible observation.
-std::vector<std::pair<DiscreteState, double>> WithDrops(const Scenario& s,
-                                                        const ControllerModel& cm,
-                                                        const DiscreteState& before,
-                                                        const Transition& t) {
-  std::vector<std::pair<DiscreteState, double>> out = {{t.next, 1.0}};
-  const double drop = s.agent.drop_probability;
-  if (t.outcome != Outcome::kPlaced || drop <= 0.0 || !ModelsDisplacedObjects(s)) return out;
-  std::size_t carried = before.objects.size();
-  for (std::size_t o = 0; o < before.objects.size(); ++o) {
-    if (before.objects[o] != t.next.objects[o]) carried = o;
-  }
-  if (carried == before.objects.size()) return out;  // set down where it lay: nothing to drop
-  const int points = static_cast<int>(s.grid.points.size());
-  const double each = drop / (2.0 * points);
-  out[0].second = 1.0 - drop;
-  for (int p = 0; p < points; ++p) {
-    for (const int value : {p, OffCentre(p)}) {
-      DiscreteState dropped = t.next;
-      dropped.objects[carried] = value;
-      if (JointIndex(cm, dropped) < 0) dropped.objects[carried] = kNoPoint;
-      if (JointIndex(cm, dropped) < 0) continue;
-      out.emplace_back(std::move(dropped), each);
-    }
-  }
-  return out;
-}
-
 // The column of a fitted observation model's A (AgentSettings::observation_matrix, rows of
 // P(reported point | true point)) for the value `value` of object component `comp`: the true
 // point's row, each reported point q at the component's value for q (q's off-centre value when
@@ -192,10 +134,8 @@ std::vector<double> FittedObjectColumn(const std::vector<std::vector<double>>& m
   return column;
 }
 
-// fills A, B, C, D and the names from the components and controls
-void Assemble(const Scenario& s, const Case& c, ControllerModel* cm) {
-  core::GenerativeModel& model = cm->model;
-  const std::vector<int> sizes = Sizes(cm->components);
+// the number of joint states of components of `sizes`; throws when it exceeds kMaxJointStates
+long JointSize(const std::vector<int>& sizes) {
   long n = 1;
   for (int size : sizes) {
     n *= size;
@@ -204,56 +144,81 @@ void Assemble(const Scenario& s, const Case& c, ControllerModel* cm) {
                                   std::to_string(kMaxJointStates) + " states");
     }
   }
+  return n;
+}
+
+// the state each of the `n` joint indices stands for (Decode)
+std::vector<DiscreteState> JointStates(const Scenario& s, const Case& c,
+                                       const std::vector<StateComponent>& components, long n) {
+  std::vector<DiscreteState> states;
+  states.reserve(static_cast<std::size_t>(n));
+  for (long flat = 0; flat < n; ++flat) states.push_back(Decode(s, c, components, flat));
+  return states;
+}
+
+// the A of object component `comp` from a fitted observation model's `matrix`
+// (FittedObjectColumn, one column per value of the component): num_obs x states.size()
+core::SparseMatrix FittedObjectA(const std::vector<std::vector<double>>& matrix,
+                                 const StateComponent& comp,
+                                 const std::vector<DiscreteState>& states, int num_obs) {
+  const long n = static_cast<long>(states.size());
+  std::vector<Eigen::Triplet<double>> triplets;
+  std::map<int, std::vector<double>> columns;  // one per value of the component
+  for (long flat = 0; flat < n; ++flat) {
+    const int value = ValueOf(comp, states[flat]);
+    auto it = columns.find(value);
+    if (it == columns.end())
+      it = columns.emplace(value, FittedObjectColumn(matrix, comp, value)).first;
+    for (int o = 0; o < num_obs; ++o) {
+      if (it->second[o] > 0.0) triplets.emplace_back(o, flat, it->second[o]);
+    }
+  }
+  core::SparseMatrix A(num_obs, n);
+  A.setFromTriplets(triplets.begin(), triplets.end());
+  return A;
+}
+
+// the A of component `comp`: the identity, or with `noise` > 0 (and more than one value) 1 -
+// noise on the true value and noise / (num_obs - 1) on each other: num_obs x states.size()
+core::SparseMatrix IdentityA(const StateComponent& comp, const std::vector<DiscreteState>& states,
+                             int num_obs, double noise) {
+  const long n = static_cast<long>(states.size());
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (long flat = 0; flat < n; ++flat) {
+    const int k = IndexOf(comp, ValueOf(comp, states[flat]));
+    ECAIF_DEMAND(k >= 0);
+    if (noise == 0.0 || num_obs == 1) {
+      triplets.emplace_back(k, flat, 1.0);
+      continue;
+    }
+    for (int o = 0; o < num_obs; ++o) {
+      triplets.emplace_back(o, flat, o == k ? 1.0 - noise : noise / (num_obs - 1));
+    }
+  }
+  core::SparseMatrix A(num_obs, n);
+  A.setFromTriplets(triplets.begin(), triplets.end());
+  return A;
+}
+
+// fills A, B, C, D and the names from the components and controls
+void Assemble(const Scenario& s, const Case& c, ControllerModel* cm) {
+  core::GenerativeModel& model = cm->model;
+  const std::vector<int> sizes = Sizes(cm->components);
+  const long n = JointSize(sizes);
   model.num_states = {static_cast<int>(n)};
   model.num_obs = sizes;
   model.factor_names = {"joint"};
-
-  // the state each joint index stands for
-  std::vector<DiscreteState> states;
-  states.reserve(static_cast<std::size_t>(n));
-  for (long flat = 0; flat < n; ++flat) states.push_back(Decode(s, c, cm->components, flat));
+  const std::vector<DiscreteState> states = JointStates(s, c, cm->components, n);
 
   // A: identity per modality, with optional noise (eq. 1: one modality per what), or a fitted
   // observation model's for the objects (FittedObjectColumn)
-  const double noise = s.agent.a_noise;
   model.A.clear();
   for (std::size_t m = 0; m < cm->components.size(); ++m) {
     const StateComponent& comp = cm->components[m];
-    const int num_obs = sizes[m];
-    std::vector<Eigen::Triplet<double>> triplets;
-    if (comp.what == StateComponent::What::kObject && !s.agent.observation_matrix.empty()) {
-      std::map<int, std::vector<double>> columns;  // one per value of the component
-      for (long flat = 0; flat < n; ++flat) {
-        const int value = ValueOf(comp, states[flat]);
-        auto it = columns.find(value);
-        if (it == columns.end()) {
-          it = columns.emplace(value, FittedObjectColumn(s.agent.observation_matrix, comp, value))
-                   .first;
-        }
-        for (int o = 0; o < num_obs; ++o) {
-          if (it->second[o] > 0.0) triplets.emplace_back(o, flat, it->second[o]);
-        }
-      }
-      core::SparseMatrix A(num_obs, n);
-      A.setFromTriplets(triplets.begin(), triplets.end());
-      model.A.push_back(std::move(A));
-      model.modality_names.push_back(ComponentName(s, comp));
-      continue;
-    }
-    for (long flat = 0; flat < n; ++flat) {
-      const int k = IndexOf(comp, ValueOf(comp, states[flat]));
-      ECAIF_DEMAND(k >= 0);
-      if (noise == 0.0 || num_obs == 1) {
-        triplets.emplace_back(k, flat, 1.0);
-        continue;
-      }
-      for (int o = 0; o < num_obs; ++o) {
-        triplets.emplace_back(o, flat, o == k ? 1.0 - noise : noise / (num_obs - 1));
-      }
-    }
-    core::SparseMatrix A(num_obs, n);
-    A.setFromTriplets(triplets.begin(), triplets.end());
-    model.A.push_back(std::move(A));
+    const bool fitted =
+        comp.what == StateComponent::What::kObject && !s.agent.observation_matrix.empty();
+    model.A.push_back(fitted ? FittedObjectA(s.agent.observation_matrix, comp, states, sizes[m])
+                             : IdentityA(comp, states, sizes[m], s.agent.a_noise));
     model.modality_names.push_back(ComponentName(s, comp));
   }
   model.layout = core::MakeComponentLayout(model, sizes);
@@ -263,25 +228,7 @@ void Assemble(const Scenario& s, const Case& c, ControllerModel* cm) {
   model.B.assign(1, {});
   model.control_names.assign(1, {});
   for (const RobotAction& action : cm->controls) {
-    std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(static_cast<std::size_t>(n));
-    for (long flat = 0; flat < n; ++flat) {
-      const Transition t = ApplyRules(s, states[flat], action);
-      // agent.b_noise: a move that would change the state may not happen at all
-      const bool may_fail = s.agent.b_noise > 0.0 && !(t.next == states[flat]);
-      const double p_happens = may_fail ? 1.0 - s.agent.b_noise : 1.0;
-      if (may_fail) triplets.emplace_back(flat, flat, s.agent.b_noise);
-      for (const auto& [after, p_after] : WithDrops(s, *cm, states[flat], t)) {
-        for (const auto& [next_state, p] : WithDisplacements(s, after)) {
-          const long next = JointIndex(*cm, next_state);
-          ECAIF_DEMAND(next >= 0);
-          triplets.emplace_back(next, flat, p_happens * p_after * p);  // duplicates are summed
-        }
-      }
-    }
-    core::SparseMatrix B(n, n);
-    B.setFromTriplets(triplets.begin(), triplets.end());
-    model.B[0].push_back(std::move(B));
+    model.B[0].push_back(internal::TransitionB(s, *cm, states, action));
     model.control_names[0].push_back(ActionName(s, action));
   }
 
@@ -311,33 +258,6 @@ std::vector<int> CasePostures(const Case& c, int robot) {
   std::sort(postures.begin(), postures.end());
   postures.erase(std::unique(postures.begin(), postures.end()), postures.end());
   return postures;
-}
-
-const char* AgentKindName(AgentKind kind) {
-  switch (kind) {
-    case AgentKind::kEcaif:
-      return "ecaif";
-    case AgentKind::kBaseline:
-      return "aif";
-    case AgentKind::kBaselineEveryRobot:
-      return "aif_every_robot";
-    case AgentKind::kOptimal:
-      return "optimal";
-  }
-  return "unknown";
-}
-
-AgentKind ParseAgentKind(const std::string& name) {
-  std::string names;
-  for (AgentKind kind : kAllAgentKinds) {
-    if (name == AgentKindName(kind)) return kind;
-    names += (names.empty() ? "" : ", ") + std::string(AgentKindName(kind));
-  }
-  throw std::invalid_argument("expected agent kind " + names + ", found '" + name + "'");
-}
-
-bool IsBaseline(AgentKind kind) {
-  return kind == AgentKind::kBaseline || kind == AgentKind::kBaselineEveryRobot;
 }
 
 namespace {
@@ -463,99 +383,6 @@ long JointIndex(const ControllerModel& cm, const DiscreteState& state) {
     flat = flat * static_cast<long>(comp.values.size()) + k;
   }
   return flat;
-}
-
-namespace {
-
-bool PlansBySi(const AgentSettings& settings) {
-  return settings.planner == core::PlannerKind::kSophisticated ||
-         settings.planner == core::PlannerKind::kSophisticatedPymdp;
-}
-
-}  // namespace
-
-int PlanningHorizon(const Scenario& scenario, const Case& c) {
-  const AgentSettings& a = scenario.agent;
-  const bool si = PlansBySi(a);
-  const int given = si ? a.si_horizon : a.policy_len;
-  if (!(si ? a.si_horizon_auto : a.policy_len_auto)) return given;
-  // the targets and postures of the case as its events change them, from its initial state
-  DiscreteState state = InitialState(scenario, c);
-  std::vector<int> targets = c.targets;
-  std::size_t needed = 0;
-  const auto plan_now = [&] {
-    const std::optional<std::vector<RobotAction>> plan = ShortestPlan(scenario, state, targets);
-    if (plan) needed = std::max(needed, plan->size());
-  };
-  plan_now();
-  for (const Event& e : c.events) {
-    if (e.kind == EventKind::kSetTarget) targets[static_cast<std::size_t>(e.object)] = e.point;
-    if (e.kind == EventKind::kSetPosture)
-      state.postures[static_cast<std::size_t>(e.robot)] = e.posture;
-    plan_now();
-  }
-  if (needed > static_cast<std::size_t>(a.auto_horizon_max)) {
-    throw ScenarioError("case " + c.name + ": its shortest plan has " + std::to_string(needed) +
-                        " moves, more than agent.auto_horizon_max " +
-                        std::to_string(a.auto_horizon_max) +
-                        ": an automatic horizon cannot reach its target (raise the bound)");
-  }
-  return std::max(given, static_cast<int>(needed));
-}
-
-core::AgentOptions MakeAgentOptions(const AgentSettings& settings, int horizon) {
-  core::AgentOptions options = MakeAgentOptions(settings);
-  if (PlansBySi(settings)) {
-    options.planner.si.horizon = horizon;
-  } else {
-    options.planner.policy_len = horizon;
-  }
-  return options;
-}
-
-core::AgentOptions MakeAgentOptions(const AgentSettings& settings) {
-  core::AgentOptions options;
-  options.planner.policy_len = settings.policy_len;
-  options.planner.gamma = settings.gamma;
-  options.planner.use_utility = settings.use_utility;
-  options.planner.use_states_info_gain = settings.use_states_info_gain;
-  options.planner.prune_mass = settings.prune_mass;
-  options.planner.kind = settings.planner;
-  options.planner.si.horizon = settings.si_horizon;
-  options.planner.si.window = settings.si_window;
-  options.planner.si.policy_prune_threshold = settings.si_policy_prune_threshold;
-  options.planner.si.state_prune_threshold = settings.si_state_prune_threshold;
-  options.planner.si.prune_penalty = settings.si_prune_penalty;
-  options.selection = settings.selection;
-  options.alpha = settings.alpha;
-  // learning: every modality and factor of the one joint factor; a trial starts from D
-  options.planner.use_param_info_gain = settings.use_param_info_gain;
-  options.learning.lr_pA = settings.lr_pA;
-  options.learning.lr_pB = settings.lr_pB;
-  options.learning.lr_pD = settings.lr_pD;
-  options.learning.trial_start = core::TrialStart::kFromD;
-  return options;
-}
-
-void AddConcentrations(const AgentSettings& settings, core::GenerativeModel* model) {
-  if (settings.learn_A) {
-    model->pA.clear();
-    for (const core::SparseMatrix& A : model->A) {
-      model->pA.push_back(core::MakeOnPattern(A, settings.pA_scale * A));
-    }
-  }
-  if (settings.learn_B) {
-    model->pB.assign(model->B.size(), {});
-    for (std::size_t f = 0; f < model->B.size(); ++f) {
-      for (const core::SparseMatrix& B : model->B[f]) {
-        model->pB[f].push_back(core::MakeOnPattern(B, settings.pB_scale * B));
-      }
-    }
-  }
-  if (settings.learn_D) {
-    model->pD.clear();
-    for (const Eigen::VectorXd& D : model->D) model->pD.push_back(settings.pD_scale * D);
-  }
 }
 
 }  // namespace ecaif::scenarios
