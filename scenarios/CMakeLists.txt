@@ -11,6 +11,7 @@ add_library(ecaif_scenarios
   optimal_agent.cc
   rules.cc
   scenario.cc
+  scenario_agent.cc
   scenario_cases.cc
   scenario_cell.cc
   scenario_robots.cc

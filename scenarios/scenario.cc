@@ -1,7 +1,7 @@
 // The scenario format's top level (scenarios/scenario.h): its field table, the files a file
 // extends, command-line overrides, LoadScenario, ParseScenario and SaveScenario, and the look-ups
-// by name. The sections' tables are in scenario_cell.cc, scenario_robots.cc, scenario_cases.cc
-// and scenario_settings.cc (scenario_fields.h).
+// by name. The sections' tables are in scenario_cell.cc, scenario_robots.cc, scenario_cases.cc,
+// scenario_agent.cc and scenario_settings.cc (scenario_fields.h).
 
 #include "scenarios/scenario.h"
 
@@ -47,10 +47,9 @@ typename Field<Scenario>::Save Section(Save save) {
   return [save](YAML::Emitter& out, const Scenario& s, const Scenario&) { save(out, s); };
 }
 
-// The top level. Cases are read last (they name the robots, objects and points); the saved file
-// has seed after the header and cases at the end (the order run outputs always had).
-const Fields<Scenario>& TopFields() {
-  static const Fields<Scenario> fields = {
+// The top level's header: format, extends, name, description and scene.
+Fields<Scenario> HeaderFields() {
+  return {
       Custom<Scenario>(
           "format", Need::kRequired,
           [](const KeyIn& k, Env&, Scenario*) {
@@ -75,6 +74,13 @@ const Fields<Scenario>& TopFields() {
       Member("description", Need::kOptional, &Scenario::description, internal::Text()),
       Member("scene", Need::kOptional, &Scenario::scene, internal::Path())
           .When([](const Scenario& s, const Scenario&) { return !s.scene.empty(); }),
+  };
+}
+
+// The top level's cell and its cases: grid, robots, objects and cases (read last: they name
+// the robots, objects and points).
+Fields<Scenario> CellFields() {
+  return {
       Custom<Scenario>(
           "grid", Need::kRequired,
           [](const KeyIn& k, Env&, Scenario* s) { internal::ParseGrid(k.ctx, k.value, &s->grid); },
@@ -116,6 +122,12 @@ const Fields<Scenario>& TopFields() {
           Section(internal::SaveCases))
           .ParseRank(1)
           .SaveRank(4),
+  };
+}
+
+// The top level's settings sections: agent, faults, unmodelled and observer.
+Fields<Scenario> SettingsFields() {
+  return {
       Custom<Scenario>(
           "agent", Need::kOptional,
           [](const KeyIn& k, Env&, Scenario* s) {
@@ -150,6 +162,12 @@ const Fields<Scenario>& TopFields() {
             return !internal::DefaultObserver(s.observer);
           })
           .SaveRank(3),
+  };
+}
+
+// The top level's seed of the first episode.
+Fields<Scenario> SeedFields() {
+  return {
       Custom<Scenario>(
           "seed", Need::kOptional,
           [](const KeyIn& k, Env&, Scenario* s) {
@@ -164,6 +182,14 @@ const Fields<Scenario>& TopFields() {
           [](YAML::Emitter& out, const Scenario& s, const Scenario&) { out << s.seed; })
           .SaveRank(1),
   };
+}
+
+// The top level, in the order that messages list its keys. Cases are read last (they name the
+// robots, objects and points); the saved file has seed after the header and cases at the end
+// (the order run outputs always had).
+const Fields<Scenario>& TopFields() {
+  static const Fields<Scenario> fields =
+      internal::Joined({HeaderFields(), CellFields(), SettingsFields(), SeedFields()});
   return fields;
 }
 

@@ -7,12 +7,14 @@
 // table, so the allowed keys, the parse and the save of a key come from that one entry (the idea
 // of Drake's Serialize(Archive*) visitors). The tables live with their sections:
 // scenario_cell.cc (grid, objects), scenario_robots.cc (robots), scenario_cases.cc (cases),
-// scenario_settings.cc (agent, faults) and scenario.cc (the top level).
+// scenario_agent.cc (agent), scenario_settings.cc (faults, unmodelled, observer) and scenario.cc
+// (the top level).
 
 #include <algorithm>
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <initializer_list>
 #include <set>
 #include <string>
 #include <utility>
@@ -265,6 +267,14 @@ Field<T> ListName(std::string T::*member) {
 template <typename T>
 using Fields = std::vector<Field<T>>;
 
+// Returns the tables `parts` one after the other, in order: a table written as groups of keys.
+template <typename T>
+Fields<T> Joined(std::initializer_list<Fields<T>> parts) {
+  Fields<T> fields;
+  for (const Fields<T>& part : parts) fields.insert(fields.end(), part.begin(), part.end());
+  return fields;
+}
+
 // Returns the entries of `fields` from index `first` on, stably sorted by `rank`.
 template <typename T>
 std::vector<const Field<T>*> Ordered(const Fields<T>& fields, std::size_t first,
@@ -355,7 +365,7 @@ void SaveObjects(YAML::Emitter& out, const Scenario& s);
 // cases (scenario_cases.cc).
 void ParseCases(const Context& ctx, const YAML::Node& node, ParseState* state);
 void SaveCases(YAML::Emitter& out, const Scenario& s);
-// agent (scenario_settings.cc).
+// agent (scenario_agent.cc).
 void ParseAgent(const Context& ctx, const YAML::Node& node, AgentSettings* agent);
 void SaveAgent(YAML::Emitter& out, const Scenario& s);
 // faults (scenario_settings.cc); DefaultFaults is true when every setting has its default.

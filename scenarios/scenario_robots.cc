@@ -173,8 +173,10 @@ void ParsePostures(const KeyIn& k, Env& env, Robot* robot) {
   }
   robot->postures = std::move(postures);
 }
-const Fields<Robot>& RobotFields() {
-  static const Fields<Robot> fields = {
+
+// A robot's name, its MJCF file and where the physical cell places it (base, safety_zone).
+Fields<Robot> PlacementFields() {
+  return {
       ListName(&Robot::name),
       Member("model", Need::kOptional, &Robot::model, Path())
           .When([](const Robot& r, const Scenario&) { return !r.model.empty(); }),
@@ -207,6 +209,12 @@ const Fields<Robot>& RobotFields() {
             SaveFields(out, SafetyZoneFields(), r.safety_zone, s, true);
           })
           .When([](const Robot& r, const Scenario&) { return r.safety_zone.enabled; }),
+  };
+}
+
+// A robot's points and postures: home, reach, postures and the default posture.
+Fields<Robot> MotionFields() {
+  return {
       Custom<Robot>(
           "home", Need::kRequired,
           [](const KeyIn& k, Env& env, Robot* r) {
@@ -256,6 +264,12 @@ const Fields<Robot>& RobotFields() {
             out << r.postures[r.posture].name;
           }),
   };
+}
+
+// A robot, in the order that messages list its keys (its name first: ParseRobots reads it
+// ahead).
+const Fields<Robot>& RobotFields() {
+  static const Fields<Robot> fields = Joined({PlacementFields(), MotionFields()});
   return fields;
 }
 
