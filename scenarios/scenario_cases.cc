@@ -12,6 +12,52 @@
 namespace ecaif::scenarios::internal {
 namespace {
 
+// Reads the posture name at `node` (path `path`) as a posture of `robot`; fails naming its
+// postures' owner when it has none of that name.
+int ReadPostureOf(const Context& ctx, const YAML::Node& node, const Robot& robot,
+                  const std::string& path) {
+  const std::string name = ReadString(ctx, node, path);
+  const int posture = FindPosture(robot, name);
+  if (posture < 0) {
+    Fail(ctx, node,
+         "expected a posture of " + robot.name + " for " + path + ", found '" + name + "'");
+  }
+  return posture;
+}
+
+// What the keys of a map from names (a case's targets, starts and postures) name.
+enum class Named { kRobot, kObject };
+
+// One key of a map from names: the name, the index of the robot or object it names and the
+// path of its value (PATH.NAME).
+struct NamedKey {
+  std::string name;
+  int index = -1;
+  std::string path;
+};
+
+// Reads the key `key` of the map at `path` as the name of a robot or an object of `s`; fails
+// when `s` has none of that name or when its index is in `seen` already (it joins `seen`).
+NamedKey ReadNamedKey(const Context& ctx, const YAML::Node& key, const std::string& path,
+                      Named named, const Scenario& s, std::set<int>* seen) {
+  const bool robot = named == Named::kRobot;
+  NamedKey out;
+  out.name = ReadString(ctx, key, path);
+  out.index = robot ? FindRobot(s, out.name) : FindObject(s, out.name);
+  if (out.index < 0) {
+    Fail(ctx, key,
+         std::string(robot ? "expected a robot name in " : "expected an object name in ") + path +
+             ", found '" + out.name + "'");
+  }
+  if (!seen->insert(out.index).second) {
+    Fail(ctx, key,
+         std::string(robot ? "expected each robot once in " : "expected each object once in ") +
+             path + ", found '" + out.name + "' twice");
+  }
+  out.path = path + "." + out.name;
+  return out;
+}
+
 // --- events -----------------------------------------------------------------
 
 // set_posture: {robot, posture}
@@ -33,14 +79,7 @@ const Fields<Event>& SetPostureFields() {
       Custom<Event>(
           "posture", Need::kAlways,
           [](const KeyIn& k, Env& env, Event* e) {
-            const Robot& robot = env.scenario->robots[e->robot];
-            const std::string name = ReadString(k.ctx, k.value, k.path);
-            e->posture = FindPosture(robot, name);
-            if (e->posture < 0) {
-              Fail(k.ctx, k.value,
-                   "expected a posture of " + robot.name + " for " + k.path + ", found '" + name +
-                       "'");
-            }
+            e->posture = ReadPostureOf(k.ctx, k.value, env.scenario->robots[e->robot], k.path);
           },
           [](YAML::Emitter& out, const Event& e, const Scenario& s) {
             out << s.robots[e.robot].postures[e.posture].name;
@@ -135,19 +174,11 @@ void ParseTargets(const KeyIn& k, Env& env, Case* c) {
                Found(targets));
     }
     if (!ctx.partial) c->targets.assign(s.objects.size(), kNoTarget);
+    const std::string targets_path = path + ".targets";
     std::set<int> seen;
     for (const auto& item : targets) {
-      const std::string object = ReadString(ctx, item.first, path + ".targets");
-      const int o = FindObject(s, object);
-      if (o < 0) {
-        Fail(ctx, item.first,
-             "expected an object name in " + path + ".targets, found '" + object + "'");
-      }
-      if (!seen.insert(o).second) {
-        Fail(ctx, item.first,
-             "expected each object once in " + path + ".targets, found '" + object + "' twice");
-      }
-      c->targets[o] = ReadPoint(ctx, item.second, s.grid, path + ".targets." + object);
+      const NamedKey object = ReadNamedKey(ctx, item.first, targets_path, Named::kObject, s, &seen);
+      c->targets[object.index] = ReadPoint(ctx, item.second, s.grid, object.path);
     }
   }
   // two objects cannot rest on one point
@@ -172,24 +203,9 @@ void ParseCasePostures(const KeyIn& k, Env& env, Case* c) {
   }
   std::set<int> seen;
   for (const auto& item : k.value) {
-    const std::string robot = ReadString(ctx, item.first, k.path);
-    const int r = FindRobot(s, robot);
-    if (r < 0) {
-      Fail(ctx, item.first, "expected a robot name in " + k.path + ", found '" + robot + "'");
-    }
-    if (!seen.insert(r).second) {
-      Fail(ctx, item.first,
-           "expected each robot once in " + k.path + ", found '" + robot + "' twice");
-    }
-    const std::string name = ReadString(ctx, item.second, k.path + "." + robot);
-    const int p = FindPosture(s.robots[r], name);
-    if (p < 0) {
-      Fail(ctx, item.second,
-           "expected a posture of " + robot + " for " + k.path + "." + robot + ", found '" + name +
-               "'");
-    }
-    c->postures[r] = p;
-    (*env.explicit_posture)[r] = true;
+    const NamedKey robot = ReadNamedKey(ctx, item.first, k.path, Named::kRobot, s, &seen);
+    c->postures[robot.index] = ReadPostureOf(ctx, item.second, s.robots[robot.index], robot.path);
+    (*env.explicit_posture)[robot.index] = true;
   }
 }
 
@@ -203,17 +219,9 @@ void ParseStarts(const KeyIn& k, Env& env, Case* c) {
   }
   std::set<int> seen;
   for (const auto& item : k.value) {
-    const std::string object = ReadString(ctx, item.first, k.path);
-    const int o = FindObject(s, object);
-    if (o < 0) {
-      Fail(ctx, item.first, "expected an object name in " + k.path + ", found '" + object + "'");
-    }
-    if (!seen.insert(o).second) {
-      Fail(ctx, item.first,
-           "expected each object once in " + k.path + ", found '" + object + "' twice");
-    }
-    c->starts[o] = ReadPoint(ctx, item.second, s.grid, k.path + "." + object);
-    (*env.explicit_start)[o] = true;
+    const NamedKey object = ReadNamedKey(ctx, item.first, k.path, Named::kObject, s, &seen);
+    c->starts[object.index] = ReadPoint(ctx, item.second, s.grid, object.path);
+    (*env.explicit_start)[object.index] = true;
   }
 }
 

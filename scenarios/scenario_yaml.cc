@@ -43,24 +43,32 @@ std::string Join(const std::vector<std::string>& items) {
   return out;
 }
 
+namespace {
+
+// CheckMap's check of one key of the map at `path`: a scalar, one of `allowed`, and not one of
+// `seen`, which it joins
+void CheckKey(const Context& ctx, const YAML::Node& key_node, const std::string& path,
+              const std::vector<std::string>& allowed, std::set<std::string>* seen) {
+  if (!key_node.IsScalar()) {
+    Fail(ctx, key_node, "expected a key name in " + path + ", found " + Found(key_node));
+  }
+  const std::string& key = key_node.Scalar();
+  if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+    Fail(ctx, key_node,
+         "expected one of " + Join(allowed) + " in " + path + ", found unknown key '" + key + "'");
+  }
+  if (!seen->insert(key).second) {
+    Fail(ctx, key_node, "expected each key once in " + path + ", found '" + key + "' twice");
+  }
+}
+
+}  // namespace
+
 void CheckMap(const Context& ctx, const YAML::Node& node, const std::string& path,
               const std::vector<std::string>& allowed) {
   if (!node.IsMap()) Fail(ctx, node, "expected a map for " + path + ", found " + Found(node));
   std::set<std::string> seen;
-  for (const auto& item : node) {
-    if (!item.first.IsScalar()) {
-      Fail(ctx, item.first, "expected a key name in " + path + ", found " + Found(item.first));
-    }
-    const std::string key = item.first.Scalar();
-    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-      Fail(
-          ctx, item.first,
-          "expected one of " + Join(allowed) + " in " + path + ", found unknown key '" + key + "'");
-    }
-    if (!seen.insert(key).second) {
-      Fail(ctx, item.first, "expected each key once in " + path + ", found '" + key + "' twice");
-    }
-  }
+  for (const auto& item : node) CheckKey(ctx, item.first, path, allowed, &seen);
 }
 
 std::string ReadString(const Context& ctx, const YAML::Node& node, const std::string& path) {
