@@ -150,7 +150,7 @@ class EpisodeCell final : public AgentCell {
 
   WorldObservation Observe() override {
     CheckDeadline(options_, start_, timestep);
-    const WorldObservation truth = world_.Observe();
+    WorldObservation truth = world_.Observe();
     if (!perturb_) return truth;
     return PerturbObservation(truth, scenario_.faults,
                               static_cast<int>(scenario_.grid.points.size()), &streams_, &counts);
@@ -165,7 +165,7 @@ class EpisodeCell final : public AgentCell {
     }
     CheckDeadline(options_, start_, timestep);
     const WorldObservation before = world_.Observe();
-    const ActionResult outcome = world_.Apply(action);
+    ActionResult outcome = world_.Apply(action);
     CheckDeadline(options_, start_, timestep);
     rec.sent = true;
     rec.outcome = outcome.outcome;

@@ -52,7 +52,9 @@ std::string NameList(const std::vector<std::string>& names, const std::string& q
   std::string out;
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (i > 0) out += i + 1 == names.size() ? " or " : ", ";
-    out += quote + names[i] + quote;
+    out += quote;
+    out += names[i];
+    out += quote;
   }
   return out;
 }

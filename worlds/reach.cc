@@ -118,6 +118,7 @@ std::vector<std::vector<int>> PhysicalReach(const scenarios::Scenario& scenario,
     }
   }
   std::vector<std::vector<int>> out;
+  out.reserve(reach.size());
   for (const std::set<int>& points : reach) out.emplace_back(points.begin(), points.end());
   return out;
 }
