@@ -33,10 +33,142 @@ std::string FaultCause(const std::vector<std::string>& messages, sim::SimStatus 
                                              : "MuJoCo counted a warning";
 }
 
+// the friction group of a robot's pads: each pad's geom and its nominal friction
+std::vector<std::pair<int, Eigen::Vector3d>> PadFriction(const sim::Simulation& simulation,
+                                                         const sim::RobotModel& robot) {
+  return {{robot.left_pad, simulation.GeomFriction(robot.left_pad)},
+          {robot.right_pad, simulation.GeomFriction(robot.right_pad)}};
+}
+
+// the observer's facts of a hand: its home point and the tool's rest position at each of its
+// `postures` (world frame, m), computed on `scratch` (whose qpos holds the rest of the cell)
+sim::HandGridInfo RestHandInfo(const mjModel& model, const sim::ArmSpec& arm,
+                               const std::vector<Eigen::VectorXd>& postures, int home,
+                               mjData* scratch) {
+  sim::HandGridInfo info;
+  info.home = home;
+  for (const Eigen::VectorXd& q : postures) {
+    sim::SetArmConfiguration(arm, q, *scratch);
+    mj_kinematics(&model, scratch);
+    const mjtNum* p = scratch->site_xpos + 3 * arm.site_id;
+    info.rest_positions.emplace_back(p[0], p[1], p[2]);
+  }
+  return info;
+}
+
+// the camera observer of the scenario's `observer` section: its cameras (the cell's "overhead"
+// and "front" when it names none) as the compiled cell places them in `data` (after
+// mj_forward), looking for each object by its colour
+std::unique_ptr<sim::CameraObserver> MakeCameraObserver(const mjModel& model, const mjData& data,
+                                                        const scenarios::Scenario& scenario) {
+  std::vector<scenarios::ObserverCamera> wanted = scenario.observer.cameras;
+  if (wanted.empty()) {
+    scenarios::ObserverCamera overhead;
+    overhead.name = "overhead";
+    scenarios::ObserverCamera front;
+    front.name = "front";
+    wanted = {overhead, front};
+  }
+  std::vector<sim::CameraModel> cameras;
+  cameras.reserve(wanted.size());
+  for (const scenarios::ObserverCamera& camera : wanted) {
+    cameras.push_back(sim::CameraFromModel(model, data, camera.name, camera.width, camera.height));
+  }
+  std::vector<std::array<double, 3>> rgb;
+  std::vector<double> half_heights;
+  for (const scenarios::Object& object : scenario.objects) {
+    rgb.push_back({object.rgba[0], object.rgba[1], object.rgba[2]});
+    half_heights.push_back(0.5 * object.size[2]);
+  }
+  sim::CameraObserverOptions camera_options;
+  camera_options.segmentation.hue_tolerance = scenario.observer.hue_tolerance;
+  camera_options.segmentation.min_pixels = scenario.observer.min_pixels;
+  return std::make_unique<sim::CameraObserver>(model, std::move(cameras), rgb, half_heights,
+                                               camera_options);
+}
+
+// how far below the tool site `robot` holds the centre of each object (m): a top-down grasp
+// holds the pads' centre at the robot's grasp height above the table, and the tool site as far
+// above it as the pads lie beyond it when closed on the object's width (0 for slide fingers;
+// 8.6 mm for the 2F-140 on the 20 mm cube), as the skills place it
+std::vector<double> HeldDepths(const sim::RobotModel& robot,
+                               const std::vector<scenarios::Object>& objects) {
+  const sim::GripperKinematics& fingers = robot.kinematics;
+  std::vector<double> depths;
+  depths.reserve(objects.size());
+  for (const scenarios::Object& object : objects) {
+    const double width = std::min(object.size[0], object.size[1]);
+    const double half_height = 0.5 * object.size[2];
+    depths.push_back(robot.config.grasp_height + fingers.PadDepth(fingers.CommandForGap(width)) -
+                     half_height);
+  }
+  return depths;
+}
+
+// throws std::invalid_argument unless case `c` has one posture per robot, each a posture of
+// its robot, and one start per object
+void CheckCaseFits(const scenarios::Scenario& scenario, const scenarios::Case& c) {
+  const int num_robots = static_cast<int>(scenario.robots.size());
+  if (static_cast<int>(c.postures.size()) != num_robots) {
+    throw std::invalid_argument("MujocoWorld::Reset: expected one posture per robot (" +
+                                std::to_string(num_robots) + "), found " +
+                                std::to_string(c.postures.size()));
+  }
+  for (int r = 0; r < num_robots; ++r) {
+    if (c.postures[r] < 0 ||
+        c.postures[r] >= static_cast<int>(scenario.robots[r].postures.size())) {
+      throw std::invalid_argument("MujocoWorld::Reset: posture " + std::to_string(c.postures[r]) +
+                                  " of robot " + scenario.robots[r].name + " out of range");
+    }
+  }
+  if (c.starts.size() != scenario.objects.size()) {
+    throw std::invalid_argument("MujocoWorld::Reset: expected one start per object (" +
+                                std::to_string(scenario.objects.size()) + "), found " +
+                                std::to_string(c.starts.size()));
+  }
+}
+
+// the seeded offsets of `num_objects` objects' start poses: x, y (m, within jitter_xy) and yaw
+// (rad, within jitter_yaw), from stream 0 of `seed`
+std::vector<std::array<double, 3>> StartJitter(const MujocoWorldOptions& options,
+                                               std::uint64_t seed, std::size_t num_objects) {
+  std::mt19937_64 rng(scenarios::MixSeed(seed, 0));
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<std::array<double, 3>> jitter;
+  jitter.reserve(num_objects);
+  for (std::size_t o = 0; o < num_objects; ++o) {
+    const double dx = options.jitter_xy * unit(rng);
+    const double dy = options.jitter_xy * unit(rng);
+    const double yaw = options.jitter_yaw * unit(rng);
+    jitter.push_back({dx, dy, yaw});
+  }
+  return jitter;
+}
+
+// sets every geom of each friction group to its nominal friction times one seeded factor per
+// group in [1 - jitter, 1 + jitter], from stream 2 of `seed`
+void JitterFriction(const std::vector<std::vector<std::pair<int, Eigen::Vector3d>>>& groups,
+                    double jitter, std::uint64_t seed, sim::Simulation* simulation) {
+  std::mt19937_64 friction_rng(scenarios::MixSeed(seed, 2));
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const auto& group : groups) {
+    const double factor = 1.0 + jitter * unit(friction_rng);
+    for (const auto& [geom, nominal] : group) simulation->SetGeomFriction(geom, factor * nominal);
+  }
+}
+
+// `robot` bound to its safety zone: the skills keep the tool at x <= zone.x_max when the zone
+// gives one
+sim::RobotModel WithinZone(sim::RobotModel robot, const scenarios::SafetyZone& zone) {
+  robot.config.safety_x_max.reset();
+  if (zone.enabled && std::isfinite(zone.x_max)) robot.config.safety_x_max = zone.x_max;
+  return robot;
+}
+
 }  // namespace
 
 MujocoWorld::MujocoWorld(scenarios::Scenario scenario, const MujocoWorldOptions& options)
-    : scenario_(scenarios::TrueScenario(scenario)), options_(options) {
+    : scenario_(scenarios::TrueScenario(std::move(scenario))), options_(options) {
   if (scenario_.cases.empty()) {
     throw std::invalid_argument("MujocoWorld: the scenario has no case");
   }
@@ -61,9 +193,7 @@ MujocoWorld::MujocoWorld(scenarios::Scenario scenario, const MujocoWorldOptions&
     friction_groups_.push_back({{object.geom, simulation_->GeomFriction(object.geom)}});
   }
   for (const RobotBinding& binding : robots_) {
-    friction_groups_.push_back(
-        {{binding.model.left_pad, simulation_->GeomFriction(binding.model.left_pad)},
-         {binding.model.right_pad, simulation_->GeomFriction(binding.model.right_pad)}});
+    friction_groups_.push_back(PadFriction(*simulation_, binding.model));
   }
 
   observer_.tolerance = scenario_.grid.tolerance;
@@ -78,56 +208,16 @@ MujocoWorld::MujocoWorld(scenarios::Scenario scenario, const MujocoWorldOptions&
   sim::MjDataPtr scratch(mj_makeData(&model));
   std::copy_n(simulation_->data().qpos, model.nq, scratch->qpos);
   for (std::size_t r = 0; r < robots_.size(); ++r) {
-    sim::HandGridInfo info;
-    info.home = scenario_.robots[r].home;
-    for (const Eigen::VectorXd& q : robots_[r].posture_q) {
-      sim::SetArmConfiguration(robots_[r].arm(), q, *scratch);
-      mj_kinematics(&model, scratch.get());
-      const mjtNum* p = scratch->site_xpos + 3 * robots_[r].arm().site_id;
-      info.rest_positions.emplace_back(p[0], p[1], p[2]);
-    }
-    nominal_hand_info_.push_back(std::move(info));
+    nominal_hand_info_.push_back(RestHandInfo(model, robots_[r].arm(), robots_[r].posture_q,
+                                              scenario_.robots[r].home, scratch.get()));
   }
   if (scenario_.observer.kind == scenarios::ObserverKind::kCamera) {
     // the cameras as the compiled cell places them (cam_xpos and cam_xmat need mj_camlight)
     mj_forward(&model, scratch.get());
-    std::vector<scenarios::ObserverCamera> wanted = scenario_.observer.cameras;
-    if (wanted.empty()) {
-      scenarios::ObserverCamera overhead;
-      overhead.name = "overhead";
-      scenarios::ObserverCamera front;
-      front.name = "front";
-      wanted = {overhead, front};
-    }
-    std::vector<sim::CameraModel> cameras;
-    for (const scenarios::ObserverCamera& camera : wanted) {
-      cameras.push_back(
-          sim::CameraFromModel(model, *scratch, camera.name, camera.width, camera.height));
-    }
-    std::vector<std::array<double, 3>> rgb;
-    std::vector<double> half_heights;
-    for (const scenarios::Object& object : scenario_.objects) {
-      rgb.push_back({object.rgba[0], object.rgba[1], object.rgba[2]});
-      half_heights.push_back(0.5 * object.size[2]);
-    }
-    sim::CameraObserverOptions camera_options;
-    camera_options.segmentation.hue_tolerance = scenario_.observer.hue_tolerance;
-    camera_options.segmentation.min_pixels = scenario_.observer.min_pixels;
-    camera_observer_ = std::make_unique<sim::CameraObserver>(model, std::move(cameras), rgb,
-                                                             half_heights, camera_options);
-    // a top-down grasp holds the pads' centre at the robot's grasp height above the table, and
-    // the tool site as far above it as the pads lie beyond it when closed on the object's width
-    // (0 for slide fingers; 8.6 mm for the 2F-140 on the 20 mm cube), as the skills place it
+    camera_observer_ = MakeCameraObserver(model, *scratch, scenario_);
     std::vector<std::vector<double>> depths;
     for (const RobotBinding& binding : robots_) {
-      const sim::GripperKinematics& fingers = binding.model.kinematics;
-      std::vector<double> per_object;
-      for (std::size_t o = 0; o < scenario_.objects.size(); ++o) {
-        const double width = std::min(scenario_.objects[o].size[0], scenario_.objects[o].size[1]);
-        per_object.push_back(binding.model.config.grasp_height +
-                             fingers.PadDepth(fingers.CommandForGap(width)) - half_heights[o]);
-      }
-      depths.push_back(std::move(per_object));
+      depths.push_back(HeldDepths(binding.model, scenario_.objects));
     }
     camera_observer_->set_held_depths(std::move(depths));
   }
@@ -149,24 +239,8 @@ MujocoWorld::MujocoWorld(scenarios::Scenario scenario)
 MujocoWorld::~MujocoWorld() = default;
 
 void MujocoWorld::Reset(const scenarios::Case& c, std::uint64_t seed) {
+  CheckCaseFits(scenario_, c);
   const int num_robots = static_cast<int>(scenario_.robots.size());
-  if (static_cast<int>(c.postures.size()) != num_robots) {
-    throw std::invalid_argument("MujocoWorld::Reset: expected one posture per robot (" +
-                                std::to_string(num_robots) + "), found " +
-                                std::to_string(c.postures.size()));
-  }
-  for (int r = 0; r < num_robots; ++r) {
-    if (c.postures[r] < 0 ||
-        c.postures[r] >= static_cast<int>(scenario_.robots[r].postures.size())) {
-      throw std::invalid_argument("MujocoWorld::Reset: posture " + std::to_string(c.postures[r]) +
-                                  " of robot " + scenario_.robots[r].name + " out of range");
-    }
-  }
-  if (c.starts.size() != scenario_.objects.size()) {
-    throw std::invalid_argument("MujocoWorld::Reset: expected one start per object (" +
-                                std::to_string(scenario_.objects.size()) + "), found " +
-                                std::to_string(c.starts.size()));
-  }
   case_ = c;
   hand_info_ = nominal_hand_info_;
   // an object farther from its point than the case's success tolerance (or the grid's, when
@@ -187,22 +261,10 @@ void MujocoWorld::Reset(const scenarios::Case& c, std::uint64_t seed) {
   // rebuilt afterwards so that each robot's rest configuration is its initial posture
   skills_.reset();
   simulation_->ResetData();
-  std::mt19937_64 rng(scenarios::MixSeed(seed, 0));
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::vector<std::array<double, 3>> jitter;
-  for (std::size_t o = 0; o < scenario_.objects.size(); ++o) {
-    const double dx = options_.jitter_xy * unit(rng);
-    const double dy = options_.jitter_xy * unit(rng);
-    const double yaw = options_.jitter_yaw * unit(rng);
-    jitter.push_back({dx, dy, yaw});
-  }
-  sim::SimState state = CaseState(scenario_, c, cell_, jitter);
+  sim::SimState state =
+      CaseState(scenario_, c, cell_, StartJitter(options_, seed, scenario_.objects.size()));
   // one friction factor per group, from its own stream of the seed
-  std::mt19937_64 friction_rng(scenarios::MixSeed(seed, 2));
-  for (const auto& group : friction_groups_) {
-    const double factor = 1.0 + options_.friction_jitter * unit(friction_rng);
-    for (const auto& [geom, nominal] : group) simulation_->SetGeomFriction(geom, factor * nominal);
-  }
+  JitterFriction(friction_groups_, options_.friction_jitter, seed, simulation_);
   simulation_->RestoreState(state);
   const int settle_steps =
       static_cast<int>(std::round(options_.settle_time / simulation_->model().opt.timestep));
@@ -214,12 +276,9 @@ void MujocoWorld::Reset(const scenarios::Case& c, std::uint64_t seed) {
   for (int adr : object_qpos_) object_rest_z_.push_back(simulation_->data().qpos[adr + 2]);
 
   std::vector<sim::RobotModel> models;
+  models.reserve(robots_.size());
   for (int r = 0; r < num_robots; ++r) {
-    sim::RobotModel bound = robots_[r].model;
-    const scenarios::SafetyZone& zone = scenario_.robots[r].safety_zone;
-    bound.config.safety_x_max.reset();
-    if (zone.enabled && std::isfinite(zone.x_max)) bound.config.safety_x_max = zone.x_max;
-    models.push_back(std::move(bound));
+    models.push_back(WithinZone(robots_[r].model, scenario_.robots[r].safety_zone));
   }
   skills_ = std::make_unique<sim::SkillRunner>(*simulation_, models, options_.skills);
   nominal_rest_.clear();

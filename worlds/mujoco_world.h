@@ -266,6 +266,14 @@ class MujocoWorld final : public scenarios::World, public scenarios::FrameSource
   std::uint64_t NextSeed();
   // Apply without the frame: the skills of one action and their outcome.
   scenarios::ActionResult ApplyAction(const scenarios::RobotAction& action);
+  // ApplyAction's first part of a carry from home (robot r, skill index, resting at home over
+  // `object`, seen in `seen`; docs/semantics.md, "Holding"): the move's result when it ends
+  // here (a centred object left at home, a target it could not set the object down at, a pick
+  // that failed), else std::nullopt once the hand holds the object. `name` names the action.
+  std::optional<scenarios::ActionResult> PickUpAtHome(int r, const scenarios::RobotAction& action,
+                                                      const sim::WorldSnapshot& snapshot,
+                                                      const sim::GridObservation& seen, int object,
+                                                      const std::string& name);
   // Renders the current state and appends it to frames_ with `label`, when recording.
   void RecordFrame(const std::string& label);
   // The renderer, made at the first frame.

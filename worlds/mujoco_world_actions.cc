@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 #include <Eigen/Geometry>
@@ -25,6 +28,77 @@ bool InsideZone(const scenarios::SafetyZone& zone, double x, double y) {
          (x >= zone.x_min && x <= zone.x_max && y >= zone.y_min && y <= zone.y_max);
 }
 
+// the refusal of a move of the cell before any motion: to a point (label `label`) outside the
+// robot's safety zone, or beyond its real reach (unmodelled.unreachable); nullopt otherwise
+std::optional<scenarios::ActionResult> RefusedByCell(const scenarios::Scenario& scenario,
+                                                     const scenarios::RobotAction& action,
+                                                     const std::string& label) {
+  const scenarios::Robot& robot = scenario.robots[action.robot];
+  const scenarios::GridPoint& point = scenario.grid.points[action.point];
+  if (!InsideZone(robot.safety_zone, point.xy[0], point.xy[1])) {
+    return scenarios::ActionResult{scenarios::Outcome::kInfeasible,
+                                   label + " lies outside the safety zone of " + robot.name};
+  }
+  const std::vector<std::vector<int>>& unreachable = scenario.unmodelled.unreachable;
+  if (static_cast<std::size_t>(action.robot) < unreachable.size() &&
+      scenarios::Contains(unreachable[static_cast<std::size_t>(action.robot)], action.point)) {
+    return scenarios::ActionResult{scenarios::Outcome::kInfeasible,
+                                   label + " is beyond the real reach of " + robot.name};
+  }
+  return std::nullopt;
+}
+
+// the refusal of a carry of object `held` to `point` (label `label`) where `seen` has another
+// object: a point takes one object, the cell does not set one down on another (rule 3); nullopt
+// when the point is free
+std::optional<scenarios::ActionResult> Occupied(const scenarios::Scenario& scenario,
+                                                const sim::GridObservation& seen, int held,
+                                                int point, const std::string& label) {
+  for (std::size_t o = 0; o < seen.objects.size(); ++o) {
+    if (static_cast<int>(o) != held && seen.objects[o] == point) {
+      return scenarios::ActionResult{scenarios::Outcome::kBlocked,
+                                     label + " is occupied by " + scenario.objects[o].name};
+    }
+  }
+  return std::nullopt;
+}
+
+// The result of a move by `robot` to `label` whose skill ended with `skill` when that is no
+// failure part way: nothing to grasp (the hand went back to rest, kMoved), or, when nothing
+// moved, a refusal (outside the safety zone or beyond reach: kInfeasible; no path: kBlocked).
+// nullopt for the rest (a success is the caller's; a lost grasp, a timeout or an instability
+// failed part way).
+std::optional<scenarios::ActionResult> UnfinishedMove(const sim::SkillResult& skill, bool moved,
+                                                      const std::string& robot,
+                                                      const std::string& label) {
+  switch (skill.outcome) {
+    case sim::SkillOutcome::kNothingToGrasp:
+      return scenarios::ActionResult{
+          scenarios::Outcome::kMoved,
+          robot + " found nothing to grasp at " + label + " and returned to rest"};
+    case sim::SkillOutcome::kOutsideSafetyZone:
+      if (moved) break;
+      return scenarios::ActionResult{scenarios::Outcome::kInfeasible,
+                                     label + " lies outside the safety zone of " + robot};
+    case sim::SkillOutcome::kIkFailed:
+      if (moved) break;
+      return scenarios::ActionResult{
+          scenarios::Outcome::kInfeasible,
+          label + " is beyond the reach of " + robot + " (" + skill.detail + ")"};
+    case sim::SkillOutcome::kNoPath:
+      if (moved) break;
+      return scenarios::ActionResult{
+          scenarios::Outcome::kBlocked,
+          label + " is blocked for " + robot + " (" + skill.detail + ")"};
+    case sim::SkillOutcome::kOk:
+    case sim::SkillOutcome::kGraspLost:
+    case sim::SkillOutcome::kTimeout:
+    case sim::SkillOutcome::kUnstable:
+      break;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::uint64_t MujocoWorld::NextSeed() { return scenarios::MixSeed(seed_, 1000 + skill_count_++); }
@@ -36,7 +110,7 @@ scenarios::ActionResult MujocoWorld::Apply(const scenarios::RobotAction& action)
   // (ApplyAction throws for an invalid action, before any name of it is needed)
   activity_ = valid ? scenarios::ActionName(scenario_, action) : std::string("an invalid action");
   const double started = simulation_->data().time;
-  const scenarios::ActionResult result = ApplyAction(action);
+  scenarios::ActionResult result = ApplyAction(action);
   // an action without motion is held still for a moment in the video
   if (video_running_ && simulation_->data().time == started) {
     SendVideoFrame(static_cast<int>(std::lround(options_.video_still_time * video_fps_)));
@@ -60,14 +134,8 @@ scenarios::ActionResult MujocoWorld::ApplyAction(const scenarios::RobotAction& a
   if (action.is_stop()) return {scenarios::Outcome::kNothing, "Stop: nothing moved"};
   const scenarios::GridPoint& point = scenario_.grid.points[action.point];
   const std::string label = scenarios::PointLabel(scenario_.grid, action.point);
-  if (!InsideZone(robot.safety_zone, point.xy[0], point.xy[1])) {
-    return {scenarios::Outcome::kInfeasible,
-            label + " lies outside the safety zone of " + robot.name};
-  }
-  const std::vector<std::vector<int>>& unreachable = scenario_.unmodelled.unreachable;
-  if (static_cast<std::size_t>(action.robot) < unreachable.size() &&
-      scenarios::Contains(unreachable[static_cast<std::size_t>(action.robot)], action.point)) {
-    return {scenarios::Outcome::kInfeasible, label + " is beyond the real reach of " + robot.name};
+  if (std::optional<scenarios::ActionResult> refused = RefusedByCell(scenario_, action, label)) {
+    return std::move(*refused);
   }
   const int r = robots_[action.robot].skill_index;
   const sim::WorldSnapshot snapshot = simulation_->Observe();
@@ -81,43 +149,16 @@ scenarios::ActionResult MujocoWorld::ApplyAction(const scenarios::RobotAction& a
   const bool carrying = holding || home_object >= 0;
   const int held = holding ? skills_->HeldObject(r) : home_object;
   if (carrying) {
-    // a point takes one object: the cell does not set one down on another (rule 3)
-    for (std::size_t o = 0; o < seen.objects.size(); ++o) {
-      if (static_cast<int>(o) != held && seen.objects[o] == action.point) {
-        return {scenarios::Outcome::kBlocked,
-                label + " is occupied by " + scenario_.objects[o].name};
-      }
+    if (std::optional<scenarios::ActionResult> occupied =
+            Occupied(scenario_, seen, held, action.point, label)) {
+      return std::move(*occupied);
     }
   }
   const std::string name = scenarios::ActionName(scenario_, action);
   if (home_object >= 0) {
-    // left at home: a centred object stays as it lies; a displaced one is picked up where it
-    // lies and placed again, centred (rule 3)
-    if (action.point == robot.home &&
-        !seen.objects_off_centre[static_cast<std::size_t>(home_object)]) {
-      return {scenarios::Outcome::kPlaced, robot.name + " leaves the object at its home " + label,
-              held};
-    }
-    // a carry that could not set the object down does not pick it up (no motion: rule 2)
-    const Eigen::Vector2d target(point.xy[0], point.xy[1]);
-    const sim::SkillResult check =
-        skills_->CheckPlace(r, target, scenarios::MixSeed(seed_, kCheckStream));
-    if (check.outcome == sim::SkillOutcome::kNoPath) {
-      return {scenarios::Outcome::kBlocked,
-              label + " is blocked for " + robot.name + " (" + check.detail + ")"};
-    }
-    if (check.outcome != sim::SkillOutcome::kOk) {
-      return {scenarios::Outcome::kInfeasible,
-              label + " is beyond the reach of " + robot.name + " (" + check.detail + ")"};
-    }
-    const sim::SkillResult pick = PickObject(r, snapshot, home_object, NextSeed());
-    last_skills_.push_back(pick);
-    CheckPhysics(name + " (picking the object up at home)");
-    if (pick.outcome != sim::SkillOutcome::kOk || !skills_->Holding(r)) {
-      return FailedPart(r, name,
-                        robot.name + " picking the object up at its home " +
-                            scenarios::PointLabel(scenario_.grid, robot.home),
-                        pick);
+    if (std::optional<scenarios::ActionResult> ended =
+            PickUpAtHome(r, action, snapshot, seen, home_object, name)) {
+      return std::move(*ended);
     }
   }
   const Eigen::Vector2d p_W(point.xy[0], point.xy[1]);
@@ -129,42 +170,58 @@ scenarios::ActionResult MujocoWorld::ApplyAction(const scenarios::RobotAction& a
                                      : skills_->Pick(r, p_W, NextSeed());
   last_skills_.push_back(skill);
   CheckPhysics(name);
-  const std::string verb = robot.name + (carrying ? " placing at " : " picking at ") + label;
-  const bool moved = skill.sim_time > 0.0 || home_object >= 0;
-  switch (skill.outcome) {
-    case sim::SkillOutcome::kOk:
-      return carrying ? scenarios::ActionResult{scenarios::Outcome::kPlaced,
-                                                robot.name + " placed the object at " + label, held}
-                      : scenarios::ActionResult{scenarios::Outcome::kGrasped,
-                                                robot.name + " grasped the object at " + label,
-                                                skills_->HeldObject(r)};
-    case sim::SkillOutcome::kNothingToGrasp:
-      return {scenarios::Outcome::kMoved,
-              robot.name + " found nothing to grasp at " + label + " and returned to rest"};
-    case sim::SkillOutcome::kOutsideSafetyZone:
-      if (!moved) {
-        return {scenarios::Outcome::kInfeasible,
-                label + " lies outside the safety zone of " + robot.name};
-      }
-      break;
-    case sim::SkillOutcome::kIkFailed:
-      if (!moved) {
-        return {scenarios::Outcome::kInfeasible,
-                label + " is beyond the reach of " + robot.name + " (" + skill.detail + ")"};
-      }
-      break;
-    case sim::SkillOutcome::kNoPath:
-      if (!moved) {
-        return {scenarios::Outcome::kBlocked,
-                label + " is blocked for " + robot.name + " (" + skill.detail + ")"};
-      }
-      break;
-    case sim::SkillOutcome::kGraspLost:
-    case sim::SkillOutcome::kTimeout:
-    case sim::SkillOutcome::kUnstable:
-      break;
+  if (skill.outcome == sim::SkillOutcome::kOk) {
+    return carrying ? scenarios::ActionResult{scenarios::Outcome::kPlaced,
+                                              robot.name + " placed the object at " + label, held}
+                    : scenarios::ActionResult{scenarios::Outcome::kGrasped,
+                                              robot.name + " grasped the object at " + label,
+                                              skills_->HeldObject(r)};
   }
-  return FailedPart(r, name, verb, skill);
+  const bool moved = skill.sim_time > 0.0 || home_object >= 0;
+  if (std::optional<scenarios::ActionResult> unfinished =
+          UnfinishedMove(skill, moved, robot.name, label)) {
+    return std::move(*unfinished);
+  }
+  return FailedPart(r, name, robot.name + (carrying ? " placing at " : " picking at ") + label,
+                    skill);
+}
+
+std::optional<scenarios::ActionResult> MujocoWorld::PickUpAtHome(
+    int r, const scenarios::RobotAction& action, const sim::WorldSnapshot& snapshot,
+    const sim::GridObservation& seen, int object, const std::string& name) {
+  const scenarios::Robot& robot = scenario_.robots[action.robot];
+  const scenarios::GridPoint& point = scenario_.grid.points[action.point];
+  const std::string label = scenarios::PointLabel(scenario_.grid, action.point);
+  // left at home: a centred object stays as it lies; a displaced one is picked up where it
+  // lies and placed again, centred (rule 3)
+  if (action.point == robot.home && !seen.objects_off_centre[static_cast<std::size_t>(object)]) {
+    return scenarios::ActionResult{scenarios::Outcome::kPlaced,
+                                   robot.name + " leaves the object at its home " + label, object};
+  }
+  // a carry that could not set the object down does not pick it up (no motion: rule 2)
+  const Eigen::Vector2d target(point.xy[0], point.xy[1]);
+  const sim::SkillResult check =
+      skills_->CheckPlace(r, target, scenarios::MixSeed(seed_, kCheckStream));
+  if (check.outcome == sim::SkillOutcome::kNoPath) {
+    return scenarios::ActionResult{
+        scenarios::Outcome::kBlocked,
+        label + " is blocked for " + robot.name + " (" + check.detail + ")"};
+  }
+  if (check.outcome != sim::SkillOutcome::kOk) {
+    return scenarios::ActionResult{
+        scenarios::Outcome::kInfeasible,
+        label + " is beyond the reach of " + robot.name + " (" + check.detail + ")"};
+  }
+  const sim::SkillResult pick = PickObject(r, snapshot, object, NextSeed());
+  last_skills_.push_back(pick);
+  CheckPhysics(name + " (picking the object up at home)");
+  if (pick.outcome != sim::SkillOutcome::kOk || !skills_->Holding(r)) {
+    return FailedPart(r, name,
+                      robot.name + " picking the object up at its home " +
+                          scenarios::PointLabel(scenario_.grid, robot.home),
+                      pick);
+  }
+  return std::nullopt;
 }
 
 scenarios::ActionResult MujocoWorld::FailedPart(int r, const std::string& name,
