@@ -6,6 +6,7 @@ ecaif_add_test(ecaif_scenarios_tests
     optimal_agent_test.cc
     planning_horizon_test.cc
     detected_layout_test.cc
+    scenario_errors_test.cc
     scenario_test.cc
     unmodelled_test.cc
   LIBS ecaif_scenarios ecaif_worlds ecaif_io)
