@@ -19,5 +19,5 @@ ecaif_add_test(ecaif_camera_world_test SOURCES camera_world_test.cc LIBS ecaif_w
 # paper_cell.h: assembled from the scenario as the MuJoCo world assembles it)
 ecaif_add_test(ecaif_skills_test SOURCES skills_test.cc LIBS ecaif_worlds LABELS sim)
 ecaif_add_test(ecaif_gripper_2f140_test SOURCES gripper_2f140_test.cc LIBS ecaif_worlds LABELS sim)
-ecaif_add_test(ecaif_camera_observer_test SOURCES camera_observer_test.cc LIBS ecaif_worlds
-  LABELS sim)
+ecaif_add_test(ecaif_camera_observer_test SOURCES camera_image_test.cc camera_observer_test.cc
+  LIBS ecaif_worlds LABELS sim)
