@@ -27,13 +27,8 @@ ALLOWED = {
     # split pending along their seams (each a next step of the rooms' issue)
     "bench/output/derived_outputs.cc",
     "bench/output/figures.cc",
-    "scenarios/model_builder.cc",
-    "scenarios/scenario.h",
-    "scenarios/scenario_settings.cc",
     "sim/cell.cc",
     "sim/skills.cc",
-    "tests/scenarios/scenario_test.cc",
-    "tests/worlds/camera_observer_test.cc",
 }
 
 
