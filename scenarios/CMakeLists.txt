@@ -14,6 +14,7 @@ add_library(ecaif_scenarios
   scenario_agent.cc
   scenario_cases.cc
   scenario_cell.cc
+  scenario_lookups.cc
   scenario_robots.cc
   scenario_settings.cc
   scenario_yaml.cc
