@@ -26,62 +26,64 @@ struct BadCase {
   const char* message;  // the expected what(), exactly
 };
 
+// Tiny() with one line replaced, and the error it gives, one per kind of problem
+constexpr BadCase kBadCases[] = {
+    {"  tolerance: 0.03", "  tolerance: abc",
+     "t.yaml:4:14: expected a number for grid.tolerance, found 'abc'"},
+    {"  tolerance: 0.03", "  tolerance: .nan",
+     "t.yaml:4:14: expected a finite number for grid.tolerance, found '.nan'"},
+    {"  tolerance: 0.03", "  tolerance: .inf",
+     "t.yaml:4:14: expected a finite number for grid.tolerance, found '.inf'"},
+    {"  tolerance: 0.03", "  tolerance: 0.03\n  colour: red",
+     "t.yaml:5:3: expected one of table_z, tolerance, recovery_radius, table, points in grid, "
+     "found unknown key "
+     "'colour'"},
+    {"{name: C, xy: [2, 0]}", "{name: B, xy: [2, 0]}",
+     "t.yaml:8:14: expected a unique point name or alias, found 'B' again"},
+    {"{name: C, xy: [2, 0]}", "{name: Hb, xy: [2, 0]}",
+     "t.yaml:8:14: expected a unique point name or alias, found 'Hb' again"},
+    {"reach: [B, A]", "reach: [B, Q]",
+     "t.yaml:12:16: expected a grid point (A, B/Hb, C) for robots[0].reach[1], found 'Q'"},
+    {"reach: [B, A]", "reach: []",
+     "t.yaml:12:12: expected a non-empty list of grid points for robots[0].reach, found an empty "
+     "list"},
+    {"reach: [B, A]", "reach: [B, C]",
+     "t.yaml:11:11: expected the home point of R1 in its reach set, found A outside it"},
+    {"reach: [B, A]", "reach: [B, A, B]",
+     "t.yaml:12:19: expected each point once in robots[0].reach, found B twice"},
+    {"keep_out: {R1: [B]}", "keep_out: {R3: [B]}",
+     "t.yaml:20:44: expected a robot name (R1, R2) in robots[1].postures[1].keep_out, found "
+     "'R3'"},
+    {"keep_out: {R1: [B]}", "keep_out: {R2: [B]}",
+     "t.yaml:20:44: expected another robot in robots[1].postures[1].keep_out, found the robot "
+     "itself ('R2')"},
+    {"    posture: away", "    posture: asleep",
+     "t.yaml:21:14: expected a posture of R2 (away, toward) for robots[1].posture, found "
+     "'asleep'"},
+    {"{at: 2, set_posture", "{at: 5, set_posture",
+     "t.yaml:28:14: expected every event of K1 at a timestep in [1, T-1] = [1, 4], found an "
+     "event at 5"},
+    {"{at: 2, set_posture", "{at: 0, set_posture",
+     "t.yaml:28:14: expected an integer in [1, 1073741824] for cases[0].events[0].at, found '0'"},
+    {"posture: toward}}", "posture: sideways}}",
+     "t.yaml:28:51: expected a posture of R2 for cases[0].events[0].set_posture.posture, found "
+     "'sideways'"},
+    {"{robot: R2,", "{robot: R9,",
+     "t.yaml:28:38: expected a robot name for cases[0].events[0].set_posture.robot, found 'R9'"},
+    {"    T: 5", "    T: 5.5", "t.yaml:29:8: expected an integer for cases[0].T, found '5.5'"},
+    {"    T: 5", "    T: [5]", "t.yaml:29:8: expected an integer for cases[0].T, found a list"},
+    {"    target: C", "    target: C\n    target: A",
+     "t.yaml:27:5: expected each key once in cases[0], found 'target' twice"},
+    {"    success_tolerance: 0.02\n", "",
+     "t.yaml:25:5: expected key 'success_tolerance' in cases[0], found none"},
+    {"format: ecaif-scenario/1", "format: ecaif-scenario/2",
+     "t.yaml:1:9: expected format ecaif-scenario/1, found 'ecaif-scenario/2'"},
+    {"name: tiny", "name: [tiny",
+     "t.yaml:3:5: expected valid YAML, found a syntax error: end of sequence flow not found"},
+};
+
 TEST(ScenarioTest, ErrorsNameFileLineColumnExpectedAndFound) {
-  const std::vector<BadCase> cases = {
-      {"  tolerance: 0.03", "  tolerance: abc",
-       "t.yaml:4:14: expected a number for grid.tolerance, found 'abc'"},
-      {"  tolerance: 0.03", "  tolerance: .nan",
-       "t.yaml:4:14: expected a finite number for grid.tolerance, found '.nan'"},
-      {"  tolerance: 0.03", "  tolerance: .inf",
-       "t.yaml:4:14: expected a finite number for grid.tolerance, found '.inf'"},
-      {"  tolerance: 0.03", "  tolerance: 0.03\n  colour: red",
-       "t.yaml:5:3: expected one of table_z, tolerance, recovery_radius, table, points in grid, "
-       "found unknown key "
-       "'colour'"},
-      {"{name: C, xy: [2, 0]}", "{name: B, xy: [2, 0]}",
-       "t.yaml:8:14: expected a unique point name or alias, found 'B' again"},
-      {"{name: C, xy: [2, 0]}", "{name: Hb, xy: [2, 0]}",
-       "t.yaml:8:14: expected a unique point name or alias, found 'Hb' again"},
-      {"reach: [B, A]", "reach: [B, Q]",
-       "t.yaml:12:16: expected a grid point (A, B/Hb, C) for robots[0].reach[1], found 'Q'"},
-      {"reach: [B, A]", "reach: []",
-       "t.yaml:12:12: expected a non-empty list of grid points for robots[0].reach, found an empty "
-       "list"},
-      {"reach: [B, A]", "reach: [B, C]",
-       "t.yaml:11:11: expected the home point of R1 in its reach set, found A outside it"},
-      {"reach: [B, A]", "reach: [B, A, B]",
-       "t.yaml:12:19: expected each point once in robots[0].reach, found B twice"},
-      {"keep_out: {R1: [B]}", "keep_out: {R3: [B]}",
-       "t.yaml:20:44: expected a robot name (R1, R2) in robots[1].postures[1].keep_out, found "
-       "'R3'"},
-      {"keep_out: {R1: [B]}", "keep_out: {R2: [B]}",
-       "t.yaml:20:44: expected another robot in robots[1].postures[1].keep_out, found the robot "
-       "itself ('R2')"},
-      {"    posture: away", "    posture: asleep",
-       "t.yaml:21:14: expected a posture of R2 (away, toward) for robots[1].posture, found "
-       "'asleep'"},
-      {"{at: 2, set_posture", "{at: 5, set_posture",
-       "t.yaml:28:14: expected every event of K1 at a timestep in [1, T-1] = [1, 4], found an "
-       "event at 5"},
-      {"{at: 2, set_posture", "{at: 0, set_posture",
-       "t.yaml:28:14: expected an integer in [1, 1073741824] for cases[0].events[0].at, found '0'"},
-      {"posture: toward}}", "posture: sideways}}",
-       "t.yaml:28:51: expected a posture of R2 for cases[0].events[0].set_posture.posture, found "
-       "'sideways'"},
-      {"{robot: R2,", "{robot: R9,",
-       "t.yaml:28:38: expected a robot name for cases[0].events[0].set_posture.robot, found 'R9'"},
-      {"    T: 5", "    T: 5.5", "t.yaml:29:8: expected an integer for cases[0].T, found '5.5'"},
-      {"    T: 5", "    T: [5]", "t.yaml:29:8: expected an integer for cases[0].T, found a list"},
-      {"    target: C", "    target: C\n    target: A",
-       "t.yaml:27:5: expected each key once in cases[0], found 'target' twice"},
-      {"    success_tolerance: 0.02\n", "",
-       "t.yaml:25:5: expected key 'success_tolerance' in cases[0], found none"},
-      {"format: ecaif-scenario/1", "format: ecaif-scenario/2",
-       "t.yaml:1:9: expected format ecaif-scenario/1, found 'ecaif-scenario/2'"},
-      {"name: tiny", "name: [tiny",
-       "t.yaml:3:5: expected valid YAML, found a syntax error: end of sequence flow not found"},
-  };
-  for (const BadCase& c : cases) {
+  for (const BadCase& c : kBadCases) {
     EXPECT_EQ(ErrorOf(Replace(Tiny(), c.from, c.to)), c.message) << c.to;
   }
 }
