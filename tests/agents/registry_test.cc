@@ -11,6 +11,7 @@ namespace {
 
 std::vector<std::string> Texts(const std::vector<AgentSpec>& specs) {
   std::vector<std::string> texts;
+  texts.reserve(specs.size());
   for (const AgentSpec& s : specs) texts.push_back(AgentSpecText(s));
   return texts;
 }

@@ -231,7 +231,7 @@ class FaultyWorld final : public World {
         before.hands[static_cast<std::size_t>(action.robot)] != action.point) {
       return {Outcome::kMoved, "found nothing to grasp"};
     }
-    const ActionResult result = inner_.Apply(action);
+    ActionResult result = inner_.Apply(action);
     if (applied == displace_after) displaced = true;
     return result;
   }

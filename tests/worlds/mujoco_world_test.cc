@@ -24,7 +24,7 @@ class MujocoWorldTest : public sim::MujocoTest {
   int P(const char* name) const { return scenarios::FindPoint(scenario_.grid, name); }
   int R(const char* name) const { return scenarios::FindRobot(scenario_, name); }
   scenarios::ActionResult Move(MujocoWorld& world, const char* robot, const char* point) {
-    const scenarios::ActionResult result = world.Apply({R(robot), P(point)});
+    scenarios::ActionResult result = world.Apply({R(robot), P(point)});
     for (const sim::SkillResult& skill : world.last_skills()) {
       sim_seconds_ += skill.sim_time;
     }
