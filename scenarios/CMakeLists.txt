@@ -5,12 +5,16 @@ add_library(ecaif_scenarios
   episode_runner.cc
   model_agent.cc
   model_builder.cc
+  model_options.cc
+  model_transitions.cc
   observation_model.cc
   optimal_agent.cc
   rules.cc
   scenario.cc
+  scenario_agent.cc
   scenario_cases.cc
   scenario_cell.cc
+  scenario_lookups.cc
   scenario_robots.cc
   scenario_settings.cc
   scenario_yaml.cc
