@@ -17,11 +17,20 @@ read back from it as dense arrays on first access. Sophisticated inference takes
 1.0.2's arguments (``sophisticated``, ``si_*``, ``H``, ``ii_*``; core/sophisticated.h).
 """
 
+import inspect
 import warnings
 
 import numpy as np
 
 from . import _ecaif
+from ._arguments import (ACTION_SELECTIONS, MODEL_FILE_ARGUMENTS, PLANNERS, POLICY_LIST_LIMIT,
+                         SAMPLING_MODES, SOPHISTICATED_PLANNERS, arrays, check_choice,
+                         check_inference_algo, check_policies, check_sophisticated,
+                         checked_num_controls, control_factors, core_planner, initial_prior,
+                         list_or_none, obj_array, observation_indices, optional_obj_array,
+                         policy_prior, preferences, transitions, unsupported)
+# DENSE_RETURN_LIMIT and POLICY_LIST_LIMIT stay readable as ecaif.agent's, as before the split
+from ._learning import DENSE_RETURN_LIMIT, Learning  # noqa: F401
 
 # pymdp's VANILLA defaults, which its Agent uses whatever inference_params says.
 _VANILLA_PARAMS = {"num_iter": 10, "dF": 1.0, "dF_tol": 0.001}
@@ -35,55 +44,14 @@ _VANILLA_PARAMS = {"num_iter": 10, "dF": 1.0, "dF_tol": 0.001}
 # max_policies buys that time back.
 DEFAULT_MAX_POLICIES = 10_000_000
 
-# update_A and update_B return the new concentrations (as pymdp does) when the dense array has at
-# most this many entries, else None: the paper's 3375-state B would take 1.8 GB per call. The
-# attributes pA and pB are always there, built on first access.
-DENSE_RETURN_LIMIT = 10_000_000
-
-# The planner names of the ``planner`` keyword: the classic ones, and the two sophisticated ones
-# (pymdp.legacy's search, which ``sophisticated=True`` selects, and the in-depth search).
-_PLANNERS = ("tree", "enumerate", "si_pymdp", "si")
-_SOPHISTICATED_PLANNERS = ("si_pymdp", "si")
-
-# The ``policies`` and ``E`` attributes, lists of one entry per policy, are built (on first use)
-# up to this many policies: the core's own bound on enumerating policies.
-POLICY_LIST_LIMIT = 10_000_000
-
-
-def _obj_array(arrays):
-    """Returns a 1-D numpy object array holding `arrays` (pymdp's utils.obj_array layout)."""
-    out = np.empty(len(arrays), dtype=object)
-    for i, a in enumerate(arrays):
-        out[i] = a
-    return out
-
-
-def _arrays(value, name):
-    """Returns the per-modality (or per-factor) float64 arrays of `value`.
-
-    `value` is a numpy object array (pymdp's utils.obj_array), a list or tuple of arrays, or a
-    single numeric ndarray, which stands for one modality or factor (as pymdp accepts it).
-    Raises ValueError naming `name` when an entry is not numeric.
-    """
-    if isinstance(value, np.ndarray) and value.dtype != object:
-        entries = [value]
-    elif isinstance(value, (np.ndarray, list, tuple)):
-        entries = list(value)
-    else:
-        raise ValueError(f"{name}: expected a numpy object array, a list of arrays or an "
-                         f"ndarray, found {type(value).__name__}")
-    out = []
-    for i, entry in enumerate(entries):
-        try:
-            out.append(np.ascontiguousarray(entry, dtype=np.float64))
-        except (TypeError, ValueError) as error:
-            raise ValueError(f"{name}[{i}]: expected a numeric array ({error})") from None
-    return out
-
-
-def _unsupported(name, why):
-    """Returns the ValueError for an argument the core does not support."""
-    return ValueError(f"{name}: {why} (not supported by ecaif.Agent; see docs/python.md)")
+# The settings __init__ stores as attributes, as pymdp stores them (Agent._set_settings), and
+# the sophisticated-inference ones (Agent._set_sophisticated).
+_SETTINGS = ("gamma", "alpha", "use_utility", "use_states_info_gain", "use_param_info_gain",
+             "action_selection", "sampling_mode", "planner", "modalities_to_learn", "lr_pA",
+             "factors_to_learn", "lr_pB", "lr_pD")
+_SOPHISTICATED_SETTINGS = ("si_horizon", "si_policy_prune_threshold",
+                           "si_state_prune_threshold", "si_prune_penalty", "si_window",
+                           "si_reference")
 
 
 def _draw(probabilities):
@@ -99,7 +67,7 @@ def _softmax(x):
     return e / e.sum()
 
 
-class Agent:
+class Agent(Learning):
     """An active-inference agent with pymdp 0.0.7.1's Agent interface, on ecaif's core.
 
     Arguments are pymdp's (see its documentation for their meaning). Supported: A, B, C, D, E,
@@ -132,175 +100,179 @@ class Agent:
     get them, as pymdp would).
     """
 
-    def __init__(
-        self,
-        A,
-        B,
-        C=None,
-        D=None,
-        E=None,
-        pA=None,
-        pB=None,
-        pD=None,
-        num_controls=None,
-        policy_len=1,
-        inference_horizon=1,
-        control_fac_idx=None,
-        policies=None,
-        gamma=16.0,
-        alpha=16.0,
-        use_utility=True,
-        use_states_info_gain=True,
-        use_param_info_gain=False,
-        action_selection="deterministic",
-        sampling_mode="marginal",
-        inference_algo="VANILLA",
-        inference_params=None,
-        modalities_to_learn="all",
-        lr_pA=1.0,
-        factors_to_learn="all",
-        lr_pB=1.0,
-        lr_pD=1.0,
-        use_BMA=True,
-        policy_sep_prior=False,
-        save_belief_hist=False,
-        *,
-        H=None,
-        sophisticated=False,
-        si_horizon=3,
-        si_policy_prune_threshold=1 / 16,
-        si_state_prune_threshold=1 / 16,
-        si_prune_penalty=512,
-        ii_depth=10,
-        ii_threshold=1 / 16,
-        planner="tree",
-        si_window=16.0,
-        si_reference=False,
-        components=None,
-        max_policies=DEFAULT_MAX_POLICIES,
-    ):
+    def __init__(self, A, B, C=None, D=None, E=None, pA=None, pB=None, pD=None,
+                 num_controls=None, policy_len=1, inference_horizon=1, control_fac_idx=None,
+                 policies=None, gamma=16.0, alpha=16.0, use_utility=True,
+                 use_states_info_gain=True, use_param_info_gain=False,
+                 action_selection="deterministic", sampling_mode="marginal",
+                 inference_algo="VANILLA", inference_params=None, modalities_to_learn="all",
+                 lr_pA=1.0, factors_to_learn="all", lr_pB=1.0, lr_pD=1.0, use_BMA=True,
+                 policy_sep_prior=False, save_belief_hist=False, *, H=None, sophisticated=False,
+                 si_horizon=3, si_policy_prune_threshold=1 / 16, si_state_prune_threshold=1 / 16,
+                 si_prune_penalty=512, ii_depth=10, ii_threshold=1 / 16, planner="tree",
+                 si_window=16.0, si_reference=False, components=None,
+                 max_policies=DEFAULT_MAX_POLICIES):
         # what the core does not do
-        if inference_algo not in (None, "VANILLA"):
-            raise _unsupported("inference_algo", f"{inference_algo!r}; only 'VANILLA' is")
-        _check_choice("action_selection", action_selection, ("deterministic", "stochastic"))
-        _check_choice("sampling_mode", sampling_mode, ("marginal", "full"))
-        _check_choice("planner", planner, _PLANNERS)
-        self._core_planner = _core_planner(planner, sophisticated, policy_len, policies)
+        check_inference_algo(inference_algo)
+        check_choice("action_selection", action_selection, ACTION_SELECTIONS)
+        check_choice("sampling_mode", sampling_mode, SAMPLING_MODES)
+        check_choice("planner", planner, PLANNERS)
+        self._core_planner = core_planner(planner, sophisticated, policy_len, policies)
 
         # the model, as pymdp's attributes
-        A = _obj_array(_arrays(A, "A"))
-        B = _obj_array(_arrays(B, "B"))
-        for f, b in enumerate(B):
-            if b.ndim != 3:
-                raise ValueError(f"B[{f}]: expected [num_states, num_states, num_controls], "
-                                 f"found shape {b.shape}")
-        self.num_obs = [int(a.shape[0]) for a in A]
-        self.num_modalities = len(self.num_obs)
-        self.num_states = [int(b.shape[0]) for b in B]
-        self.num_factors = len(self.num_states)
-        b_controls = [int(b.shape[2]) for b in B]
-        if num_controls is not None and list(num_controls) != b_controls:
-            raise _unsupported("num_controls", f"{list(num_controls)} differs from B's "
-                               f"{b_controls}")
-        self.num_controls = b_controls
-        if control_fac_idx is None:
-            control_fac_idx = [f for f, n in enumerate(self.num_controls) if n > 1]
-        else:
-            control_fac_idx = [int(f) for f in control_fac_idx]
-            for f in control_fac_idx:
-                if not 0 <= f < self.num_factors or self.num_controls[f] < 2:
-                    raise ValueError(f"control_fac_idx: factor {f} is not a factor with more "
-                                     f"than one control (num_controls {self.num_controls})")
-        self.control_fac_idx = control_fac_idx
-
-        if C is None:
-            self.C = _obj_array([np.zeros(n) for n in self.num_obs])
-        else:
-            self.C = _obj_array(_arrays(C, "C"))
-            for m, c in enumerate(self.C):
-                if c.ndim != 1:
-                    raise _unsupported(f"C[{m}]", f"time-dependent preferences (shape "
-                                       f"{c.shape}); give one vector per modality")
-        pA = None if pA is None else _obj_array(_arrays(pA, "pA"))
-        pB = None if pB is None else _obj_array(_arrays(pB, "pB"))
-        self.pD = None if pD is None else _obj_array(_arrays(pD, "pD"))
-        if D is not None:
-            self.D = _obj_array(_arrays(D, "D"))
-        elif self.pD is not None:
-            self.D = _obj_array([d / d.sum(axis=0) for d in self.pD])
-        else:
-            self.D = _obj_array([np.full(n, 1.0 / n) for n in self.num_states])
+        A = obj_array(arrays(A, "A"))
+        B = transitions(B)
+        self._set_sizes([int(a.shape[0]) for a in A], [int(b.shape[0]) for b in B],
+                        checked_num_controls(num_controls, [int(b.shape[2]) for b in B]),
+                        control_fac_idx)
+        self.C = preferences(C, self.num_obs)
+        pA = optional_obj_array(pA, "pA")
+        pB = optional_obj_array(pB, "pB")
+        self.pD = optional_obj_array(pD, "pD")
+        self.D = initial_prior(D, self.pD, self.num_states)
 
         # the policies: pymdp's construct_policies order, of the given list's horizon if any
         self.policy_len = policy_len
-        self._horizon = int(policy_len)
-        self._max_policies = int(max_policies)
-        self._policies = None
+        horizon, max_policies = int(policy_len), int(max_policies)
         if policies is not None:
-            self._horizon = _check_policies(policies, self.num_controls)
-            self._policies = list(policies)
-        self.num_policies = _ecaif.num_policies(self.num_controls, self._horizon)
-
-        self._E = None
-        E_core = None
-        if E is not None:
-            self._E = np.asarray(E, dtype=np.float64)
-            if self._E.ndim != 1 or self._E.size != self.num_policies:
-                raise ValueError(f"E: expected one entry per policy ({self.num_policies}), "
-                                 f"found shape {self._E.shape}")
-            if np.any(self._E <= 0):
-                raise _unsupported("E", "a prior with entries <= 0")
-            if np.any(self._E != self._E[0]):
-                E_core = self._E  # a uniform E changes nothing
-                if self.num_policies > self._max_policies:
-                    raise ValueError(f"E: a non-uniform prior needs G of every policy, and "
-                                     f"{self.num_policies} policies exceed max_policies "
-                                     f"({self._max_policies})")
+            horizon = check_policies(policies, self.num_controls)
+            policies = list(policies)
+        self._set_policies(horizon, max_policies, policies)
+        self._E, E_core = policy_prior(E, self.num_policies, self._max_policies)
 
         self._model = _ecaif.Model(list(A), list(B), list(self.C), list(self.D), E_core,
-                                   components, pA=_list_or_none(pA), pB=_list_or_none(pB),
-                                   pD=_list_or_none(self.pD))
+                                   components, pA=list_or_none(pA), pB=list_or_none(pB),
+                                   pD=list_or_none(self.pD))
         self._C_used = [np.array(c) for c in self.C]
         # the dense A, B, pA, pB as given, until learning changes them
         self._dense = {"A": A, "B": B, "pA": pA, "pB": pB}
 
         # sophisticated inference and inductive planning (pymdp.legacy's H, I)
-        self._set_sophisticated(sophisticated, si_horizon, si_policy_prune_threshold,
-                                si_state_prune_threshold, si_prune_penalty, si_window,
-                                si_reference)
-        self.H = None if H is None else _obj_array(_arrays(H, "H"))
-        self.I = None
-        if self.H is not None:
-            if self._core_planner not in _SOPHISTICATED_PLANNERS:
-                raise _unsupported("H", "inductive planning with the classic planners; it "
-                                   "needs sophisticated=True or planner='si'")
-            self.I = _obj_array(_ecaif.backwards_induction(self._model, list(self.H),
-                                                           float(ii_threshold), int(ii_depth)))
+        self._set_sophisticated(si_horizon, si_policy_prune_threshold, si_state_prune_threshold,
+                                si_prune_penalty, si_window, si_reference)
+        self._set_inductive(H, ii_threshold, ii_depth)
 
         # the other settings, stored as pymdp stores them
-        self.gamma = gamma
-        self.alpha = alpha
-        self.use_utility = use_utility
-        self.use_states_info_gain = use_states_info_gain
-        self.use_param_info_gain = use_param_info_gain
-        self.action_selection = action_selection
-        self.sampling_mode = sampling_mode
-        self.planner = planner
-        self.modalities_to_learn = modalities_to_learn
-        self.lr_pA = lr_pA
-        self.factors_to_learn = factors_to_learn
-        self.lr_pB = lr_pB
-        self.lr_pD = lr_pD
-        self._learning_indices()  # checks the selections now, as ValueError
+        self._set_settings(gamma=gamma, alpha=alpha, use_utility=use_utility,
+                           use_states_info_gain=use_states_info_gain,
+                           use_param_info_gain=use_param_info_gain,
+                           action_selection=action_selection, sampling_mode=sampling_mode,
+                           planner=planner, modalities_to_learn=modalities_to_learn,
+                           lr_pA=lr_pA, factors_to_learn=factors_to_learn, lr_pB=lr_pB,
+                           lr_pD=lr_pD)
         self.edge_handling_params = {"use_BMA": use_BMA, "policy_sep_prior": policy_sep_prior}
         if policy_sep_prior and use_BMA:
             warnings.warn("policy_sep_prior=True turns use_BMA off (both are inert for "
                           "VANILLA inference)")
             self.edge_handling_params["use_BMA"] = False
+        # pymdp sets the horizon to 1 when inference_algo is None, else keeps it
+        self._start(1 if inference_algo is None else inference_horizon, save_belief_hist)
+
+    @classmethod
+    def from_model_file(cls, path, **overrides):
+        """Returns an Agent on the model of a model file (docs/model-files.md) with the file's
+        agent options, `overrides` (Agent arguments) taking precedence, and the file's steps
+        (a list of dicts: obs and the reference results the file holds). The model is read
+        sparse (the model file's reader, with its layout stated or found), so a model whose
+        dense B would take gigabytes costs what its nonzeros cost; A and B are then None."""
+        model, arguments, steps = _ecaif.load_model_file(str(path))
+        arguments.update(overrides)
+        agent = cls.__new__(cls)
+        agent._init_from_model(model, arguments)
+        return agent, steps
+
+    def _init_from_model(self, model, arguments):
+        """Sets the attributes of __init__ for an already built core model, from `arguments`
+        (MODEL_FILE_ARGUMENTS; the others take __init__'s defaults)."""
+        unknown = set(arguments) - MODEL_FILE_ARGUMENTS
+        if unknown:
+            raise ValueError(f"from_model_file: unsupported arguments {sorted(unknown)}")
+        given = {**_INIT_DEFAULTS, **arguments}
+        check_choice("action_selection", given["action_selection"], ACTION_SELECTIONS)
+        check_choice("planner", given["planner"], PLANNERS)
+        self.policy_len = int(given["policy_len"])
+        self._core_planner = core_planner(given["planner"], given["sophisticated"],
+                                          self.policy_len, None)
+        self._model = model
+        # A, B, pA and pB are read from the core (dense) on first access
+        self._dense = {}
+        self._set_sizes(list(model.num_obs), list(model.num_states), list(model.num_controls),
+                        None)
+        self._set_policies(self.policy_len, int(given["max_policies"]), None)
+        self._E = None
+        self._set_settings(**{name: given[name] for name in _SETTINGS})
+        self._set_sophisticated(*(given[name] for name in _SOPHISTICATED_SETTINGS))
+        self.H = None
+        self.I = None if given.get("I") is None else obj_array(given["I"])
+        self.pD = None if model.pD is None else obj_array(model.pD)
+        self.edge_handling_params = {"use_BMA": True, "policy_sep_prior": False}
+        self._start(1, False)
+        # D from the model file, as the first prior, and C, as the preferences
+        self.D = obj_array(model.D)
+        self.C = obj_array(model.C)
+        self._C_used = [np.array(c) for c in self.C]
+
+    # --- the parts of construction ---
+
+    def _set_sizes(self, num_obs, num_states, num_controls, control_fac_idx):
+        """Stores the model's sizes as pymdp's attributes (lists of ints) and the controllable
+        factors (control_fac_idx, None: every factor with more than one control; checked)."""
+        self.num_obs = num_obs
+        self.num_modalities = len(num_obs)
+        self.num_states = num_states
+        self.num_factors = len(num_states)
+        self.num_controls = num_controls
+        self.control_fac_idx = control_factors(control_fac_idx, num_controls)
+
+    def _set_policies(self, horizon, max_policies, policies):
+        """Stores the planning horizon (steps), the max_policies bound, the given policy list
+        (None: built on first use) and the number of policies of that horizon."""
+        self._horizon = horizon
+        self._max_policies = max_policies
+        self._policies = policies
+        self.num_policies = _ecaif.num_policies(self.num_controls, self._horizon)
+
+    def _set_settings(self, **settings):
+        """Stores every setting of _SETTINGS (each a keyword of `settings`) as an attribute,
+        as pymdp stores them, and checks the learning selections and rates (ValueError)."""
+        for name in _SETTINGS:
+            setattr(self, name, settings[name])
+        self._learning_indices()
+
+    def _set_sophisticated(self, si_horizon, si_policy_prune_threshold,
+                           si_state_prune_threshold, si_prune_penalty, si_window, si_reference):
+        """Stores the sophisticated-inference settings, as pymdp.legacy's attributes, checked:
+        raises ValueError naming a horizon < 1, a threshold outside [0, 1], a negative penalty
+        or a window < 1."""
+        check_sophisticated(si_horizon, si_policy_prune_threshold, si_state_prune_threshold,
+                            si_prune_penalty, si_window)
+        self.sophisticated = self._core_planner in SOPHISTICATED_PLANNERS
+        self.si_horizon = si_horizon
+        self.si_policy_prune_threshold = si_policy_prune_threshold
+        self.si_state_prune_threshold = si_state_prune_threshold
+        self.si_prune_penalty = si_prune_penalty
+        self.si_window = si_window
+        self.si_reference = bool(si_reference)
+
+    def _set_inductive(self, H, ii_threshold, ii_depth):
+        """Stores the goal prior H (None: no inductive planning) and the inductive prior I the
+        core computes from it; raises ValueError naming H with a classic planner."""
+        self.H = None if H is None else obj_array(arrays(H, "H"))
+        self.I = None
+        if self.H is not None:
+            if self._core_planner not in SOPHISTICATED_PLANNERS:
+                raise unsupported("H", "inductive planning with the classic planners; it "
+                                  "needs sophisticated=True or planner='si'")
+            self.I = obj_array(_ecaif.backwards_induction(self._model, list(self.H),
+                                                          float(ii_threshold), int(ii_depth)))
+
+    def _start(self, inference_horizon, save_belief_hist):
+        """Sets the inference attributes (VANILLA, pymdp's parameters, `inference_horizon`),
+        the belief histories when `save_belief_hist`, and the state before the first step:
+        no q_pi, G or action, qs uniform at time 0."""
         self.inference_algo = "VANILLA"
         self.inference_params = dict(_VANILLA_PARAMS)
-        # pymdp sets the horizon to 1 when inference_algo is None, else keeps it
-        self.inference_horizon = 1 if inference_algo is None else inference_horizon
+        self.inference_horizon = inference_horizon
         if save_belief_hist:
             self.qs_hist = []
             self.q_pi_hist = []
@@ -311,59 +283,6 @@ class Agent:
         self.reset()
         self.action = None
         self.prev_actions = None
-
-    # --- the model, read back from the core after learning ---
-
-    @property
-    def A(self):
-        """The likelihood, an object array of [num_obs, num_states...] float64 arrays: as given,
-        or norm(pA) after learning (read from the core on first access after an update)."""
-        return self._dense_array("A")
-
-    @A.setter
-    def A(self, value):
-        raise _unsupported("A", "changing the model after construction; make a new Agent")
-
-    @property
-    def B(self):
-        """The transitions, an object array of [n, n, num_controls] float64 arrays: as given, or
-        norm(pB) after learning (read from the core on first access after an update)."""
-        return self._dense_array("B")
-
-    @B.setter
-    def B(self, value):
-        raise _unsupported("B", "changing the model after construction; make a new Agent")
-
-    @property
-    def pA(self):
-        """The Dirichlet concentrations of A (shaped like A), or None when A is not learned."""
-        return self._dense_array("pA")
-
-    @pA.setter
-    def pA(self, value):
-        raise _unsupported("pA", "changing the concentrations after construction")
-
-    @property
-    def pB(self):
-        """The Dirichlet concentrations of B (shaped like B), or None when B is not learned."""
-        return self._dense_array("pB")
-
-    @pB.setter
-    def pB(self, value):
-        raise _unsupported("pB", "changing the concentrations after construction")
-
-    def _dense_array(self, name):
-        """Returns the object array of `name` (A, B, pA or pB): the cached one, else the core
-        model's, converted to dense arrays (None for concentrations the model has not)."""
-        if name not in self._dense:
-            arrays = getattr(self._model, name)
-            self._dense[name] = None if arrays is None else _obj_array(arrays)
-        return self._dense[name]
-
-    def _learned(self, *names):
-        """Forgets the cached dense arrays of `names`, which an update has changed."""
-        for name in names:
-            self._dense.pop(name, None)
 
     # --- attributes built on demand (pymdp builds them eagerly) ---
 
@@ -403,7 +322,7 @@ class Agent:
         prior is B under the last action applied to that qs (pymdp's behaviour). Returns qs."""
         self.curr_timestep = 0
         if init_qs is None:
-            self.qs = _obj_array([np.full(n, 1.0 / n) for n in self.num_states])
+            self.qs = obj_array([np.full(n, 1.0 / n) for n in self.num_states])
         else:
             self.qs = init_qs
         return self.qs
@@ -422,14 +341,14 @@ class Agent:
         factor) given `observation`, one int per modality (None: not observed), under the
         prior D at the first step, else B under the last action applied to the last qs."""
         if distr_obs:
-            raise _unsupported("distr_obs", "distributional observations")
-        obs = _observation(observation, self.num_modalities)
+            raise unsupported("distr_obs", "distributional observations")
+        obs = observation_indices(observation, self.num_modalities)
         if self.action is not None:
             prior = _ecaif.predict_states(self._model, list(self.qs),
                                           [int(a) for a in np.asarray(self.action).ravel()])
         else:
             prior = list(self.D)
-        qs = _obj_array(_ecaif.infer_states(self._model, obs, prior,
+        qs = obj_array(_ecaif.infer_states(self._model, obs, prior,
                                             _VANILLA_PARAMS["num_iter"],
                                             _VANILLA_PARAMS["dF_tol"]))
         if hasattr(self, "qs_hist"):
@@ -457,7 +376,7 @@ class Agent:
             q_pi, G = result["q_pi"], result["G"]
         else:
             q_pi, G = None, None
-        self.action_marginals = _obj_array(result["action_marginals"])
+        self.action_marginals = obj_array(result["action_marginals"])
         if hasattr(self, "q_pi_hist"):
             self.q_pi_hist.append(q_pi)
             if len(self.q_pi_hist) > self.inference_horizon:
@@ -471,7 +390,7 @@ class Agent:
         action marginals (sampling_mode "marginal") or from q_pi ("full"): the argmax (first
         index on ties) or a draw from numpy's global RNG at precision alpha. Sets `action` and
         advances the time."""
-        _check_choice("action_selection", self.action_selection, ("deterministic", "stochastic"))
+        check_choice("action_selection", self.action_selection, ACTION_SELECTIONS)
         if self.action_marginals is None:
             raise ValueError("sample_action: call infer_policies first")
         if self.sampling_mode == "full":
@@ -482,120 +401,11 @@ class Agent:
         self.step_time()
         return action
 
-    def update_A(self, obs):
-        """pymdp's update_A: for every modality to learn, pA[m] += lr_pA * onehot(obs[m]) x qs
-        (the posterior just inferred) where A[m] > 0, then A = norm(pA). Returns the new pA (an
-        object array; None when it has more than DENSE_RETURN_LIMIT entries, see the pA
-        attribute). Raises ValueError without pA, or on a bad observation."""
-        if not self._model.has_pA:
-            raise ValueError("update_A: the agent has no pA (pass pA to learn A)")
-        obs = _observation(obs, self.num_modalities)
-        modalities, _ = self._learning_indices()
-        self._model.learn_A(obs, _arrays(self.qs, "qs"), float(self.lr_pA), modalities)
-        self._learned("A", "pA")
-        return self._returned("pA")
-
-    def update_B(self, qs_prev):
-        """pymdp's update_B: for every factor to learn, with u the last action's control,
-        pB[f][:, :, u] += lr_pB * outer(qs[f], qs_prev[f]) where B[f][:, :, u] > 0, then
-        B = norm(pB). Call it after infer_states and before sample_action, as pymdp needs.
-        Returns the new pB (None above DENSE_RETURN_LIMIT entries). Raises ValueError without
-        pB, before the first action, or on a bad qs_prev."""
-        if not self._model.has_pB:
-            raise ValueError("update_B: the agent has no pB (pass pB to learn B)")
-        if self.action is None:
-            raise ValueError("update_B: no action yet (the update learns the transition under "
-                             "the last action)")
-        _, factors = self._learning_indices()
-        action = [int(a) for a in np.asarray(self.action).ravel()]
-        self._model.learn_B(_arrays(self.qs, "qs"), _arrays(qs_prev, "qs_prev"), action,
-                            float(self.lr_pB), factors)
-        self._learned("B", "pB")
-        return self._returned("pB")
-
-    def update_D(self, qs_t0=None):
-        """pymdp's update_D: for every factor to learn, pD[f] += lr_pD * qs_t0[f] where
-        pD[f] > 0, then D = norm(pD) for every factor. qs_t0 None takes qs_hist[0] (with
-        save_belief_hist). Returns the new pD. Raises ValueError without pD or qs_t0."""
-        if self.pD is None:
-            raise ValueError("update_D: the agent has no pD (pass pD to learn D)")
-        if qs_t0 is None:
-            if not getattr(self, "qs_hist", None):
-                raise ValueError("update_D: qs_t0 must be passed, or save_belief_hist set and "
-                                 "a belief inferred")
-            qs_t0 = self.qs_hist[0]
-        _, factors = self._learning_indices()
-        self._model.learn_D(_arrays(qs_t0, "qs_t0"), float(self.lr_pD), factors)
-        self.pD = _obj_array(self._model.pD)
-        self.D = _obj_array(self._model.D)
-        return self.pD
-
     # --- helpers ---
-
-    def _returned(self, name):
-        """Returns the concentrations `name` (pA or pB) as update_A / update_B return them: the
-        object array, or None when it has more than DENSE_RETURN_LIMIT entries."""
-        joint = int(np.prod(self.num_states))
-        if name == "pA":
-            entries = sum(n * joint for n in self.num_obs)
-        else:
-            entries = sum(n * n * u for n, u in zip(self.num_states, self.num_controls))
-        if entries > DENSE_RETURN_LIMIT:
-            return None
-        return self._dense_array(name)
-
-    def _learning_indices(self):
-        """Returns (modalities, factors) to learn, None standing for "all"; raises ValueError
-        naming modalities_to_learn or factors_to_learn when one is neither "all" nor a list of
-        valid indices, and naming a rate that is not finite and >= 0."""
-        out = []
-        for name, count in (("modalities_to_learn", self.num_modalities),
-                            ("factors_to_learn", self.num_factors)):
-            value = getattr(self, name)
-            if isinstance(value, str) and value == "all":
-                out.append(None)
-                continue
-            try:
-                indices = [int(i) for i in value]
-            except (TypeError, ValueError):
-                raise ValueError(f"{name}: expected 'all' or a list of indices, found "
-                                 f"{value!r}") from None
-            if any(not 0 <= i < count for i in indices):
-                raise ValueError(f"{name}: expected indices in 0..{count - 1}, found {indices}")
-            out.append(indices)
-        for name in ("lr_pA", "lr_pB", "lr_pD"):
-            rate = getattr(self, name)
-            if not (np.isfinite(rate) and rate >= 0):
-                raise ValueError(f"{name}: expected a finite rate >= 0, found {rate!r}")
-        return out[0], out[1]
-
-    def _set_sophisticated(self, sophisticated, si_horizon, si_policy_prune_threshold,
-                           si_state_prune_threshold, si_prune_penalty, si_window, si_reference):
-        """Stores the sophisticated-inference settings, as pymdp.legacy's attributes, checked:
-        raises ValueError naming a horizon < 1, a threshold outside [0, 1], a negative penalty
-        or a window < 1."""
-        self.sophisticated = self._core_planner in _SOPHISTICATED_PLANNERS
-        if int(si_horizon) != si_horizon or si_horizon < 1:
-            raise ValueError(f"si_horizon: expected an int >= 1, found {si_horizon!r}")
-        for name, value in (("si_policy_prune_threshold", si_policy_prune_threshold),
-                            ("si_state_prune_threshold", si_state_prune_threshold)):
-            if not 0 <= value <= 1:
-                raise ValueError(f"{name}: expected a value in [0, 1], found {value!r}")
-        if not (np.isfinite(si_prune_penalty) and si_prune_penalty >= 0):
-            raise ValueError(f"si_prune_penalty: expected a finite value >= 0, found "
-                             f"{si_prune_penalty!r}")
-        if not si_window >= 1:
-            raise ValueError(f"si_window: expected a value >= 1, found {si_window!r}")
-        self.si_horizon = si_horizon
-        self.si_policy_prune_threshold = si_policy_prune_threshold
-        self.si_state_prune_threshold = si_state_prune_threshold
-        self.si_prune_penalty = si_prune_penalty
-        self.si_window = si_window
-        self.si_reference = bool(si_reference)
 
     def _sync_preferences(self):
         """Gives the core model the C of the attribute when it changed since the last call."""
-        current = _arrays(self.C, "C")
+        current = arrays(self.C, "C")
         if len(current) == len(self._C_used) and all(
                 c.shape == u.shape and np.array_equal(c, u)
                 for c, u in zip(current, self._C_used)):
@@ -628,156 +438,8 @@ class Agent:
             index = _draw(_softmax(np.log(self.q_pi + 1e-16) * self.alpha))
         return np.asarray(self.policies[index][0, :], dtype=np.float64)
 
-    @classmethod
-    def from_model_file(cls, path, **overrides):
-        """Returns an Agent on the model of a model file (docs/model-files.md) with the file's
-        agent options, `overrides` (Agent arguments) taking precedence, and the file's steps
-        (a list of dicts: obs and the reference results the file holds). The model is read
-        sparse (the model file's reader, with its layout stated or found), so a model whose
-        dense B would take gigabytes costs what its nonzeros cost; A and B are then None."""
-        model, arguments, steps = _ecaif.load_model_file(str(path))
-        arguments.update(overrides)
-        agent = cls.__new__(cls)
-        agent._init_from_model(model, arguments)
-        return agent, steps
 
-    def _init_from_model(self, model, arguments):
-        """Sets the attributes of __init__ for an already built core model."""
-        unknown = set(arguments) - {"policy_len", "gamma", "alpha", "use_utility",
-                                    "use_states_info_gain", "use_param_info_gain",
-                                    "action_selection", "sampling_mode", "planner",
-                                    "max_policies", "lr_pA", "lr_pB", "lr_pD",
-                                    "modalities_to_learn", "factors_to_learn", "sophisticated",
-                                    "si_horizon", "si_policy_prune_threshold",
-                                    "si_state_prune_threshold", "si_prune_penalty",
-                                    "si_window", "si_reference", "I"}
-        if unknown:
-            raise ValueError(f"from_model_file: unsupported arguments {sorted(unknown)}")
-        _check_choice("action_selection", arguments.get("action_selection", "deterministic"),
-                      ("deterministic", "stochastic"))
-        self.planner = arguments.get("planner", "tree")
-        _check_choice("planner", self.planner, _PLANNERS)
-        self.policy_len = int(arguments.get("policy_len", 1))
-        self._core_planner = _core_planner(self.planner, arguments.get("sophisticated", False),
-                                           self.policy_len, None)
-        self._model = model
-        # A, B, pA and pB are read from the core (dense) on first access
-        self._dense = {}
-        self.num_obs = list(model.num_obs)
-        self.num_modalities = len(self.num_obs)
-        self.num_states = list(model.num_states)
-        self.num_factors = len(self.num_states)
-        self.num_controls = list(model.num_controls)
-        self.control_fac_idx = [f for f, n in enumerate(self.num_controls) if n > 1]
-        self._horizon = self.policy_len
-        self._max_policies = int(arguments.get("max_policies", DEFAULT_MAX_POLICIES))
-        self._policies = None
-        self._E = None
-        self.num_policies = _ecaif.num_policies(self.num_controls, self._horizon)
-        self.gamma = arguments.get("gamma", 16.0)
-        self.alpha = arguments.get("alpha", 16.0)
-        self.use_utility = arguments.get("use_utility", True)
-        self.use_states_info_gain = arguments.get("use_states_info_gain", True)
-        self.use_param_info_gain = arguments.get("use_param_info_gain", False)
-        self.action_selection = arguments.get("action_selection", "deterministic")
-        self.sampling_mode = arguments.get("sampling_mode", "marginal")
-        self.modalities_to_learn = arguments.get("modalities_to_learn", "all")
-        self.factors_to_learn = arguments.get("factors_to_learn", "all")
-        self.lr_pA = arguments.get("lr_pA", 1.0)
-        self.lr_pB = arguments.get("lr_pB", 1.0)
-        self.lr_pD = arguments.get("lr_pD", 1.0)
-        self._learning_indices()
-        self._set_sophisticated(arguments.get("sophisticated", False),
-                                arguments.get("si_horizon", 3),
-                                arguments.get("si_policy_prune_threshold", 1 / 16),
-                                arguments.get("si_state_prune_threshold", 1 / 16),
-                                arguments.get("si_prune_penalty", 512),
-                                arguments.get("si_window", 16.0),
-                                arguments.get("si_reference", False))
-        self.H = None
-        self.I = None if arguments.get("I") is None else _obj_array(arguments["I"])
-        self.pD = None if model.pD is None else _obj_array(model.pD)
-        self.edge_handling_params = {"use_BMA": True, "policy_sep_prior": False}
-        self.inference_algo = "VANILLA"
-        self.inference_params = dict(_VANILLA_PARAMS)
-        self.inference_horizon = 1
-        self.prev_obs = []
-        self.q_pi = None
-        self.G = None
-        self.action_marginals = None
-        self.reset()
-        self.action = None
-        self.prev_actions = None
-        # D from the model file, as the first prior, and C, as the preferences
-        self.D = _obj_array(model.D)
-        self.C = _obj_array(model.C)
-        self._C_used = [np.array(c) for c in self.C]
-
-
-def _list_or_none(arrays):
-    """Returns list(arrays), or None for None."""
-    return None if arrays is None else list(arrays)
-
-
-def _core_planner(planner, sophisticated, policy_len, policies):
-    """Returns the core's planner name of the Agent's planner and sophisticated arguments:
-    sophisticated=True with a classic planner selects pymdp.legacy's search ("si_pymdp").
-    Raises ValueError when a sophisticated planner meets a policy_len (or policies) other
-    than 1, as pymdp.legacy asserts."""
-    kind = planner
-    if sophisticated and planner in ("tree", "enumerate"):
-        kind = "si_pymdp"
-    if kind in _SOPHISTICATED_PLANNERS:
-        horizon = policy_len
-        if policies is not None and len(policies) > 0:
-            horizon = int(np.shape(policies[0])[0])
-        if horizon != 1:
-            raise ValueError(f"policy_len: sophisticated inference needs 1 (its depth is "
-                             f"si_horizon), found {horizon}")
-    return kind
-
-
-def _check_choice(name, value, choices):
-    """Raises ValueError naming `name` unless `value` is one of `choices`."""
-    if value not in choices:
-        raise _unsupported(name, f"{value!r}; expected one of {', '.join(map(repr, choices))}")
-
-
-def _observation(observation, num_modalities):
-    """Returns `observation` as a list of one int (or None) per modality; a single int stands
-    for a one-modality observation."""
-    if isinstance(observation, (int, np.integer)):
-        observation = [observation]
-    obs = []
-    for m, o in enumerate(tuple(observation)):
-        if o is None:
-            obs.append(None)
-        elif isinstance(o, (int, np.integer)) or (isinstance(o, float) and o.is_integer()):
-            obs.append(int(o))
-        else:
-            raise ValueError(f"observation[{m}]: expected an int index, found {o!r}")
-    if len(obs) != num_modalities:
-        raise ValueError(f"observation: expected {num_modalities} entries (one per modality), "
-                         f"found {len(obs)}")
-    return obs
-
-
-def _check_policies(policies, num_controls):
-    """Returns the horizon of `policies` when they are every policy of that horizon in
-    construct_policies order; raises ValueError naming `policies` otherwise."""
-    policies = list(policies)
-    if not policies:
-        raise ValueError("policies: expected at least one policy")
-    first = np.asarray(policies[0])
-    if first.ndim != 2 or first.shape[1] != len(num_controls):
-        raise ValueError(f"policies: expected (policy_len, {len(num_controls)}) arrays, found "
-                         f"shape {first.shape}")
-    horizon = int(first.shape[0])
-    expected = _ecaif.construct_policies(num_controls, horizon, POLICY_LIST_LIMIT)
-    same = len(expected) == len(policies) and all(
-        np.shape(p) == e.shape and np.array_equal(np.asarray(p), e)
-        for p, e in zip(policies, expected))
-    if not same:
-        raise _unsupported("policies", "a custom policy list; the core plans over every "
-                           "policy of the horizon, in construct_policies order")
-    return horizon
+# __init__'s defaults, which a model file's agent takes for the arguments it does not set.
+_INIT_DEFAULTS = {name: parameter.default
+                  for name, parameter in inspect.signature(Agent.__init__).parameters.items()
+                  if parameter.default is not inspect.Parameter.empty}

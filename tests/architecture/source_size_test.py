@@ -22,8 +22,6 @@ SUFFIXES = (".h", ".cc", ".py")
 # Files still over the limit while their rooms are split in other branches; each goes when its
 # split is merged. Empty this list, do not extend it.
 ALLOWED = {
-    # split pending: ecaif.Agent's argument checks apart from the class, its API unchanged
-    "python/ecaif/agent.py",
     # split pending along their seams (each a next step of the rooms' issue)
     "bench/output/derived_outputs.cc",
     "bench/output/figures.cc",
