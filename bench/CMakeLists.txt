@@ -6,6 +6,7 @@
 add_library(ecaif_bench_output
   output/batch_report.cc
   output/build_info.cc
+  output/charts.cc
   output/comparison.cc
   output/console_reporter.cc
   output/csv.cc
@@ -13,6 +14,7 @@ add_library(ecaif_bench_output
   output/csv_table.cc
   output/derived_outputs.cc
   output/expectations.cc
+  output/figure_canvas.cc
   output/figures.cc
   output/files_reporter.cc
   output/frames.cc

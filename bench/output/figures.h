@@ -3,7 +3,8 @@
 // PNG figures of a run, drawn with cairo: object-placement heatmaps over the grid (the paper's
 // Fig. 6 and 8), action traces (Fig. 5 and 7) and a success-rate chart with intervals.
 // Every writer draws to memory and writes the file atomically; it throws std::runtime_error
-// naming the file when it cannot be written.
+// naming the file when it cannot be written. The heatmaps, confusion matrices and traces are
+// drawn in figures.cc, the charts in charts.cc, both with the pieces of figure_canvas.h.
 
 #include <filesystem>
 #include <string>

@@ -24,7 +24,6 @@ SUFFIXES = (".h", ".cc", ".py")
 ALLOWED = {
     # split pending along their seams (each a next step of the rooms' issue)
     "bench/output/derived_outputs.cc",
-    "bench/output/figures.cc",
     "scenarios/model_builder.cc",
     "scenarios/scenario.h",
     "scenarios/scenario_settings.cc",
