@@ -13,6 +13,7 @@ add_library(ecaif_bench_output
   output/csv_schema.cc
   output/csv_table.cc
   output/derived_outputs.cc
+  output/episode_groups.cc
   output/expectations.cc
   output/figure_canvas.cc
   output/figures.cc

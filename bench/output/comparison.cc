@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <sstream>
@@ -96,15 +97,13 @@ std::pair<std::string, std::string> ParseAgents(const std::string& text) {
 
 std::vector<ComparisonLine> CompareAgents(const CsvTable& episodes, const std::string& agent_a,
                                           const std::string& agent_b) {
-  const bool has_condition = episodes.HasColumn("condition");
-  const std::size_t condition_column = has_condition ? episodes.Column("condition") : 0;
+  const std::optional<std::size_t> condition_column = episodes.OptionalColumn("condition");
   const std::size_t case_column = episodes.Column("case");
   const std::size_t agent_column = episodes.Column("agent");
   const std::size_t seed_column = episodes.Column("seed");
   const std::size_t success_column = episodes.Column("success");
   const std::size_t failed_column = episodes.Column("failed");
-  const bool has_trial = episodes.HasColumn("trial");
-  const std::size_t trial_column = has_trial ? episodes.Column("trial") : 0;
+  const std::optional<std::size_t> trial_column = episodes.OptionalColumn("trial");
 
   // the episodes grouped by condition x case (x trial), in the order of their first rows
   std::vector<CaseEpisodes> groups;
@@ -112,14 +111,14 @@ std::vector<ComparisonLine> CompareAgents(const CsvTable& episodes, const std::s
   std::set<std::string> agents;
   for (std::size_t r = 0; r < episodes.rows.size(); ++r) {
     const std::string condition =
-        has_condition ? episodes.Name(r, condition_column) : std::string("default");
+        condition_column ? episodes.Name(r, *condition_column) : std::string("default");
     const std::string& case_name = episodes.Name(r, case_column);
     const std::string& agent = episodes.Name(r, agent_column);
     const std::uint64_t seed = episodes.Unsigned(r, seed_column, "a seed (an integer >= 0)");
     const Outcome outcome{episodes.Flag(r, success_column), episodes.Flag(r, failed_column), r + 2};
     agents.insert(agent);
     const int trial =
-        has_trial ? static_cast<int>(episodes.Integer(r, trial_column, 1, INT32_MAX)) : 0;
+        trial_column ? static_cast<int>(episodes.Integer(r, *trial_column, 1, INT32_MAX)) : 0;
     const auto key = std::make_tuple(condition, case_name, trial);
     auto found = group_of.find(key);
     if (found == group_of.end()) {
@@ -132,7 +131,7 @@ std::vector<ComparisonLine> CompareAgents(const CsvTable& episodes, const std::s
       throw CsvError(episodes.source + ": line " + std::to_string(r + 2) + ": the episode of " +
                      condition + " / " + case_name + " / " + agent + " / seed " +
                      std::to_string(seed) +
-                     (has_trial ? " / trial " + std::to_string(trial) : std::string()) +
+                     (trial_column ? " / trial " + std::to_string(trial) : std::string()) +
                      " is already on line " + std::to_string(it->second.line) +
                      ", expected each episode once");
     }

@@ -33,15 +33,18 @@ void OnRecord(int /*terminator*/, void* collector) {
 }  // namespace
 
 std::size_t CsvTable::Column(const std::string& name) const {
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    if (header[i] == name) return i;
-  }
-  throw CsvError(source + ": no column '" + name + "' in the header");
+  const std::optional<std::size_t> column = OptionalColumn(name);
+  if (!column) throw CsvError(source + ": no column '" + name + "' in the header");
+  return *column;
 }
 
-bool CsvTable::HasColumn(const std::string& name) const {
-  return std::find(header.begin(), header.end(), name) != header.end();
+std::optional<std::size_t> CsvTable::OptionalColumn(const std::string& name) const {
+  const auto found = std::find(header.begin(), header.end(), name);
+  if (found == header.end()) return std::nullopt;
+  return static_cast<std::size_t>(found - header.begin());
 }
+
+bool CsvTable::HasColumn(const std::string& name) const { return OptionalColumn(name).has_value(); }
 
 std::string CsvTable::Place(std::size_t row) const {
   return source + ": line " + std::to_string(row + 2);

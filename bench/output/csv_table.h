@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,6 +30,10 @@ struct CsvTable {
   // Returns the index of the column named `name`; throws CsvError naming the file and the
   // column when there is none.
   std::size_t Column(const std::string& name) const;
+
+  // Returns the index of the column named `name`, or std::nullopt when the header has none:
+  // for the columns that files of older runs may lack (condition, trial, failure_cause).
+  std::optional<std::size_t> OptionalColumn(const std::string& name) const;
 
   // True when the header has a column named `name` (files of older runs may lack one).
   bool HasColumn(const std::string& name) const;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -146,14 +147,13 @@ std::vector<SuccessBand> LoadExpectations(const std::filesystem::path& path) {
 std::vector<CheckLine> CheckSuccessRates(const CsvTable& summary,
                                          const std::vector<SuccessBand>& bands,
                                          const std::string& condition) {
-  const bool has_condition = summary.HasColumn("condition");
-  const std::size_t condition_column = has_condition ? summary.Column("condition") : 0;
+  const std::optional<std::size_t> condition_column = summary.OptionalColumn("condition");
   const std::size_t case_column = summary.Column("case");
   const std::size_t agent_column = summary.Column("agent");
   const std::size_t runs_column = summary.Column("runs");
   const std::size_t successes_column = summary.Column("successes");
-  const bool has_trial = summary.HasColumn("trial");
-  const std::size_t trial_column = has_trial ? summary.Column("trial") : 0;
+  const std::optional<std::size_t> trial_column = summary.OptionalColumn("trial");
+  const bool has_trial = trial_column.has_value();
   std::vector<CheckLine> lines;
   for (const SuccessBand& band : bands) {
     const std::size_t first_line = lines.size();
@@ -162,11 +162,11 @@ std::vector<CheckLine> CheckSuccessRates(const CsvTable& summary,
     for (std::size_t r = 0; r < summary.rows.size(); ++r) {
       if (summary.rows[r][case_column] != band.case_name ||
           summary.rows[r][agent_column] != band.agent ||
-          (has_condition && summary.rows[r][condition_column] != condition))
+          (condition_column && summary.rows[r][*condition_column] != condition))
         continue;
       if (has_trial) {
         // one line per trial the band applies to
-        line.trial = static_cast<int>(summary.Integer(r, trial_column, 1, INT32_MAX));
+        line.trial = static_cast<int>(summary.Integer(r, *trial_column, 1, INT32_MAX));
         if (line.trial < band.from_trial) continue;
       }
       line.runs = static_cast<int>(summary.Integer(r, runs_column, 0, INT32_MAX));

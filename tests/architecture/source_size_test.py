@@ -23,7 +23,6 @@ SUFFIXES = (".h", ".cc", ".py")
 # split is merged. Empty this list, do not extend it.
 ALLOWED = {
     # split pending along their seams (each a next step of the rooms' issue)
-    "bench/output/derived_outputs.cc",
     "scenarios/model_builder.cc",
     "scenarios/scenario.h",
     "scenarios/scenario_settings.cc",

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
 
 namespace ecaif::bench {
@@ -41,6 +42,21 @@ TEST(CsvTableTest, TypedCellsReadWhatTheyName) {
   EXPECT_EQ(kTable.Text(1, 0), "");
   EXPECT_TRUE(kTable.HasColumn("seed"));
   EXPECT_FALSE(kTable.HasColumn("trial"));
+}
+
+TEST(CsvTableTest, AnOptionalColumnIsItsIndexOrNoneWhereColumnWouldThrow) {
+  EXPECT_EQ(kTable.OptionalColumn("name"), std::optional<std::size_t>(0));
+  EXPECT_EQ(kTable.OptionalColumn("seed"), std::optional<std::size_t>(4));
+  EXPECT_EQ(kTable.OptionalColumn("seed"), kTable.Column("seed"));
+  EXPECT_EQ(kTable.OptionalColumn("trial"), std::nullopt);
+  EXPECT_EQ(kTable.OptionalColumn("Seed"), std::nullopt);  // names are case-sensitive
+  EXPECT_EQ(ErrorOf([] { kTable.Column("trial"); }),
+            "runs/episodes.csv: no column 'trial' in the header");
+  // a repeated name is found at its first column, by both
+  const CsvTable twice = ParseCsv("a,b,a\n1,2,3\n", "twice.csv");
+  EXPECT_EQ(twice.OptionalColumn("a"), std::optional<std::size_t>(0));
+  EXPECT_EQ(twice.Column("a"), 0U);
+  EXPECT_EQ(ParseCsv("a\n", "one.csv").OptionalColumn("b"), std::nullopt);
 }
 
 TEST(CsvTableTest, EveryBadCellFailsNamingFileLineColumnTextAndWhatWasExpected) {
