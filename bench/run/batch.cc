@@ -259,6 +259,86 @@ Delivery RunListedEpisode(const BatchPlan& plan, std::size_t i, Worlds& owned,
   return delivery;
 }
 
+// the results the workers leave for delivery, one slot per episode of the canonical list, and
+// what the workers share: the next sequence of trials to take and the flag that stops them
+struct Slots {
+  Slots(std::size_t total, std::size_t first_sequence) : slots(total), next(first_sequence) {}
+
+  // leaves the delivery of episode `i` and wakes the delivering thread
+  void Put(std::size_t i, Delivery delivery) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      slots[i] = std::move(delivery);
+    }
+    finished.notify_one();
+  }
+
+  // waits for the delivery of episode `i` and takes it out of its slot
+  Delivery Take(std::size_t i) {
+    std::unique_lock<std::mutex> lock(mutex);
+    finished.wait(lock, [&] { return slots[i].has_value(); });
+    Delivery delivery = std::move(*slots[i]);
+    slots[i].reset();
+    return delivery;
+  }
+
+  std::vector<std::optional<Delivery>> slots;
+  std::mutex mutex;
+  std::condition_variable finished;
+  std::atomic<std::size_t> next;
+  std::atomic<bool> stop{false};
+};
+
+// one worker: takes whole sequences of trials until none is left or it is stopped, and leaves
+// each episode's delivery in its slot. A sequence that an interrupted run left half delivered
+// runs again from its first trial (its agent must learn again), and only the trials not yet
+// delivered are kept; after a trial that failed, the sequence's later trials are skipped rows.
+void RunWorker(const BatchPlan& plan, Slots& slots, Worlds owned) {
+  const auto trials = static_cast<std::size_t>(plan.request.trials);
+  const std::size_t sequences = plan.info.episodes.size() / trials;
+  const std::size_t first = plan.request.resume_done;
+  // the worker's agents live and end in its thread (a process agent's process with them)
+  WorkerAgents agents;
+  while (!slots.stop) {
+    const std::size_t sequence = slots.next++;
+    if (sequence >= sequences) break;
+    bool failed = false;
+    for (std::size_t i = sequence * trials; i < (sequence + 1) * trials && !slots.stop; ++i) {
+      Delivery delivery = failed ? Delivery{SkippedTrial(plan.info, i), std::nullopt}
+                                 : RunListedEpisode(plan, i, owned, agents);
+      failed = failed || !delivery.report.error.empty();
+      if (i < first) continue;
+      slots.Put(i, std::move(delivery));
+    }
+  }
+}
+
+// hands the episodes from `first` on to the reporters in canonical order, each when its slot
+// is filled whatever finished before it, and writes the progress line to `progress` (unless
+// nullptr) at most ten times a second and always for the last episode; returns the counts
+BatchTotals DeliverInOrder(Slots& slots, std::size_t first, const std::vector<Reporter*>& reporters,
+                           std::ostream* progress, Clock::time_point start) {
+  const std::size_t total = slots.slots.size();
+  BatchTotals totals;
+  Clock::time_point last_progress = start;
+  for (std::size_t i = first; i < total; ++i) {
+    const Delivery delivery = slots.Take(i);
+    const EpisodeReport& report = delivery.report;
+    ++totals.episodes;
+    if (!report.error.empty()) ++totals.failed;
+    if (delivery.frames) {
+      for (Reporter* r : reporters) r->Frames(*delivery.frames);
+    }
+    for (Reporter* r : reporters) r->Episode(report);
+    const Clock::time_point now = Clock::now();
+    if (progress != nullptr && (i + 1 == total || now - last_progress >= kProgressInterval)) {
+      WriteProgress(*progress, i + 1 - first, total - first, Seconds(now - start));
+      last_progress = now;
+    }
+  }
+  return totals;
+}
+
 }  // namespace
 
 BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& reporters,
@@ -275,72 +355,22 @@ BatchTotals RunBatch(const BatchRequest& request, const std::vector<Reporter*>& 
   for (Reporter* r : reporters) r->Begin(info);
 
   // the workers take episodes in canonical order and leave each result in its slot
-  const std::size_t total = info.episodes.size();
-  std::vector<std::optional<Delivery>> slots(total);
-  std::mutex mutex;
-  std::mutex build_mutex;
-  std::condition_variable finished;
   const std::size_t first = request.resume_done;
-  // the workers take whole sequences of trials; a sequence that an interrupted run left half
-  // delivered runs again from its first trial (its agent must learn again), and only the trials
-  // not yet delivered are kept
-  const auto trials = static_cast<std::size_t>(request.trials);
-  const std::size_t sequences = total / trials;
-  std::atomic<std::size_t> next{first / trials};
-  std::atomic<bool> stop{false};
+  Slots slots(info.episodes.size(), first / static_cast<std::size_t>(request.trials));
+  std::mutex build_mutex;
   const BatchPlan plan{request, info, plans, world_of, reporters, build_mutex};
-  auto work = [&](Worlds owned) {
-    // the worker's agents live and end in its thread (a process agent's process with them)
-    WorkerAgents agents;
-    while (!stop) {
-      const std::size_t sequence = next++;
-      if (sequence >= sequences) break;
-      bool failed = false;
-      for (std::size_t i = sequence * trials; i < (sequence + 1) * trials && !stop; ++i) {
-        Delivery delivery = failed ? Delivery{SkippedTrial(info, i), std::nullopt}
-                                   : RunListedEpisode(plan, i, owned, agents);
-        failed = failed || !delivery.report.error.empty();
-        if (i < first) continue;
-        {
-          std::lock_guard<std::mutex> lock(mutex);
-          slots[i] = std::move(delivery);
-        }
-        finished.notify_one();
-      }
-    }
-  };
   std::vector<std::thread> threads;
   threads.reserve(worlds.size());
-  for (Worlds& w : worlds) threads.emplace_back(work, std::move(w));
+  for (Worlds& w : worlds) {
+    threads.emplace_back(
+        [&plan, &slots](Worlds owned) { RunWorker(plan, slots, std::move(owned)); }, std::move(w));
+  }
 
-  // delivery in canonical order: wait for the next slot, whatever finished before it
   BatchTotals totals;
-  Clock::time_point last_progress = start;
   try {
-    for (std::size_t i = first; i < total; ++i) {
-      Delivery delivery;
-      {
-        std::unique_lock<std::mutex> lock(mutex);
-        finished.wait(lock, [&] { return slots[i].has_value(); });
-        delivery = std::move(*slots[i]);
-        slots[i].reset();
-      }
-      const EpisodeReport& report = delivery.report;
-      ++totals.episodes;
-      if (!report.error.empty()) ++totals.failed;
-      if (delivery.frames) {
-        for (Reporter* r : reporters) r->Frames(*delivery.frames);
-      }
-      for (Reporter* r : reporters) r->Episode(report);
-      // the progress line, at most ten times a second and always for the last episode
-      const Clock::time_point now = Clock::now();
-      if (progress != nullptr && (i + 1 == total || now - last_progress >= kProgressInterval)) {
-        WriteProgress(*progress, i + 1 - first, total - first, Seconds(now - start));
-        last_progress = now;
-      }
-    }
+    totals = DeliverInOrder(slots, first, reporters, progress, start);
   } catch (...) {
-    stop = true;
+    slots.stop = true;
     for (std::thread& t : threads) t.join();
     throw;
   }

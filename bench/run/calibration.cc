@@ -15,8 +15,8 @@
 #include "bench/output/output_files.h"
 #include "bench/run/reach_check.h"
 #include "scenarios/episode_runner.h"
-#include "worlds/mujoco_world.h"
 #include "scenarios/observation_model.h"
+#include "worlds/mujoco_world.h"
 
 namespace ecaif::bench {
 namespace {
@@ -117,6 +117,7 @@ void Tally(const std::vector<Sample>& samples, std::size_t points, EpisodeTally*
   };
   for (std::size_t o = 0; o < objects; ++o) {
     std::vector<int> holders;
+    holders.reserve(samples.size());
     for (const Sample& s : samples) holders.push_back(s.holders[o]);
     const std::vector<CalibrationPhase> phases = ObservationPhases(holders);
     for (std::size_t i = 0; i < samples.size(); ++i) {
@@ -165,7 +166,10 @@ std::vector<CalibrationPhase> ObservationPhases(const std::vector<int>& holders)
   return phases;
 }
 
-CalibrationResult RunCalibration(const CalibrationRequest& request, std::ostream* progress) {
+namespace {
+
+// throws std::invalid_argument naming --seeds or --threads when one is < 1
+void CheckCalibrationRequest(const CalibrationRequest& request) {
   if (request.seeds < 1) {
     throw std::invalid_argument("--seeds: expected an integer >= 1, found " +
                                 std::to_string(request.seeds));
@@ -174,46 +178,64 @@ CalibrationResult RunCalibration(const CalibrationRequest& request, std::ostream
     throw std::invalid_argument("--threads: expected an integer >= 1, found " +
                                 std::to_string(request.threads));
   }
-  std::vector<std::string> overrides = request.overrides;
-  overrides.emplace_back("observer.kind=camera");
-  CalibrationResult result;
-  result.scenario = scenarios::LoadScenario(request.scenario_path, overrides);
-  scenarios::Scenario& scenario = result.scenario;
-  ResolveAutoReach(&scenario);
-  std::vector<scenarios::Case> cases;
-  if (request.cases.empty()) {
-    cases = scenario.cases;
-  } else {
-    for (const std::string& name : request.cases) cases.push_back(FindCase(scenario, name));
-  }
+}
+
+// the plan of the agent that plays the episodes (--agent) for `cases`; throws
+// std::invalid_argument naming --agent when it does not read
+std::unique_ptr<agents::AgentPlan> CalibrationAgentPlan(const CalibrationRequest& request,
+                                                        const scenarios::Scenario& scenario,
+                                                        const std::vector<scenarios::Case>& cases) {
   agents::AgentSpec spec;
   try {
     spec = agents::ParseAgentSpec(request.agent);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("--agent: ") + e.what());
   }
-  const std::unique_ptr<agents::AgentPlan> plan =
-      agents::MakeAgentPlan(spec, scenario, cases, agents::ProcessAgentOptions{});
-  const std::uint64_t first_seed = request.first_seed.value_or(scenario.seed);
-  const std::size_t points = scenario.grid.points.size();
+  return agents::MakeAgentPlan(spec, scenario, cases, agents::ProcessAgentOptions{});
+}
 
-  // the episodes: cases in order, seeds ascending
-  const std::size_t total = cases.size() * static_cast<std::size_t>(request.seeds);
-  std::vector<EpisodeTally> tallies(total);
+// the episodes of a calibration (cases in order, seeds ascending: episode e is case
+// e / seeds, seed first_seed + e % seeds) and their tallies, which the workers fill, each
+// taking the next episode not yet taken
+struct CalibrationEpisodes {
+  CalibrationEpisodes(const scenarios::Scenario& scenario,
+                      const std::vector<scenarios::Case>& cases, const agents::AgentPlan& plan,
+                      std::size_t seeds, std::uint64_t first_seed, std::ostream* progress)
+      : scenario(scenario),
+        cases(cases),
+        plan(plan),
+        seeds(seeds),
+        first_seed(first_seed),
+        progress(progress),
+        tallies(cases.size() * seeds) {}
+
+  const scenarios::Scenario& scenario;
+  const std::vector<scenarios::Case>& cases;
+  const agents::AgentPlan& plan;
+  std::size_t seeds;
+  std::uint64_t first_seed;
+  std::ostream* progress;  // "\rK/N episodes" after each episode; nullptr: none
+  std::vector<EpisodeTally> tallies;
   std::atomic<std::size_t> next{0};
   std::mutex progress_mutex;
   std::size_t done = 0;
-  const auto worker = [&]() {
+
+  // one worker: runs episodes until none is left, each on its own MuJoCo world and agent,
+  // reused from one episode to the next; an episode that throws counts for nothing and the
+  // next one gets a new world and agent
+  void Work() {
+    const std::size_t total = tallies.size();
+    const std::size_t points = scenario.grid.points.size();
     std::unique_ptr<worlds::MujocoWorld> world;
     std::unique_ptr<RecordingAgent> agent;
     for (std::size_t e = next++; e < total; e = next++) {
-      const scenarios::Case& c = cases[e / static_cast<std::size_t>(request.seeds)];
-      const std::uint64_t seed = first_seed + e % static_cast<std::size_t>(request.seeds);
+      const scenarios::Case& c = cases[e / seeds];
+      const std::uint64_t seed = first_seed + e % seeds;
       EpisodeTally& tally = tallies[e];
       try {
         if (!world) {
           world = std::make_unique<worlds::MujocoWorld>(scenario);
-          agent = std::make_unique<RecordingAgent>(plan->MakeAgent(), *world);
+          agent = std::make_unique<RecordingAgent>(plan.MakeAgent(), *world);
         }
         const scenarios::EpisodeResult episode =
             scenarios::RunEpisode(scenario, c, *agent, seed, *world);
@@ -221,7 +243,6 @@ CalibrationResult RunCalibration(const CalibrationRequest& request, std::ostream
         tally.success = episode.episode.success;
         Tally(agent->samples, points, &tally);
       } catch (const std::exception& error) {
-        // the episode counts for nothing; the next one gets a new world and agent
         tally = EpisodeTally{};
         tally.error = c.name + " seed " + std::to_string(seed) + ": " + error.what();
         world.reset();
@@ -232,15 +253,13 @@ CalibrationResult RunCalibration(const CalibrationRequest& request, std::ostream
         *progress << "\r" << ++done << "/" << total << " episodes" << std::flush;
       }
     }
-  };
-  const int threads = static_cast<int>(std::min<std::size_t>(
-      static_cast<std::size_t>(request.threads), std::max<std::size_t>(total, 1)));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  if (progress != nullptr) *progress << "\n";
+  }
+};
 
+// adds the episodes' tallies into `result`: episodes, failures (and the first one's error),
+// successes, observations and the confusion counts of each phase over `points` grid points
+void SumTallies(const std::vector<EpisodeTally>& tallies, std::size_t points,
+                CalibrationResult& result) {
   for (ConfusionCounts& counts : result.phases) counts = EmptyCounts(points);
   for (const EpisodeTally& tally : tallies) {
     ++result.episodes;
@@ -259,6 +278,39 @@ CalibrationResult RunCalibration(const CalibrationRequest& request, std::ostream
       }
     }
   }
+}
+
+}  // namespace
+
+CalibrationResult RunCalibration(const CalibrationRequest& request, std::ostream* progress) {
+  CheckCalibrationRequest(request);
+  std::vector<std::string> overrides = request.overrides;
+  overrides.emplace_back("observer.kind=camera");
+  CalibrationResult result;
+  result.scenario = scenarios::LoadScenario(request.scenario_path, overrides);
+  scenarios::Scenario& scenario = result.scenario;
+  ResolveAutoReach(&scenario);
+  std::vector<scenarios::Case> cases;
+  if (request.cases.empty()) {
+    cases = scenario.cases;
+  } else {
+    for (const std::string& name : request.cases) cases.push_back(FindCase(scenario, name));
+  }
+  const std::unique_ptr<agents::AgentPlan> plan = CalibrationAgentPlan(request, scenario, cases);
+
+  const auto seeds = static_cast<std::size_t>(request.seeds);
+  CalibrationEpisodes episodes(scenario, cases, *plan, seeds,
+                               request.first_seed.value_or(scenario.seed), progress);
+  const std::size_t total = episodes.tallies.size();
+  const int threads = static_cast<int>(std::min<std::size_t>(
+      static_cast<std::size_t>(request.threads), std::max<std::size_t>(total, 1)));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back([&episodes] { episodes.Work(); });
+  episodes.Work();
+  for (std::thread& t : pool) t.join();
+  if (progress != nullptr) *progress << "\n";
+
+  SumTallies(episodes.tallies, scenario.grid.points.size(), result);
   return result;
 }
 
