@@ -2,8 +2,8 @@
 
 # decisions of the models the builders make from paper.yaml (dense beliefs, bigger cells), with
 # peak memory
-add_executable(ecaif_core_benchmark core_benchmark.cc core_benchmark_support.cc
-                                    core_learning_benchmark.cc)
+add_executable(ecaif_core_benchmark core_benchmark.cc core_agreement_benchmark.cc
+                                    core_benchmark_support.cc core_learning_benchmark.cc)
 target_link_libraries(ecaif_core_benchmark PRIVATE ecaif_worlds ecaif_io ecaif_options
                       benchmark::benchmark)
 # one EC-AIF decision at horizons 1..8 and the symbolic episode rate

@@ -9,6 +9,7 @@
 //   build/bin/ecaif_agents_benchmark --benchmark_repetitions=5 --benchmark_report_aggregates_only
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -33,7 +34,8 @@ const scenarios::Scenario& Paper() {
 // costs the same.
 class StillCell final : public scenarios::AgentCell {
  public:
-  explicit StillCell(scenarios::WorldObservation observation) : observation_(observation) {}
+  explicit StillCell(scenarios::WorldObservation observation)
+      : observation_(std::move(observation)) {}
   scenarios::WorldObservation Observe() override { return observation_; }
   scenarios::ActionResult Send(scenarios::DecisionRecord decision) override {
     static_cast<void>(decision);

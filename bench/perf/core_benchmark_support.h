@@ -1,8 +1,8 @@
 #pragma once
 
-// What the core's benchmarks (bench/perf/core_benchmark.cc, core_learning_benchmark.cc) share:
-// the paper's scenario with given agent settings, a case's first model and observation, and the
-// process's peak memory.
+// What the core's benchmarks (bench/perf/core_benchmark.cc, core_agreement_benchmark.cc,
+// core_learning_benchmark.cc) share: the paper's scenario with given agent settings, a case's
+// first model and observation, and the process's peak memory.
 
 #include <string>
 #include <utility>

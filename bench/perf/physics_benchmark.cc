@@ -29,7 +29,7 @@ constexpr int kSteps = 20000;
 // The paper's cell, assembled once and written to a temporary file for mujoco-testspeed.
 const std::string& CellFile() {
   static const std::string path = [] {
-    const std::string file =
+    std::string file =
         (std::filesystem::temp_directory_path() / "ecaif_physics_benchmark_cell.xml").string();
     std::ofstream(file) << AssembleCellXml(worlds::CellSpecOf(scenarios::LoadScenario(kPaper)));
     return file;
