@@ -41,6 +41,18 @@ struct CaseEpisodes {
   std::map<std::string, std::map<std::uint64_t, Outcome>> by_agent;
 };
 
+// the error of row `row` of `episodes`, the episode of `agent` and `seed` in `group` (its trial
+// named when `trials`), which is already on line `first_line`
+CsvError RepeatedEpisode(const CsvTable& episodes, std::size_t row, const CaseEpisodes& group,
+                         const std::string& agent, std::uint64_t seed, bool trials,
+                         std::size_t first_line) {
+  return CsvError(
+      episodes.source + ": line " + std::to_string(row + 2) + ": the episode of " +
+      group.condition + " / " + group.case_name + " / " + agent + " / seed " +
+      std::to_string(seed) + (trials ? " / trial " + std::to_string(group.trial) : std::string()) +
+      " is already on line " + std::to_string(first_line) + ", expected each episode once");
+}
+
 ComparisonLine Compare(const CaseEpisodes& group, const std::string& agent_a,
                        const std::string& agent_b) {
   ComparisonLine line;
@@ -128,12 +140,8 @@ std::vector<ComparisonLine> CompareAgents(const CsvTable& episodes, const std::s
     auto& seeds = groups[found->second].by_agent[agent];
     const auto [it, inserted] = seeds.emplace(seed, outcome);
     if (!inserted) {
-      throw CsvError(episodes.source + ": line " + std::to_string(r + 2) + ": the episode of " +
-                     condition + " / " + case_name + " / " + agent + " / seed " +
-                     std::to_string(seed) +
-                     (trial_column ? " / trial " + std::to_string(trial) : std::string()) +
-                     " is already on line " + std::to_string(it->second.line) +
-                     ", expected each episode once");
+      throw RepeatedEpisode(episodes, r, groups[found->second], agent, seed,
+                            trial_column.has_value(), it->second.line);
     }
   }
   for (const std::string& agent : {agent_a, agent_b}) {

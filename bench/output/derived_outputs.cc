@@ -31,6 +31,30 @@ double Median(std::vector<double> values) {
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
+// the row of summary.csv of group `g`, whose first columns are `names` (condition, case, agent
+// and, with trials, trial), with its line break
+std::string SummaryRow(const Group& g, const std::string& names) {
+  const Proportion p = WilsonInterval(g.successes, g.runs);
+  const double mean_timesteps =
+      g.completed > 0 ? static_cast<double>(g.timesteps) / g.completed : 0.0;
+  const std::string mean_moves =
+      g.successful_runs > 0
+          ? CsvNumber(static_cast<double>(g.successful_moves) / g.successful_runs, 6)
+          : "";
+  const std::string moves_over_optimal =
+      g.paired_optimal_moves > 0
+          ? CsvNumber(static_cast<double>(g.paired_moves) / g.paired_optimal_moves, 6)
+          : "";
+  std::string row = names + "," + std::to_string(g.runs) + "," + std::to_string(g.successes) + "," +
+                    CsvNumber(p.rate, 6) + "," + CsvNumber(p.low, 6) + "," + CsvNumber(p.high, 6) +
+                    "," + CsvNumber(mean_timesteps, 6) + "," +
+                    CsvNumber(Median(g.latencies_us), 6) + "," + mean_moves + "," +
+                    moves_over_optimal;
+  for (std::size_t k = 1; k < g.causes.size(); ++k) row += "," + std::to_string(g.causes[k]);
+  row += "\n";
+  return row;
+}
+
 void WriteTables(const Scenario& s, const std::vector<Group>& groups,
                  const std::filesystem::path& dir) {
   // with trials, a trial column after the agent
@@ -46,23 +70,7 @@ void WriteTables(const Scenario& s, const std::vector<Group>& groups,
       placements += names + "," + scenarios::PointLabel(s.grid, static_cast<int>(w)) + "," +
                     std::to_string(g.placements[w]) + "\n";
     }
-    const Proportion p = WilsonInterval(g.successes, g.runs);
-    const double mean_timesteps =
-        g.completed > 0 ? static_cast<double>(g.timesteps) / g.completed : 0.0;
-    const std::string mean_moves =
-        g.successful_runs > 0
-            ? CsvNumber(static_cast<double>(g.successful_moves) / g.successful_runs, 6)
-            : "";
-    const std::string moves_over_optimal =
-        g.paired_optimal_moves > 0
-            ? CsvNumber(static_cast<double>(g.paired_moves) / g.paired_optimal_moves, 6)
-            : "";
-    summary += names + "," + std::to_string(g.runs) + "," + std::to_string(g.successes) + "," +
-               CsvNumber(p.rate, 6) + "," + CsvNumber(p.low, 6) + "," + CsvNumber(p.high, 6) + "," +
-               CsvNumber(mean_timesteps, 6) + "," + CsvNumber(Median(g.latencies_us), 6) + "," +
-               mean_moves + "," + moves_over_optimal;
-    for (std::size_t k = 1; k < g.causes.size(); ++k) summary += "," + std::to_string(g.causes[k]);
-    summary += "\n";
+    summary += SummaryRow(g, names);
   }
   WriteFileAtomically(dir / "placements.csv", placements);
   WriteFileAtomically(dir / "summary.csv", summary);
@@ -103,31 +111,27 @@ class FigureNames {
   bool named_ = false;
 };
 
-// a heatmap and an action trace per group
-void WriteGroupFigures(const Scenario& s, const std::vector<Group>& groups,
-                       const TraceRows& trace_rows, const FigureNames& names,
-                       const std::filesystem::path& figures) {
-  for (const Group& g : groups) {
-    const std::string stem = names.FilePrefix(g.figure_condition) + g.case_name + "_" + g.agent;
-    const std::string name =
-        names.TitlePrefix(g.figure_condition) + g.case_name + " " + agents::AgentTitle(g.agent);
-    const std::string runs_text =
-        std::to_string(g.completed) + (g.completed == 1 ? " run" : " runs");
-    HeatmapFigure heatmap;
-    heatmap.title = name + ": object placements, " + runs_text;
-    heatmap.grid = s.grid;
-    heatmap.counts = g.placements;
-    for (int target : scenarios::FinalTargets(*g.scenario_case)) {
-      if (target != scenarios::kNoTarget) heatmap.targets.push_back(target);
-    }
-    WriteHeatmap(heatmap, figures / ("heatmap_" + stem + ".png"));
-    ActionTraceFigure trace;
-    trace.title = name + ": sent action per timestep, " + runs_text;
-    trace.actions = trace_rows.labels;
-    trace.counts = g.trace;
-    trace.runs = g.completed;
-    WriteActionTrace(trace, figures / ("trace_" + stem + ".png"));
+// the heatmap and the action trace of group `g`
+void WriteGroupFigures(const Scenario& s, const Group& g, const TraceRows& trace_rows,
+                       const FigureNames& names, const std::filesystem::path& figures) {
+  const std::string stem = names.FilePrefix(g.figure_condition) + g.case_name + "_" + g.agent;
+  const std::string name =
+      names.TitlePrefix(g.figure_condition) + g.case_name + " " + agents::AgentTitle(g.agent);
+  const std::string runs_text = std::to_string(g.completed) + (g.completed == 1 ? " run" : " runs");
+  HeatmapFigure heatmap;
+  heatmap.title = name + ": object placements, " + runs_text;
+  heatmap.grid = s.grid;
+  heatmap.counts = g.placements;
+  for (int target : scenarios::FinalTargets(*g.scenario_case)) {
+    if (target != scenarios::kNoTarget) heatmap.targets.push_back(target);
   }
+  WriteHeatmap(heatmap, figures / ("heatmap_" + stem + ".png"));
+  ActionTraceFigure trace;
+  trace.title = name + ": sent action per timestep, " + runs_text;
+  trace.actions = trace_rows.labels;
+  trace.counts = g.trace;
+  trace.runs = g.completed;
+  WriteActionTrace(trace, figures / ("trace_" + stem + ".png"));
 }
 
 // one success chart per condition
@@ -244,7 +248,7 @@ void WriteDerivedOutputs(const Scenario& s, const CsvTable& episodes, const CsvT
   const FigureNames names(groups);
   const std::filesystem::path figures = dir / "figures";
   std::filesystem::create_directories(figures);
-  WriteGroupFigures(s, groups, trace_rows, names, figures);
+  for (const Group& g : groups) WriteGroupFigures(s, g, trace_rows, names, figures);
   WriteSuccessCharts(groups, names, figures);
   WriteOutcomeCharts(groups, names, figures);
   WriteLearningCurveCharts(groups, figures);

@@ -37,6 +37,54 @@ double Share(const std::string& source, const YAML::Node& node, const std::strin
 
 namespace {
 
+// Throws the error of an unknown key `name` of the band mapping at `where`.
+[[noreturn]] void FailUnknownBandKey(const std::string& source, const YAML::Mark& mark,
+                                     const std::string& where, const std::string& name) {
+  Fail(source, mark, where + ": unknown key '" + name + "', expected band or from_trial");
+}
+
+// Reads the band of agent `key` of case `case_name` (at `where_case`, SCENARIO.CASE) from
+// `value`: [min, max], or {band: [min, max], from_trial: K} (a Node is never reassigned:
+// yaml-cpp assigns through to the node it refers to). Throws ExpectationError naming the place
+// for a bad agent name, an unknown key, a from_trial that is not an integer >= 1, or a band
+// that is not two shares with min <= max.
+SuccessBand ReadAgentBand(const std::string& source, const YAML::Node& key, const YAML::Node& value,
+                          const std::string& case_name, const std::string& where_case,
+                          const std::string& scenario) {
+  const std::string agent = key.as<std::string>();
+  if (agent.empty() || agent.find_first_of(" ,=\"") != std::string::npos) {
+    Fail(source, key.Mark(),
+         where_case + ": expected an agent name (ecaif, aif or another agent's), found '" + agent +
+             "'");
+  }
+  const std::string where = where_case + "." + agent;
+  int from_trial = 1;
+  if (value.IsMap()) {
+    for (const auto& entry : value) {
+      const std::string name = entry.first.as<std::string>();
+      if (name != "band" && name != "from_trial") {
+        FailUnknownBandKey(source, entry.first.Mark(), where, name);
+      }
+    }
+    const YAML::Node from = value["from_trial"];
+    if (from &&
+        (!from.IsScalar() || !YAML::convert<int>::decode(from, from_trial) || from_trial < 1)) {
+      Fail(source, from.Mark(), where + ".from_trial: expected an integer >= 1");
+    }
+    if (!value["band"]) Fail(source, value.Mark(), where + ": expected a band: [min, max]");
+  }
+  const YAML::Node range = value.IsMap() ? value["band"] : value;
+  if (!range.IsSequence() || range.size() != 2) {
+    Fail(source, range.Mark(),
+         where + ": expected a band [min, max] (or {band: [min, max], from_trial: K})");
+  }
+  SuccessBand band{
+      case_name, agent,     Share(source, range[0], where), Share(source, range[1], where),
+      scenario,  from_trial};
+  if (band.min > band.max) Fail(source, range.Mark(), where + ": expected min <= max");
+  return band;
+}
+
 // Appends the bands of a mapping from case name to {agent: [min, max]} (`cases`) for
 // `scenario` ("" in a `cases:` file); messages name the place as SCENARIO.CASE.AGENT.
 void ReadCaseBands(const std::string& source, const YAML::Node& cases, const std::string& scenario,
@@ -53,42 +101,7 @@ void ReadCaseBands(const std::string& source, const YAML::Node& cases, const std
     if (!c.second.IsMap() || c.second.size() == 0)
       Fail(source, c.second.Mark(), where_case + ": expected {ecaif: [min, max], aif: [min, max]}");
     for (const auto& a : c.second) {
-      const std::string agent = a.first.as<std::string>();
-      if (agent.empty() || agent.find_first_of(" ,=\"") != std::string::npos) {
-        Fail(source, a.first.Mark(),
-             where_case + ": expected an agent name (ecaif, aif or another agent's), found '" +
-                 agent + "'");
-      }
-      const std::string where = where_case + "." + agent;
-      // [min, max], or {band: [min, max], from_trial: K} (a Node is never reassigned: yaml-cpp
-      // assigns through to the node it refers to)
-      int from_trial = 1;
-      if (a.second.IsMap()) {
-        for (const auto& key : a.second) {
-          const std::string name = key.first.as<std::string>();
-          if (name != "band" && name != "from_trial") {
-            Fail(source, key.first.Mark(),
-                 where + ": unknown key '" + name + "', expected band or from_trial");
-          }
-        }
-        const YAML::Node from = a.second["from_trial"];
-        if (from &&
-            (!from.IsScalar() || !YAML::convert<int>::decode(from, from_trial) || from_trial < 1)) {
-          Fail(source, from.Mark(), where + ".from_trial: expected an integer >= 1");
-        }
-        if (!a.second["band"])
-          Fail(source, a.second.Mark(), where + ": expected a band: [min, max]");
-      }
-      const YAML::Node range = a.second.IsMap() ? a.second["band"] : a.second;
-      if (!range.IsSequence() || range.size() != 2) {
-        Fail(source, range.Mark(),
-             where + ": expected a band [min, max] (or {band: [min, max], from_trial: K})");
-      }
-      SuccessBand band{
-          case_name, agent,     Share(source, range[0], where), Share(source, range[1], where),
-          scenario,  from_trial};
-      if (band.min > band.max) Fail(source, range.Mark(), where + ": expected min <= max");
-      bands.push_back(band);
+      bands.push_back(ReadAgentBand(source, a.first, a.second, case_name, where_case, scenario));
     }
   }
 }

@@ -43,6 +43,7 @@ void WriteHeatmap(const HeatmapFigure& figure, const std::filesystem::path& path
   // rows by y; within a row, columns by x (a grid whose rows are offset, like the paper's,
   // keeps its 5 columns instead of one column per distinct x)
   std::vector<double> ys;
+  ys.reserve(points.size());
   for (const scenarios::GridPoint& point : points) ys.push_back(point.xy[1]);
   int rows = 0;
   const std::vector<int> row = Ranks(ys, rows);

@@ -104,8 +104,11 @@ void WriteMotionSequence(const std::vector<scenarios::WorldFrame>& frames,
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, 16);
   for (int i = 0; i < count; ++i) {
-    const double x = kMargin + (i % columns) * (frame_w + kMargin);
-    const double y = kTitleHeight + kMargin + (i / columns) * (cell_h + kMargin);
+    // frame i's cell in reading order (integer division: its row)
+    const int row = i / columns;
+    const int column = i % columns;
+    const double x = kMargin + column * (frame_w + kMargin);
+    const double y = kTitleHeight + kMargin + row * (cell_h + kMargin);
     cairo_surface_t* image = FrameSurface(frames[i]);
     cairo_set_source_surface(cr, image, x, y);
     cairo_paint(cr);

@@ -65,6 +65,7 @@ struct RequestWriter {
   }
   void operator()(const char* key, const std::vector<agents::AgentSpec>& agents) const {
     std::vector<std::string> texts;
+    texts.reserve(agents.size());
     for (const agents::AgentSpec& a : agents) texts.push_back(agents::AgentSpecText(a));
     out[key] = texts;
   }

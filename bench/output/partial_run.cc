@@ -29,8 +29,7 @@ std::vector<std::string> CompleteLines(const std::string& text) {
 std::string RowKey(const std::string& header, const std::string& line, const std::string& where) {
   const CsvTable table = ParseCsv(header + "\n" + line + "\n", where);
   const std::vector<std::string>& row = table.rows.at(0);
-  const bool trials =
-      table.HasColumn("trial");
+  const bool trials = table.HasColumn("trial");
   return row[table.Column("condition")] + "|" + row[table.Column("case")] + "|" +
          row[table.Column("agent")] + "|" + row[table.Column("seed")] +
          (trials ? "|" + row[table.Column("trial")] : std::string());
@@ -56,12 +55,25 @@ std::filesystem::path PickFile(const std::filesystem::path& dir, const std::stri
 std::vector<std::string> CheckedLines(const std::filesystem::path& path,
                                       const std::string& header) {
   if (!std::filesystem::exists(path)) return {header};
-  const std::vector<std::string> lines = CompleteLines(ReadFileText(path));
+  std::vector<std::string> lines = CompleteLines(ReadFileText(path));
   if (lines.empty() || lines[0] != header) {
     throw std::runtime_error(path.string() + ":1: expected the header " + header +
                              (lines.empty() ? ", found none" : ", found '" + lines[0] + "'"));
   }
   return lines;
+}
+
+// the error of an episode row at `where` whose key `key` is not the episode `next` of `info`
+// (or comes after the last one): the folder holds another batch
+std::runtime_error AnotherBatch(const std::string& where, const BatchInfo& info, std::size_t next,
+                                const std::string& key) {
+  return std::runtime_error(where + ": expected the episode " +
+                            (next < info.episodes.size()
+                                 ? EpisodeKeyText(info, info.episodes[next])
+                                 : std::string("(none: the batch is complete)")) +
+                            (info.request.trials > 1 ? " (condition|case|agent|seed|trial), found "
+                                                     : " (condition|case|agent|seed), found ") +
+                            key + ": the folder holds another batch");
 }
 
 // appends to `run` the episode rows of `lines` (from `path`), each the next episode of `info`,
@@ -75,13 +87,7 @@ std::vector<std::string> KeepEpisodes(const std::vector<std::string>& lines,
     const std::string key = RowKey(header, lines[i], where);
     if (done.size() >= info.episodes.size() ||
         key != EpisodeKeyText(info, info.episodes[done.size()])) {
-      throw std::runtime_error(
-          where + ": expected the episode " +
-          (done.size() < info.episodes.size() ? EpisodeKeyText(info, info.episodes[done.size()])
-                                              : std::string("(none: the batch is complete)")) +
-          (info.request.trials > 1 ? " (condition|case|agent|seed|trial), found "
-                                   : " (condition|case|agent|seed), found ") +
-          key + ": the folder holds another batch");
+      throw AnotherBatch(where, info, done.size(), key);
     }
     done.push_back(key);
     run.episodes_csv += lines[i] + "\n";

@@ -29,7 +29,8 @@ scenarios::Scenario LoadMember(const std::string& file, const BatchRequest& batc
 }
 
 // the named cases that `s` has, in request order (all of them when none are named)
-std::vector<std::string> CasesOf(const scenarios::Scenario& s, const std::vector<std::string>& named) {
+std::vector<std::string> CasesOf(const scenarios::Scenario& s,
+                                 const std::vector<std::string>& named) {
   std::vector<std::string> cases;
   for (const std::string& name : named) {
     const bool has = std::any_of(s.cases.begin(), s.cases.end(),
@@ -48,6 +49,17 @@ void CheckFolderName(const std::string& name, const std::string& file) {
   }
 }
 
+// the suite record of the suite folder `dir`; throws std::runtime_error when the suite is not
+// complete
+SuiteRecord ReadCompleteSuite(const std::string& dir) {
+  SuiteRecord suite = ReadSuiteRecord(dir);
+  if (suite.status != "complete") {
+    throw std::runtime_error(dir + ": the suite is not complete (status '" + suite.status +
+                             "'); complete it with ecaif bench --resume " + dir);
+  }
+  return suite;
+}
+
 // the suites of `dirs`, checked to be complete shards of one suite (std::runtime_error)
 std::vector<SuiteRecord> ReadSuiteShards(const std::string& out_dir,
                                          const std::vector<std::string>& dirs) {
@@ -55,15 +67,11 @@ std::vector<SuiteRecord> ReadSuiteShards(const std::string& out_dir,
   std::vector<SuiteRecord> suites;
   for (const std::string& dir : dirs) {
     if (!IsSuiteFolder(dir)) {
-      throw std::runtime_error(dir + ": expected a suite folder (suite.json) like " +
-                               dirs.front() + ", found none");
+      throw std::runtime_error(dir + ": expected a suite folder (suite.json) like " + dirs.front() +
+                               ", found none");
     }
-    suites.push_back(ReadSuiteRecord(dir));
+    suites.push_back(ReadCompleteSuite(dir));
     const SuiteRecord& suite = suites.back();
-    if (suite.status != "complete") {
-      throw std::runtime_error(dir + ": the suite is not complete (status '" + suite.status +
-                               "'); complete it with ecaif bench --resume " + dir);
-    }
     const auto same = [](const SuiteMember& a, const SuiteMember& b) {
       return a.name == b.name && a.file == b.file && a.folder == b.folder;
     };
@@ -76,10 +84,18 @@ std::vector<SuiteRecord> ReadSuiteShards(const std::string& out_dir,
   return suites;
 }
 
+// the error of a --case `name` that no scenario file of the suite (`files`) has
+BatchInputError CaseOfNoScenario(const std::string& name, const std::vector<std::string>& files) {
+  std::string list;
+  for (const std::string& file : files) list += (list.empty() ? "" : ", ") + file;
+  return BatchInputError("--case: " + name + " is a case of no scenario of the suite (" + list +
+                         ")");
+}
+
 }  // namespace
 
-int MergeSuites(const std::string& out_dir, const std::vector<std::string>& dirs,
-                std::ostream& out, std::ostream& err) {
+int MergeSuites(const std::string& out_dir, const std::vector<std::string>& dirs, std::ostream& out,
+                std::ostream& err) {
   SuiteRecord merged;
   try {
     merged = ReadSuiteShards(out_dir, dirs).front();
@@ -89,6 +105,7 @@ int MergeSuites(const std::string& out_dir, const std::vector<std::string>& dirs
   }
   for (SuiteMember& member : merged.members) {
     std::vector<std::string> parts;
+    parts.reserve(dirs.size());
     for (const std::string& dir : dirs) {
       parts.push_back((std::filesystem::path(dir) / member.folder).string());
     }
@@ -145,8 +162,8 @@ std::vector<SuiteMember> ResolveSuite(const std::vector<std::string>& files,
     const scenarios::Scenario s = LoadMember(file, batch);
     for (const SuiteMember& m : members) {
       if (m.name == s.name) {
-        throw BatchInputError("two scenarios are named " + s.name + ": " + m.file + " and " +
-                              file + " (a suite needs distinct names: they name its folders)");
+        throw BatchInputError("two scenarios are named " + s.name + ": " + m.file + " and " + file +
+                              " (a suite needs distinct names: they name its folders)");
       }
     }
     CheckFolderName(s.name, file);
@@ -169,12 +186,7 @@ std::vector<SuiteMember> ResolveSuite(const std::vector<std::string>& files,
     members.push_back(std::move(member));
   }
   for (const std::string& name : batch.cases) {
-    if (cases_found.count(name) == 0) {
-      std::string list;
-      for (const std::string& file : files) list += (list.empty() ? "" : ", ") + file;
-      throw BatchInputError("--case: " + name + " is a case of no scenario of the suite (" + list +
-                            ")");
-    }
+    if (cases_found.count(name) == 0) throw CaseOfNoScenario(name, files);
   }
   return members;
 }
