@@ -6,45 +6,20 @@ time. Prints the median CPU and wall time per decision over 30 such runs (docs/p
     PYTHONPATH=build/python /usr/bin/python3 examples/python/failed_move_timing.py [policy_len...]
 """
 
-import json
-import pathlib
 import sys
 import time
 
 import numpy as np
 
 import ecaif
-
-FIXTURE = (pathlib.Path(__file__).resolve().parents[2] / "tests" / "testdata" / "pymdp" /
-           "world_ecaif_P5_L1.json")
-
-
-def obj_array(arrays):
-    """A numpy object array of `arrays`, as pymdp's utils.obj_array makes them."""
-    out = np.empty(len(arrays), dtype=object)
-    for i, a in enumerate(arrays):
-        out[i] = a
-    return out
-
-
-def dense(spec):
-    """The ndarray of a model-file array (docs/model-files.md)."""
-    if "data" in spec:
-        return np.asarray(spec["data"], dtype=np.float64).reshape(spec["shape"])
-    out = np.zeros(spec["shape"])
-    entries = np.asarray(spec["nonzeros"], dtype=np.float64)
-    out[tuple(entries[:, :-1].astype(np.int64).T)] = entries[:, -1]
-    return out
+# the model as pymdp takes it, read as the S1b example reads it (this script runs from its own
+# folder, examples/python/, so the example imports as a module; its main() does not run)
+from s1b_agent import load_model
 
 
 def main():
     horizons = [int(a) for a in sys.argv[1:]] or [4, 8]
-    fixture = json.loads(FIXTURE.read_text())
-    model = fixture["model"]
-    A = obj_array([dense(a) for a in model["A"]])
-    B = obj_array([dense(b) for b in model["B"]])
-    C = obj_array([np.asarray(c) for c in model["C"]])
-    D = obj_array([np.asarray(d) for d in model["D"]])
+    fixture, A, B, C, D = load_model()
     obs = fixture["steps"][0]["obs"]
     for policy_len in horizons:
         start = time.perf_counter()

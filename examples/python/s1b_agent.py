@@ -39,14 +39,21 @@ def dense(spec):
     return out
 
 
-def main():
-    policy_len = int(sys.argv[1]) if len(sys.argv) > 1 else 4
+def load_model():
+    """The fixture (a model file, docs/model-files.md) and its A, B, C, D as pymdp takes them:
+    numpy object arrays of dense float64 arrays."""
     fixture = json.loads(FIXTURE.read_text())
     model = fixture["model"]
     A = obj_array([dense(a) for a in model["A"]])
     B = obj_array([dense(b) for b in model["B"]])  # 3375 x 3375 x 20, 1.8 GB dense
     C = obj_array([np.asarray(c) for c in model["C"]])
     D = obj_array([np.asarray(d) for d in model["D"]])
+    return fixture, A, B, C, D
+
+
+def main():
+    policy_len = int(sys.argv[1]) if len(sys.argv) > 1 else 4
+    fixture, A, B, C, D = load_model()
     names = fixture["description"].split("controls: ")[1].split(", ")
 
     agent = Agent(A=A, B=B, C=C, D=D, policy_len=policy_len)
