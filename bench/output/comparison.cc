@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <sstream>
@@ -39,6 +40,18 @@ struct CaseEpisodes {
   int trial = 0;
   std::map<std::string, std::map<std::uint64_t, Outcome>> by_agent;
 };
+
+// the error of row `row` of `episodes`, the episode of `agent` and `seed` in `group` (its trial
+// named when `trials`), which is already on line `first_line`
+CsvError RepeatedEpisode(const CsvTable& episodes, std::size_t row, const CaseEpisodes& group,
+                         const std::string& agent, std::uint64_t seed, bool trials,
+                         std::size_t first_line) {
+  return CsvError(
+      episodes.source + ": line " + std::to_string(row + 2) + ": the episode of " +
+      group.condition + " / " + group.case_name + " / " + agent + " / seed " +
+      std::to_string(seed) + (trials ? " / trial " + std::to_string(group.trial) : std::string()) +
+      " is already on line " + std::to_string(first_line) + ", expected each episode once");
+}
 
 ComparisonLine Compare(const CaseEpisodes& group, const std::string& agent_a,
                        const std::string& agent_b) {
@@ -96,15 +109,13 @@ std::pair<std::string, std::string> ParseAgents(const std::string& text) {
 
 std::vector<ComparisonLine> CompareAgents(const CsvTable& episodes, const std::string& agent_a,
                                           const std::string& agent_b) {
-  const bool has_condition = episodes.HasColumn("condition");
-  const std::size_t condition_column = has_condition ? episodes.Column("condition") : 0;
+  const std::optional<std::size_t> condition_column = episodes.OptionalColumn("condition");
   const std::size_t case_column = episodes.Column("case");
   const std::size_t agent_column = episodes.Column("agent");
   const std::size_t seed_column = episodes.Column("seed");
   const std::size_t success_column = episodes.Column("success");
   const std::size_t failed_column = episodes.Column("failed");
-  const bool has_trial = episodes.HasColumn("trial");
-  const std::size_t trial_column = has_trial ? episodes.Column("trial") : 0;
+  const std::optional<std::size_t> trial_column = episodes.OptionalColumn("trial");
 
   // the episodes grouped by condition x case (x trial), in the order of their first rows
   std::vector<CaseEpisodes> groups;
@@ -112,14 +123,14 @@ std::vector<ComparisonLine> CompareAgents(const CsvTable& episodes, const std::s
   std::set<std::string> agents;
   for (std::size_t r = 0; r < episodes.rows.size(); ++r) {
     const std::string condition =
-        has_condition ? episodes.Name(r, condition_column) : std::string("default");
+        condition_column ? episodes.Name(r, *condition_column) : std::string("default");
     const std::string& case_name = episodes.Name(r, case_column);
     const std::string& agent = episodes.Name(r, agent_column);
     const std::uint64_t seed = episodes.Unsigned(r, seed_column, "a seed (an integer >= 0)");
     const Outcome outcome{episodes.Flag(r, success_column), episodes.Flag(r, failed_column), r + 2};
     agents.insert(agent);
     const int trial =
-        has_trial ? static_cast<int>(episodes.Integer(r, trial_column, 1, INT32_MAX)) : 0;
+        trial_column ? static_cast<int>(episodes.Integer(r, *trial_column, 1, INT32_MAX)) : 0;
     const auto key = std::make_tuple(condition, case_name, trial);
     auto found = group_of.find(key);
     if (found == group_of.end()) {
@@ -129,12 +140,8 @@ std::vector<ComparisonLine> CompareAgents(const CsvTable& episodes, const std::s
     auto& seeds = groups[found->second].by_agent[agent];
     const auto [it, inserted] = seeds.emplace(seed, outcome);
     if (!inserted) {
-      throw CsvError(episodes.source + ": line " + std::to_string(r + 2) + ": the episode of " +
-                     condition + " / " + case_name + " / " + agent + " / seed " +
-                     std::to_string(seed) +
-                     (has_trial ? " / trial " + std::to_string(trial) : std::string()) +
-                     " is already on line " + std::to_string(it->second.line) +
-                     ", expected each episode once");
+      throw RepeatedEpisode(episodes, r, groups[found->second], agent, seed,
+                            trial_column.has_value(), it->second.line);
     }
   }
   for (const std::string& agent : {agent_a, agent_b}) {
