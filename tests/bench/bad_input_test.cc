@@ -172,7 +172,7 @@ std::string Message(const std::filesystem::path& input) {
 TEST(BadInputTest, EveryFileOfTheCorpusGetsItsMessage) {
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kCorpus)) {
-    const std::filesystem::path input = entry.path();
+    const std::filesystem::path& input = entry.path();
     const std::string extension = input.extension().string();
     if (extension != ".yaml" && extension != ".json") continue;
     ++files;

@@ -319,6 +319,7 @@ TEST(BatchTest, ReportRebuildsTheDerivedFilesExactly) {
                                             "figures/heatmap_S1b_ecaif.png",
                                             "figures/trace_S1c_aif.png", "figures/success.png"};
   std::vector<std::string> before;
+  before.reserve(derived.size());
   for (const std::string& file : derived) before.push_back(ReadAll(dir / file));
   std::filesystem::remove(dir / "placements.csv");
   std::filesystem::remove(dir / "summary.csv");

@@ -24,7 +24,7 @@ const std::filesystem::path kEpisodes = "tests/testdata/compare/episodes.csv";
 
 // a fresh run folder holding `episodes` as episodes.csv (none when `episodes` is empty)
 std::filesystem::path RunFolder(const std::string& name, const std::string& episodes) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   if (!episodes.empty()) std::ofstream(dir / "episodes.csv") << episodes;

@@ -25,10 +25,10 @@ DoctorCheck Find(const std::vector<DoctorCheck>& checks, const std::string& name
 TEST(DoctorTest, EveryCheckIsThereOnceByName) {
   const std::vector<DoctorCheck> checks = RunDoctor("scenarios/data/paper.yaml");
   std::vector<std::string> names;
+  names.reserve(checks.size());
   for (const DoctorCheck& check : checks) names.push_back(check.name);
-  EXPECT_EQ(names,
-            (std::vector<std::string>{"version", "mujoco", "scene", "osmesa", "ompl", "video",
-                                      "threads"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"version", "mujoco", "scene", "osmesa", "ompl",
+                                             "video", "threads"}));
 }
 
 TEST(DoctorTest, ChecksReportWhatThisBuildLinks) {

@@ -14,7 +14,7 @@ namespace ecaif::bench {
 namespace {
 
 std::filesystem::path WriteTemp(const std::string& name, const std::string& text) {
-  const std::filesystem::path path = std::filesystem::path(testing::TempDir()) / name;
+  std::filesystem::path path = std::filesystem::path(testing::TempDir()) / name;
   std::ofstream(path) << text;
   return path;
 }

@@ -38,7 +38,7 @@ BatchRequest UnusualRequest() {
 
 // Writes the manifest of `request`'s batch into a new folder `name` and returns the folder.
 std::filesystem::path WriteManifest(const BatchRequest& request, const std::string& name) {
-  const std::filesystem::path dir = FreshDir(name);
+  std::filesystem::path dir = FreshDir(name);
   std::filesystem::create_directories(dir);
   const BatchInfo info = ResolveBatch(request);
   ManifestCounts counts;

@@ -26,7 +26,7 @@ using testing_files::kPaper;
 using testing_files::ReadAll;
 
 std::filesystem::path FreshDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
   std::filesystem::remove_all(dir);
   return dir;
 }

@@ -40,7 +40,7 @@ inline TemporaryFolders* const kFolders =
 
 // A new empty folder path, unique to this process (ctest runs tests in parallel).
 inline std::filesystem::path FreshDir(const std::string& name) {
-  const std::filesystem::path dir =
+  std::filesystem::path dir =
       std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   kFolders->folders.push_back(dir);
@@ -94,6 +94,7 @@ inline bool KillOnceLinesAreWritten(const std::vector<std::string>& args,
   if (pid < 0) return false;
   if (pid == 0) {
     std::vector<char*> argv;
+    argv.reserve(args.size() + 1);
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     const int null = ::open("/dev/null", O_WRONLY);

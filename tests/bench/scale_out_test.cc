@@ -57,6 +57,7 @@ std::filesystem::path RunSharded(RunRequest request, int count, const std::strin
 int Merge(const std::filesystem::path& out_dir, const std::vector<std::filesystem::path>& dirs,
           std::string* message) {
   std::vector<std::string> names;
+  names.reserve(dirs.size());
   for (const auto& d : dirs) names.push_back(d.string());
   std::ostringstream out, err;
   const int code = MergeRuns(out_dir.string(), names, out, err);

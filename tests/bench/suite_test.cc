@@ -63,6 +63,7 @@ int RunSuiteOf(const SuiteRequest& request, std::string* out = nullptr,
 // the name of each file's scenario
 std::vector<std::string> ScenarioNames() {
   std::vector<std::string> names;
+  names.reserve(kFiles.size());
   for (const std::string& file : kFiles) names.push_back(scenarios::LoadScenario(file).name);
   return names;
 }

@@ -76,6 +76,7 @@ GenerativeModel StructuredModel(const std::vector<int>& sizes, const std::vector
   for (int n : model.num_states) {
     std::vector<SparseMatrix> b;
     const int count = controls(rng);
+    b.reserve(static_cast<std::size_t>(count));
     for (int u = 0; u < count; ++u) {
       // deterministic moves, the builders' kind of B
       b.push_back(ToSparse(RandomLikelihood(n, n, Likelihood::kOneHot, rng)));

@@ -150,7 +150,8 @@ INSTANTIATE_TEST_SUITE_P(Random, PlannersAgreeWhileLearningTest,
 
 // Returns `m` with every column multiplied by 1 + (column % period): concentrations whose
 // normalisation is `m` (within rounding) and whose weights differ from column to column.
-SparseMatrix ScaledColumns(SparseMatrix m, int period) {
+SparseMatrix ScaledColumns(const SparseMatrix& concentrations, int period) {
+  SparseMatrix m = concentrations;
   for (Eigen::Index c = 0; c < m.outerSize(); ++c) {
     for (SparseMatrix::InnerIterator it(m, c); it; ++it) {
       it.valueRef() *= 1.0 + static_cast<double>(c % period);

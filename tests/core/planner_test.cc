@@ -46,6 +46,7 @@ GenerativeModel RandomModel(const std::vector<int>& num_states, const std::vecto
   }
   for (std::size_t f = 0; f < num_states.size(); ++f) {
     std::vector<SparseMatrix> b;
+    b.reserve(static_cast<std::size_t>(num_controls[f]));
     for (int u = 0; u < num_controls[f]; ++u) {
       b.push_back(ToSparse(RandomStochastic(num_states[f], num_states[f], deterministic_b, rng)));
     }

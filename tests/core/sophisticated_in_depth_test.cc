@@ -143,7 +143,7 @@ TEST(SophisticatedTMazeTest, VisitsTheCueBeforeTheArmsWhereTheOneStepPlannerDoes
     Rng rng(0);
     int location = kCentre;
     for (int t = 0; t < 3; ++t) {
-      const auto state = static_cast<Eigen::Index>(location * 2 + context);
+      const auto state = static_cast<Eigen::Index>(location) * 2 + context;
       Observation obs;
       for (const SparseMatrix& a : world.A) {
         Eigen::Index best = 0;

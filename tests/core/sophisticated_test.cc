@@ -120,6 +120,7 @@ GenerativeModel RandomModel(const Shape& shape, std::mt19937_64& rng) {
   }
   for (std::size_t f = 0; f < shape.num_states.size(); ++f) {
     std::vector<SparseMatrix> b;
+    b.reserve(static_cast<std::size_t>(shape.num_controls[f]));
     for (int u = 0; u < shape.num_controls[f]; ++u) {
       b.push_back(ToSparse(
           RandomStochastic(shape.num_states[f], shape.num_states[f], shape.deterministic_b, rng)));
