@@ -4,6 +4,7 @@ add_library(ecaif_sim
   attached_object.cc
   camera_observer.cc
   cell.cc
+  cell_mjcf.cc
   collision.cc
   ik.cc
   motion_planner.cc
@@ -12,6 +13,7 @@ add_library(ecaif_sim
   render.cc
   robot_model.cc
   simulation.cc
+  skill_motion.cc
   skills.cc
 )
 add_library(ecaif::sim ALIAS ecaif_sim)

@@ -169,6 +169,107 @@ const char* IkStatusName(IkStatus status) {
   return "unknown";
 }
 
+namespace {
+
+// One SolveTopDownIk call: its inputs, the collision filter of its checks and the best result
+// so far (ranked by status, then by the sum of its position and rotation errors).
+class TopDownSearch {
+ public:
+  TopDownSearch(const mjModel& model, mjData& scratch, const ArmSpec& arm, const IkOptions& options,
+                const Eigen::VectorXd& q_seed)
+      : model_(model), scratch_(scratch), arm_(arm), options_(options) {
+    filter_.checked_bodies = arm.body_ids;
+    filter_.checked_bodies.insert(filter_.checked_bodies.end(),
+                                  options.extra_checked_bodies.begin(),
+                                  options.extra_checked_bodies.end());
+    filter_.allowed_body_pairs = options.allowed_contacts;
+    filter_.tolerance = options.collision_tolerance;
+    best_.q = q_seed;
+    best_.position_error = std::numeric_limits<double>::infinity();
+  }
+
+  // Descents within the limits: the seed (clamped into them) for the first attempt of each
+  // yaw, uniform samples from `rng` after that, until one is ok or the restarts run out.
+  void Restarts(const TopDownPose& X_WT, const Eigen::VectorXd& q_start0, int yaw_count,
+                std::mt19937_64& rng) {
+    for (int attempt = 0; attempt <= options_.max_restarts && best_.status != IkStatus::kOk;
+         ++attempt) {
+      Eigen::VectorXd q = q_start0;
+      if (attempt >= yaw_count) {
+        for (int i = 0; i < arm_.size(); ++i) {
+          q[i] = std::uniform_real_distribution<double>(arm_.q_min[i], arm_.q_max[i])(rng);
+        }
+      }
+      const double yaw = X_WT.yaw + (attempt % yaw_count) * M_PI;
+      const Descent d =
+          Descend(model_, scratch_, arm_, X_WT.p_WT, TopDownRotation(yaw), options_, true, q);
+      if (d.converged) WrapTowards(model_, arm_, q_start0, q);
+      ++best_.attempts;
+      best_.iterations += d.iterations;
+      std::string collision;
+      const IkStatus status = d.converged ? Classify(q, collision) : IkStatus::kNotConverged;
+      Consider(status, q, d, yaw, collision);
+    }
+  }
+
+  // Unprojected descents from the seed, one per yaw: whether the pose is reachable at all,
+  // outside the limits (kOutOfLimits) or inside them after wrapping.
+  void BeyondLimits(const TopDownPose& X_WT, const Eigen::VectorXd& q_start0, int yaw_count) {
+    for (int k = 0; k < yaw_count; ++k) {
+      Eigen::VectorXd q = q_start0;
+      const double yaw = X_WT.yaw + k * M_PI;
+      const Descent d =
+          Descend(model_, scratch_, arm_, X_WT.p_WT, TopDownRotation(yaw), options_, false, q);
+      best_.iterations += d.iterations;
+      if (!d.converged) continue;
+      WrapIntoLimits(model_, arm_, q);
+      std::string collision;
+      const IkStatus status =
+          WithinLimits(arm_, q) ? Classify(q, collision) : IkStatus::kOutOfLimits;
+      Consider(status, q, d, yaw, collision);
+    }
+  }
+
+  // The best result so far.
+  const IkResult& best() const { return best_; }
+
+ private:
+  // keeps the candidate when it ranks above the best so far
+  void Consider(IkStatus status, const Eigen::VectorXd& q, const Descent& d, double yaw,
+                const std::string& collision) {
+    const bool better =
+        Rank(status) > Rank(best_.status) ||
+        (Rank(status) == Rank(best_.status) &&
+         d.position_error + d.rotation_error < best_.position_error + best_.rotation_error);
+    if (!better) return;
+    best_.status = status;
+    best_.q = q;
+    best_.position_error = d.position_error;
+    best_.rotation_error = d.rotation_error;
+    best_.yaw = yaw;
+    best_.collision = collision;
+  }
+
+  // classifies a converged, in-limits solution by its contacts
+  IkStatus Classify(const Eigen::VectorXd& q, std::string& collision) {
+    if (!options_.check_collision) return IkStatus::kOk;
+    SetArmConfiguration(arm_, q, scratch_);
+    const std::optional<Collision> hit = FindCollision(model_, scratch_, filter_);
+    if (!hit) return IkStatus::kOk;
+    collision = DescribeCollision(model_, *hit);
+    return IkStatus::kInCollision;
+  }
+
+  const mjModel& model_;
+  mjData& scratch_;
+  const ArmSpec& arm_;
+  const IkOptions& options_;
+  CollisionFilter filter_;
+  IkResult best_;
+};
+
+}  // namespace
+
 IkResult SolveTopDownIk(const mjModel& model, mjData& scratch, const ArmSpec& arm,
                         const TopDownPose& X_WT, const Eigen::VectorXd& q_seed,
                         std::mt19937_64& rng, const IkOptions& options) {
@@ -178,80 +279,16 @@ IkResult SolveTopDownIk(const mjModel& model, mjData& scratch, const ArmSpec& ar
                                 std::to_string(arm.size()) + ", got " +
                                 std::to_string(q_seed.size()));
   }
-  CollisionFilter filter;
-  filter.checked_bodies = arm.body_ids;
-  filter.checked_bodies.insert(filter.checked_bodies.end(), options.extra_checked_bodies.begin(),
-                               options.extra_checked_bodies.end());
-  filter.allowed_body_pairs = options.allowed_contacts;
-  filter.tolerance = options.collision_tolerance;
-
-  IkResult best;
-  best.q = q_seed;
-  best.position_error = std::numeric_limits<double>::infinity();
-  auto consider = [&](IkStatus status, const Eigen::VectorXd& q, const Descent& d, double yaw,
-                      const std::string& collision) {
-    const bool better =
-        Rank(status) > Rank(best.status) ||
-        (Rank(status) == Rank(best.status) &&
-         d.position_error + d.rotation_error < best.position_error + best.rotation_error);
-    if (!better) return;
-    best.status = status;
-    best.q = q;
-    best.position_error = d.position_error;
-    best.rotation_error = d.rotation_error;
-    best.yaw = yaw;
-    best.collision = collision;
-  };
-  // classifies a converged, in-limits solution by its contacts
-  auto classify = [&](const Eigen::VectorXd& q, std::string& collision) {
-    if (!options.check_collision) return IkStatus::kOk;
-    SetArmConfiguration(arm, q, scratch);
-    const std::optional<Collision> hit = FindCollision(model, scratch, filter);
-    if (!hit) return IkStatus::kOk;
-    collision = DescribeCollision(model, *hit);
-    return IkStatus::kInCollision;
-  };
-
+  TopDownSearch search(model, scratch, arm, options, q_seed);
   const int yaw_count = options.yaw_symmetric ? 2 : 1;
   const Eigen::VectorXd q_start0 = q_seed.cwiseMax(arm.q_min).cwiseMin(arm.q_max);
-  for (int attempt = 0; attempt <= options.max_restarts && best.status != IkStatus::kOk;
-       ++attempt) {
-    // the seed for the first attempt of each yaw, uniform samples after that
-    Eigen::VectorXd q = q_start0;
-    if (attempt >= yaw_count) {
-      for (int i = 0; i < arm.size(); ++i) {
-        q[i] = std::uniform_real_distribution<double>(arm.q_min[i], arm.q_max[i])(rng);
-      }
-    }
-    const double yaw = X_WT.yaw + (attempt % yaw_count) * M_PI;
-    const Descent d =
-        Descend(model, scratch, arm, X_WT.p_WT, TopDownRotation(yaw), options, true, q);
-    if (d.converged) WrapTowards(model, arm, q_start0, q);
-    ++best.attempts;
-    best.iterations += d.iterations;
-    std::string collision;
-    const IkStatus status = d.converged ? classify(q, collision) : IkStatus::kNotConverged;
-    consider(status, q, d, yaw, collision);
-  }
-
+  search.Restarts(X_WT, q_start0, yaw_count, rng);
   // nothing converged within limits: is the pose reachable at all, outside the limits?
-  if (best.status == IkStatus::kNotConverged) {
-    for (int k = 0; k < yaw_count; ++k) {
-      Eigen::VectorXd q = q_start0;
-      const double yaw = X_WT.yaw + k * M_PI;
-      const Descent d =
-          Descend(model, scratch, arm, X_WT.p_WT, TopDownRotation(yaw), options, false, q);
-      best.iterations += d.iterations;
-      if (!d.converged) continue;
-      WrapIntoLimits(model, arm, q);
-      std::string collision;
-      const IkStatus status =
-          WithinLimits(arm, q) ? classify(q, collision) : IkStatus::kOutOfLimits;
-      consider(status, q, d, yaw, collision);
-    }
+  if (search.best().status == IkStatus::kNotConverged) {
+    search.BeyondLimits(X_WT, q_start0, yaw_count);
   }
-
   // leave the scratch data at the reported configuration
+  const IkResult& best = search.best();
   SetArmConfiguration(arm, best.q, scratch);
   mj_kinematics(&model, &scratch);
   mj_collision(&model, &scratch);

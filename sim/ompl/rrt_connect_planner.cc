@@ -166,6 +166,108 @@ Eigen::VectorXd ToVector(const ob::State* state, int n) {
                                            n);
 }
 
+// The validity checks' shared facts for one request: the world's qpos (qpos0 when the request
+// gives none), the carried object, the checked bodies and allowed pairs, the tool's zone.
+CheckContext MakeCheckContext(const mjModel& model, const ArmSpec& arm,
+                              const MotionPlannerOptions& options,
+                              const MotionPlanRequest& request) {
+  CheckContext ctx;
+  ctx.model = &model;
+  ctx.arm = &arm;
+  ctx.qpos_world = request.qpos_world.size() != 0
+                       ? request.qpos_world
+                       : Eigen::Map<const Eigen::VectorXd>(model.qpos0, model.nq).eval();
+  ctx.carried = request.carried;
+  ctx.filter.checked_bodies = arm.body_ids;
+  if (request.carried) ctx.filter.checked_bodies.push_back(request.carried->body_id);
+  ctx.filter.allowed_body_pairs = request.allowed_contacts;
+  ctx.filter.tolerance = options.collision_tolerance;
+  ctx.tool_zone_min = request.tool_zone_min;
+  ctx.tool_zone_max = request.tool_zone_max;
+  if (!(request.tool_zone_min.array() <= request.tool_zone_max.array()).all()) {
+    throw std::invalid_argument("MotionPlanRequest: expected tool_zone_min <= tool_zone_max");
+  }
+  return ctx;
+}
+
+// Appends to `dense` the points of the segment a -> b after a (b included), no joint moving
+// more than `max_step` rad between points.
+void AppendDenseSegment(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double max_step,
+                        std::vector<Eigen::VectorXd>* dense) {
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / max_step)));
+  for (int k = 1; k < steps; ++k) dense->push_back(a + (b - a) * (static_cast<double>(k) / steps));
+  dense->push_back(b);
+}
+
+// Checks the start and the goal (limits, then validity) and, when asked, the straight
+// joint-space line between them. Returns true when `result` is final: an invalid end (its
+// status and reason) or a free straight line (solved, its path); false when a search is needed
+// (result.planning_time then holds the line's check).
+bool CheckEndsAndStraightLine(const CheckContext& ctx, const ArmSpec& arm,
+                              const MotionPlannerOptions& options, const MotionPlanRequest& request,
+                              MotionPlanResult& result) {
+  MjDataPtr data = MakeScratch(ctx);
+  // records `status` and the reason when `q` (the `end`: "start" or "goal") is out of limits
+  // or invalid; returns true then
+  const auto rejected = [&](const Eigen::VectorXd& q, const char* end, PlanStatus status) {
+    std::string why = LimitViolation(arm, q);
+    if (why.empty() && !CheckConfiguration(ctx, *data, q, &why)) {
+      why = std::string(end) + " invalid: " + why;
+    }
+    if (why.empty()) return false;
+    result.status = status;
+    result.message = why;
+    return true;
+  };
+  if (rejected(request.q_start, "start", PlanStatus::kStartInvalid) ||
+      rejected(request.q_goal, "goal", PlanStatus::kGoalInvalid)) {
+    return true;
+  }
+  if (!options.try_straight_line) return false;
+  const auto t0 = Clock::now();
+  const Eigen::VectorXd delta = request.q_goal - request.q_start;
+  const int steps = std::max(
+      1, static_cast<int>(std::ceil(delta.cwiseAbs().maxCoeff() / options.max_joint_step)));
+  bool free = true;
+  for (int k = 1; k < steps && free; ++k) {
+    const Eigen::VectorXd q = request.q_start + delta * (static_cast<double>(k) / steps);
+    free = CheckConfiguration(ctx, *data, q, nullptr);
+  }
+  result.planning_time = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (!free) return false;
+  result.waypoints = {request.q_start, request.q_goal};
+  for (int k = 0; k < steps; ++k) {
+    result.dense_path.push_back(request.q_start + delta * (static_cast<double>(k) / steps));
+  }
+  result.dense_path.push_back(request.q_goal);
+  result.status = PlanStatus::kSolved;
+  return true;
+}
+
+// The arm's joint space bounded by its limits, with samplers seeded from `seed` (streams 16,
+// 17, ... in the order OMPL asks for them), checked by `ctx` every max_joint_step rad.
+ob::SpaceInformationPtr MakeSpaceInformation(const ArmSpec& arm, const CheckContext& ctx,
+                                             double max_joint_step, std::uint64_t seed) {
+  const int n = arm.size();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+  ob::RealVectorBounds bounds(n);
+  for (int i = 0; i < n; ++i) {
+    bounds.setLow(i, arm.q_min[i]);
+    bounds.setHigh(i, arm.q_max[i]);
+  }
+  space->setBounds(bounds);
+  auto sampler_count = std::make_shared<std::uint64_t>(0);
+  space->setStateSamplerAllocator([seed, sampler_count](const ob::StateSpace* s) {
+    return std::make_shared<SeededSampler>(s, DeriveSeed(seed, 16 + (*sampler_count)++));
+  });
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<MujocoValidityChecker>(si, ctx));
+  si->setStateValidityCheckingResolution(max_joint_step / space->getMaximumExtent());
+  si->setup();
+  return si;
+}
+
 }  // namespace
 
 RrtConnectPlanner::RrtConnectPlanner(const mjModel& model, const ArmSpec& arm,
@@ -206,92 +308,15 @@ MotionPlanResult RrtConnectPlanner::Plan(const MotionPlanRequest& request) {
     throw std::invalid_argument("MotionPlanRequest: expected time_limit > 0 s, got " +
                                 std::to_string(request.time_limit));
   }
-
-  // what every check shares
-  CheckContext ctx;
-  ctx.model = &model_;
-  ctx.arm = &arm_;
-  ctx.qpos_world = request.qpos_world.size() != 0
-                       ? request.qpos_world
-                       : Eigen::Map<const Eigen::VectorXd>(model_.qpos0, model_.nq).eval();
-  ctx.carried = request.carried;
-  ctx.filter.checked_bodies = arm_.body_ids;
-  if (request.carried) ctx.filter.checked_bodies.push_back(request.carried->body_id);
-  ctx.filter.allowed_body_pairs = request.allowed_contacts;
-  ctx.filter.tolerance = options_.collision_tolerance;
-  ctx.tool_zone_min = request.tool_zone_min;
-  ctx.tool_zone_max = request.tool_zone_max;
-  if (!(request.tool_zone_min.array() <= request.tool_zone_max.array()).all()) {
-    throw std::invalid_argument("MotionPlanRequest: expected tool_zone_min <= tool_zone_max");
-  }
-
+  const CheckContext ctx = MakeCheckContext(model_, arm_, options_, request);
   MotionPlanResult result;
+  if (CheckEndsAndStraightLine(ctx, arm_, options_, request, result)) return result;
 
-  // start and goal first, with a reason when they fail
-  {
-    MjDataPtr data = MakeScratch(ctx);
-    // records `status` and the reason when `q` (the `end`: "start" or "goal") is out of limits
-    // or invalid; returns true then
-    const auto rejected = [&](const Eigen::VectorXd& q, const char* end, PlanStatus status) {
-      std::string why = LimitViolation(arm_, q);
-      if (why.empty() && !CheckConfiguration(ctx, *data, q, &why)) {
-        why = std::string(end) + " invalid: " + why;
-      }
-      if (why.empty()) return false;
-      result.status = status;
-      result.message = why;
-      return true;
-    };
-    if (rejected(request.q_start, "start", PlanStatus::kStartInvalid) ||
-        rejected(request.q_goal, "goal", PlanStatus::kGoalInvalid)) {
-      return result;
-    }
-    // the straight joint-space line, when every configuration along it is valid
-    if (options_.try_straight_line) {
-      const auto t0 = Clock::now();
-      const Eigen::VectorXd delta = request.q_goal - request.q_start;
-      const int steps = std::max(
-          1, static_cast<int>(std::ceil(delta.cwiseAbs().maxCoeff() / options_.max_joint_step)));
-      bool free = true;
-      for (int k = 1; k < steps && free; ++k) {
-        const Eigen::VectorXd q = request.q_start + delta * (static_cast<double>(k) / steps);
-        free = CheckConfiguration(ctx, *data, q, nullptr);
-      }
-      result.planning_time = std::chrono::duration<double>(Clock::now() - t0).count();
-      if (free) {
-        result.waypoints = {request.q_start, request.q_goal};
-        for (int k = 0; k < steps; ++k) {
-          result.dense_path.push_back(request.q_start + delta * (static_cast<double>(k) / steps));
-        }
-        result.dense_path.push_back(request.q_goal);
-        result.status = PlanStatus::kSolved;
-        return result;
-      }
-    }
-  }
-
-  // the joint space, bounded by the limits, with seeded samplers
-  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
-  ob::RealVectorBounds bounds(n);
-  for (int i = 0; i < n; ++i) {
-    bounds.setLow(i, arm_.q_min[i]);
-    bounds.setHigh(i, arm_.q_max[i]);
-  }
-  space->setBounds(bounds);
-  auto sampler_count = std::make_shared<std::uint64_t>(0);
+  // the problem: one start, one goal state in the seeded joint space
   const std::uint64_t seed = request.seed;
-  space->setStateSamplerAllocator([seed, sampler_count](const ob::StateSpace* s) {
-    return std::make_shared<SeededSampler>(s, DeriveSeed(seed, 16 + (*sampler_count)++));
-  });
-
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(std::make_shared<MujocoValidityChecker>(si, ctx));
-  si->setStateValidityCheckingResolution(options_.max_joint_step / space->getMaximumExtent());
-  si->setup();
-
-  // the problem: one start, one goal state
-  ob::ScopedState<> start(space);
-  ob::ScopedState<> goal(space);
+  const ob::SpaceInformationPtr si = MakeSpaceInformation(arm_, ctx, options_.max_joint_step, seed);
+  ob::ScopedState<> start(si->getStateSpace());
+  ob::ScopedState<> goal(si->getStateSpace());
   for (int i = 0; i < n; ++i) {
     start[i] = request.q_start[i];
     goal[i] = request.q_goal[i];
@@ -336,14 +361,8 @@ MotionPlanResult RrtConnectPlanner::Plan(const MotionPlanRequest& request) {
   result.waypoints.back() = request.q_goal;
   result.dense_path.push_back(result.waypoints.front());
   for (std::size_t i = 1; i < result.waypoints.size(); ++i) {
-    const Eigen::VectorXd& a = result.waypoints[i - 1];
-    const Eigen::VectorXd& b = result.waypoints[i];
-    const int steps = std::max(
-        1, static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / options_.max_joint_step)));
-    for (int k = 1; k < steps; ++k) {
-      result.dense_path.push_back(a + (b - a) * (static_cast<double>(k) / steps));
-    }
-    result.dense_path.push_back(b);
+    AppendDenseSegment(result.waypoints[i - 1], result.waypoints[i], options_.max_joint_step,
+                       &result.dense_path);
   }
   result.status = PlanStatus::kSolved;
   return result;

@@ -30,8 +30,6 @@ ALLOWED = {
     "scenarios/model_builder.cc",
     "scenarios/scenario.h",
     "scenarios/scenario_settings.cc",
-    "sim/cell.cc",
-    "sim/skills.cc",
     "tests/scenarios/scenario_test.cc",
     "tests/worlds/camera_observer_test.cc",
 }
