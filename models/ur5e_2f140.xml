@@ -9,7 +9,8 @@
      fingers that close on an arc (the fingertips rise as they close). The link lengths are this
      model's own, chosen to give that stroke and arc: each finger is a parallelogram four-bar in
      the gripper's x-z plane,
-       driver   hinge on the palm at A (+-0.080, 0, 0.095), link 0.100 m to C (actuated);
+       driver   hinge on the palm at A (+-0.040, 0, 0.071), inside the 90 mm palm, link 0.100 m
+                to C (actuated);
        coupler  hinge at the driver's tip C; carries the fingertip plate (0..25 mm below C) and
                 the pad (25..65 mm below C). An <equality joint> holds its hinge at the driver's
                 angle, so it stays parallel to the palm: that parallelism is all the four-bar's
@@ -22,18 +23,24 @@
      fingers grasp as the real one does in its parallel (pinch) mode; the real one's
      encompassing mode, in which the fingertips curl around an object that stopped the links,
      is not modelled.
-     Both hinges of a finger read the driver angle phi (rad): 0 = fully open (links parallel to
-     the approach axis, pad gap 140 mm), phi_max = asin(0.070 / 0.100) = 0.77540 = closed (gap
-     0). Pad gap = 2 (0.070 - 0.100 sin phi); the pads' centre lies 0.100 (cos phi - cos
-     phi_max) beyond the tool site along the approach axis (custom `finger_linkage`): the tool
-     site `tcp` is the pads' centre when closed, and the pads rise 28.6 mm from open to closed.
-     The bodies are drawn at phi = pi/6 (gap 40 mm, the rest opening): each hinge's ref is its
-     angle there, so qpos0 satisfies every coupling.
+     As on the real gripper, the pivots sit near the centre and the links splay outward when
+     fully open: a0 = asin(0.4) = 0.41152 rad (23.6 degrees) from the approach axis. Both
+     hinges of a finger read the driver angle phi (rad): 0 = fully open (pad gap 140 mm),
+     turning each link inward, along the approach axis at phi = a0 (gap 60 mm: the fingertips'
+     lowest point, mid-stroke) and past it to phi_c = a0 + asin(0.3) = 0.71621 = closed (gap 0,
+     the links 17.5 degrees inward). Pad gap = 2 (0.070 - 0.100 (sin a0 - sin(a0 - phi))); the
+     pads' centre lies -0.0037424 + 0.100 (cos(a0 - phi) - cos a0) beyond the tool site along
+     the approach axis (custom `finger_linkage`, sim::GripperKinematics): the tool site `tcp`
+     is the pads' centre when closed; from fully open the pads sink 8.3 mm to mid-stroke, then
+     rise 4.6 mm to closed.
+     The bodies are drawn at phi = 0.5116843 (gap 40 mm, the rest opening): each hinge's ref is
+     its angle there, so qpos0 satisfies every coupling.
      The two drivers are coupled by an <equality joint>; one force-limited position servo
-     `gripper` (ctrl: driver angle, rad) drives both. Its force limit, 6.4 N m, gives a squeeze of
-     6.4 / (2 * 0.100 cos phi) N at the pads: 40 N on the cell's 20 mm cube (cos phi = 0.8), 32 N
-     on an object 140 mm wide, 45 N near closed; inside the datasheet's 10..125 N. Damping sits
-     where the drive is: servo kv 1.8 and driver damping 1.6 N m s/rad with armature 0.03
+     `gripper` (ctrl: driver angle, rad) drives both. Its force limit, 7.8 N m, gives a squeeze of
+     7.8 / (2 * 0.100 cos(a0 - phi)) N at the pads: 39.8 N on the cell's 20 mm cube, 39.0 N at
+     its least (links along the axis), 42.6 N on an object 140 mm wide; inside the datasheet's
+     10..125 N. Damping sits
+     where the drive is: servo kv 1.8 and driver damping 2.0 N m s/rad with armature 0.03
      kg m^2 (the motor and gear); the couplers have 0.01. The fingers close at about 190 mm/s
      per pad (datasheet 30..250 mm/s), overdamped at the target, no chatter
      (tests/worlds/gripper_2f140_test.cc).
@@ -65,22 +72,22 @@
     <text name="fingers" data="driver_left driver_right"/>
     <text name="pads" data="pad_left pad_right"/>
     <!-- the finger kinematics (sim::GripperKinematics): link length L, half gap when fully open
-         w0, and how far beyond the tool site the pads' centre lies when fully open d0, m; with
-         them the skills find the closing command, asin(w0 / L), and the tool's height over
-         the table for an object of a given width -->
-    <numeric name="finger_linkage" data="0.100 0.070 0.0285857"/>
-    <!-- gripper ctrl (driver angle phi, rad) at rest and when approaching or releasing: pi/6,
-         a 40 mm gap (10 mm each side of the cube; a wider gap would lower the opened pads
-         toward the table: they rise 6.6 mm from 40 to 20 mm) -->
-    <numeric name="gripper_rest" data="0.5235988"/>
-    <numeric name="gripper_open" data="0.5235988"/>
+         w0, how far beyond the tool site the pads' centre lies when fully open d0 (m; negative:
+         before it), and the links' angle outward from the approach axis when fully open a0
+         (rad); with them the skills find the closing command, a0 - asin(sin a0 - w0 / L), and
+         the tool's height over the table for an object of a given width -->
+    <numeric name="finger_linkage" data="0.100 0.070 -0.0037424 0.4115168"/>
+    <!-- gripper ctrl (driver angle phi, rad) at rest and when approaching or releasing: a 40 mm
+         gap (10 mm each side of the cube; the pads rise 1.5 mm from 40 to 20 mm) -->
+    <numeric name="gripper_rest" data="0.5116843"/>
+    <numeric name="gripper_open" data="0.5116843"/>
     <numeric name="free_speed" data="3.0"/>
     <numeric name="carry_speed" data="1.2"/>
     <numeric name="approach_speed" data="1.5"/>
     <numeric name="lift_speed" data="0.8"/>
     <!-- yaw of the top-down grasp (symmetric under +pi) and the pads' centre above the table
-         top in a grasp: 30 mm, so that the opened pads (20 mm half height, 6.6 mm lower than
-         when closed on the cube) clear the table by 3 mm; they squeeze the cube's upper half -->
+         top in a grasp: 30 mm, so that the opened pads (20 mm half height, 1.5 mm lower than
+         when closed on the cube) clear the table by 8.5 mm; they squeeze the cube's upper half -->
     <numeric name="grasp_yaw" data="1.5707963267948966"/>
     <numeric name="grasp_height" data="0.030"/>
   </custom>
@@ -106,7 +113,7 @@
                solimplimit="0.95 0.99 0.001"/>
         <geom type="capsule" size="0.007" material="black"/>
         <default class="driver">
-          <joint damping="1.6" armature="0.03" range="0 0.7753975"/>
+          <joint damping="2.0" armature="0.03" range="0 0.7162095"/>
         </default>
       </default>
       <default class="pad">
@@ -168,41 +175,39 @@
                     <inertial pos="0 0 0.06" mass="0.74" diaginertia="0.0018 0.0012 0.0012"/>
                     <geom name="coupling_geom" type="cylinder" size="0.038 0.009"
                           pos="0 0 0.009" material="black"/>
-                    <!-- the housing: a central box, and a slim bar across it that carries the
-                         drivers' pivots at +-80 mm (a full-width box, 170 mm, met COBOTTA's
-                         jogged wrist when placing at P9 under docs/reliability.md's pushes) -->
+                    <!-- the housing: one 90 mm box that holds the drivers' pivots at +-40 mm
+                         (pivots at +-80 mm needed a 174 mm bar across it, which met COBOTTA's
+                         jogged link 5 when placing at P9 under docs/reliability.md's pushes) -->
                     <geom name="palm_geom" type="box" size="0.045 0.032 0.048"
                           pos="0 0 0.066" material="grey"/>
-                    <geom name="knuckle_geom" type="box" size="0.087 0.012 0.010"
-                          pos="0 0 0.095" material="grey"/>
                     <!-- a view of the fingers (docs/figures/gripper_2f140.png): from -y, 30
                          degrees down the approach axis, the palm up, the left finger on the
                          image's right -->
                     <camera name="gripper_side" pos="0 -0.364 -0.04" xyaxes="-1 0 0 0 0.5 -0.866"/>
                     <!-- the pads' centre when closed -->
-                    <site name="tcp" pos="0 0 0.2114143" size="0.006" rgba="1 0.2 0.2 1"
+                    <site name="tcp" pos="0 0 0.2113939" size="0.006" rgba="1 0.2 0.2 1"
                           group="3"/>
-                    <!-- left finger (driver; coupler with the fingertip), drawn at phi = pi/6 -->
-                    <body name="driver_left" pos="0.08 0 0.095">
-                      <inertial pos="-0.025 0 0.04330127" mass="0.06" diaginertia="5e-5 5e-5 4e-6"/>
-                      <joint name="driver_left" class="driver" axis="0 -1 0" ref="0.5235988"/>
-                      <geom name="driver_left_geom" class="link" fromto="0 0 0 -0.05 0 0.08660254"/>
-                      <body name="coupler_left" pos="-0.05 0 0.08660254">
+                    <!-- left finger (driver; coupler with the fingertip), drawn at the rest opening -->
+                    <body name="driver_left" pos="0.04 0 0.071">
+                      <inertial pos="-0.005 0 0.0497494" mass="0.06" diaginertia="5e-5 5e-5 4e-6"/>
+                      <joint name="driver_left" class="driver" axis="0 -1 0" ref="0.5116843"/>
+                      <geom name="driver_left_geom" class="link" fromto="0 0 0 -0.01 0 0.0994987"/>
+                      <body name="coupler_left" pos="-0.01 0 0.0994987">
                         <inertial pos="-0.004 0 0.03" mass="0.07" diaginertia="2.5e-5 2.5e-5 5e-6"/>
-                        <joint name="coupler_left" class="link" axis="0 1 0" ref="0.5235988"/>
+                        <joint name="coupler_left" class="link" axis="0 1 0" ref="0.5116843"/>
                         <geom name="coupler_left_plate" class="link" type="box"
                               size="0.004 0.014 0.0125" pos="-0.002 0 0.0125"/>
                         <geom name="pad_left" class="pad" pos="-0.00625 0 0.045"/>
                       </body>
                     </body>
-                    <!-- right finger, drawn at phi = pi/6 -->
-                    <body name="driver_right" pos="-0.08 0 0.095">
-                      <inertial pos="0.025 0 0.04330127" mass="0.06" diaginertia="5e-5 5e-5 4e-6"/>
-                      <joint name="driver_right" class="driver" axis="0 1 0" ref="0.5235988"/>
-                      <geom name="driver_right_geom" class="link" fromto="0 0 0 0.05 0 0.08660254"/>
-                      <body name="coupler_right" pos="0.05 0 0.08660254">
+                    <!-- right finger, drawn at the rest opening -->
+                    <body name="driver_right" pos="-0.04 0 0.071">
+                      <inertial pos="0.005 0 0.0497494" mass="0.06" diaginertia="5e-5 5e-5 4e-6"/>
+                      <joint name="driver_right" class="driver" axis="0 1 0" ref="0.5116843"/>
+                      <geom name="driver_right_geom" class="link" fromto="0 0 0 0.01 0 0.0994987"/>
+                      <body name="coupler_right" pos="0.01 0 0.0994987">
                         <inertial pos="0.004 0 0.03" mass="0.07" diaginertia="2.5e-5 2.5e-5 5e-6"/>
-                        <joint name="coupler_right" class="link" axis="0 -1 0" ref="0.5235988"/>
+                        <joint name="coupler_right" class="link" axis="0 -1 0" ref="0.5116843"/>
                         <geom name="coupler_right_plate" class="link" type="box"
                               size="0.004 0.014 0.0125" pos="0.002 0 0.0125"/>
                         <geom name="pad_right" class="pad" pos="0.00625 0 0.045"/>
@@ -220,7 +225,7 @@
 
   <equality>
     <!-- the parallelograms: each coupler's hinge at its driver's angle (both read phi; the
-         relation is between deviations from qpos0, where both are at pi/6), so that the
+         relation is between deviations from qpos0, where both are at the rest opening), so that the
          fingertip stays parallel to the palm -->
     <joint name="parallel_left" joint1="coupler_left" joint2="driver_left" polycoef="0 1 0 0 0"
            solref="0.008 1" solimp="0.95 0.99 0.001"/>
@@ -244,9 +249,9 @@
              ctrlrange="-6.2832 6.2832"/>
     <general name="wrist_3_servo" class="wrist" joint="wrist_3"
              ctrlrange="-6.2832 6.2832"/>
-    <!-- kp 100 N m/rad: saturated (6.4 N m) 0.064 rad before its target, so closing on anything
-         wider than about 12 mm squeezes with the full force -->
-    <general name="gripper" class="arm" joint="driver_left" ctrlrange="0 0.7753975"
-             gainprm="100" biasprm="0 -100 -1.8" forcerange="-6.4 6.4"/>
+    <!-- kp 100 N m/rad: saturated (7.8 N m) 0.078 rad before its target, so closing on anything
+         wider than about 15 mm squeezes with the full force -->
+    <general name="gripper" class="arm" joint="driver_left" ctrlrange="0 0.7162095"
+             gainprm="100" biasprm="0 -100 -1.8" forcerange="-7.8 7.8"/>
   </actuator>
 </mujoco>

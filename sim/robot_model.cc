@@ -48,24 +48,32 @@ int IdOf(const mjModel& model, mjtObj type, const std::string& name, const std::
   return id;
 }
 
-// The gripper's kinematics: a four-bar when the file states `finger_linkage`, else slides.
+// The gripper's kinematics: a four-bar when the file states `finger_linkage` (L w0 d0, or
+// L w0 d0 a0 with the links' opening angle), else slides.
 GripperKinematics KinematicsFact(const mjModel& model, const std::string& prefix) {
   GripperKinematics kinematics;
   const int id = mj_name2id(&model, mjOBJ_NUMERIC, (prefix + "finger_linkage").c_str());
   if (id < 0) return kinematics;
-  if (model.numeric_size[id] != 3) {
+  const int count = model.numeric_size[id];
+  if (count != 3 && count != 4) {
     Fail(prefix, "finger_linkage",
-         "has " + std::to_string(model.numeric_size[id]) + " numbers, expected three (L w0 d0, m)");
+         "has " + std::to_string(count) +
+             " numbers, expected three or four (L w0 d0, m, and the opening angle a0, rad)");
   }
   const mjtNum* v = model.numeric_data + model.numeric_adr[id];
-  if (!(v[0] > 0) || !(v[1] > 0) || !(v[1] <= v[0]) || !(v[2] >= 0)) {
+  const double angle = count == 4 ? v[3] : 0.0;
+  const bool valid = v[0] > 0 && angle >= 0 && angle < 0.5 * M_PI && v[1] > 0 &&
+                     v[1] <= v[0] * (1.0 + std::sin(angle)) && std::isfinite(v[2]);
+  if (!valid) {
     Fail(prefix, "finger_linkage",
          "is " + std::to_string(v[0]) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]) +
-             ", expected L > 0, 0 < w0 <= L and d0 >= 0 (m)");
+             " " + std::to_string(angle) +
+             ", expected L > 0, 0 <= a0 < pi/2, 0 < w0 <= L (1 + sin a0) and a finite d0 (m, rad)");
   }
   kinematics.link_length = v[0];
   kinematics.open_half_gap = v[1];
   kinematics.open_depth = v[2];
+  kinematics.open_angle = angle;
   return kinematics;
 }
 
@@ -74,18 +82,27 @@ GripperKinematics KinematicsFact(const mjModel& model, const std::string& prefix
 double GripperKinematics::CommandForGap(double gap) const {
   if (link_length <= 0) return std::max(gap, 0.0) / 2.0;
   const double half = std::clamp(gap / 2.0, 0.0, open_half_gap);
-  return std::asin((open_half_gap - half) / link_length);
+  if (half >= open_half_gap) return 0.0;  // fully open, exactly
+  // sin(a0 - phi) = sin a0 - (w0 - half) / L, within [-1, 1] by the binding's checks
+  const double s =
+      std::clamp(std::sin(open_angle) - (open_half_gap - half) / link_length, -1.0, 1.0);
+  return open_angle - std::asin(s);
 }
 
 double GripperKinematics::GapForCommand(double ctrl) const {
   if (link_length <= 0) return 2.0 * std::max(ctrl, 0.0);
-  const double phi = std::clamp(ctrl, 0.0, std::asin(open_half_gap / link_length));
-  return 2.0 * (open_half_gap - link_length * std::sin(phi));
+  const double phi = std::clamp(ctrl, 0.0, CommandForGap(0.0));
+  return 2.0 * (open_half_gap - link_length * (std::sin(open_angle) - std::sin(open_angle - phi)));
 }
 
 double GripperKinematics::PadDepth(double ctrl) const {
   if (link_length <= 0) return 0.0;
-  return open_depth - link_length * (1.0 - std::cos(ctrl));
+  return open_depth + link_length * (std::cos(open_angle - ctrl) - std::cos(open_angle));
+}
+
+double GripperKinematics::ClosingRate(double ctrl) const {
+  if (link_length <= 0) return 2.0;
+  return 2.0 * link_length * std::cos(open_angle - ctrl);
 }
 
 RobotModel BindRobot(const mjModel& model, const std::string& prefix) {

@@ -47,16 +47,25 @@ struct RobotConfig {
 // gripper's ctrl. Two kinds:
 //  - slide fingers (no `finger_linkage` fact, link_length == 0): ctrl is one finger's travel from
 //    closed, m; gap = 2 ctrl; the pads' centre is level with the tool site (depth 0);
-//  - a parallelogram four-bar per finger (`finger_linkage` = L w0 d0, link_length = L > 0): ctrl
-//    is the driver angle phi, rad, 0 = fully open; gap = 2 (w0 - L sin phi), closed at
-//    phi = asin(w0 / L); depth = d0 - L (1 - cos phi) (the pads rise as they close).
+//  - a parallelogram four-bar per finger (`finger_linkage` = L w0 d0 [a0], link_length = L > 0):
+//    ctrl is the driver angle phi, rad, 0 = fully open, turning each link inward; a0 is the
+//    links' angle outward from the approach axis when fully open (0 when the fact gives three
+//    numbers), so the link's angle from that axis is a0 - phi (inward past 0). Then
+//      gap(phi)   = 2 (w0 - L (sin a0 - sin(a0 - phi))),
+//      depth(phi) = d0 + L (cos(a0 - phi) - cos a0),
+//    closed (gap 0) at phi_c = a0 - asin(sin a0 - w0 / L); the pads are lowest (deepest) at
+//    phi = a0, mid-stroke when a0 > 0, where the links lie along the approach axis.
 struct GripperKinematics {
   // Link length L of the four-bar, m; 0 for slide fingers.
   double link_length = 0.0;
   // Half the pad gap when fully open (phi = 0), w0, m (four-bar only).
   double open_half_gap = 0.0;
-  // Depth of the pads' centre beyond the tool site when fully open, d0, m (four-bar only).
+  // Depth of the pads' centre beyond the tool site when fully open, d0, m (four-bar only;
+  // negative: before the tool site).
   double open_depth = 0.0;
+  // The links' angle outward from the approach axis when fully open, a0, rad, in [0, pi/2)
+  // (four-bar only; 0: links along the axis fully open).
+  double open_angle = 0.0;
 
   // The ctrl that brings the pads to `gap` (m; clamped to [0, 2 w0] for a four-bar, to >= 0 for
   // slides, whose widest gap the kinematics does not know); 0 gives the closing command.
@@ -66,6 +75,10 @@ struct GripperKinematics {
   // Depth of the pads' centre beyond the tool site along the approach direction at `ctrl`, m
   // (negative: before it); 0 for slide fingers.
   double PadDepth(double ctrl) const;
+  // How fast the gap closes per unit of ctrl at `ctrl`: -d gap / d ctrl, m/rad for a four-bar
+  // (2 L cos(a0 - phi)), 2 for slides. A servo torque tau on the drivers squeezes an object
+  // with tau / ClosingRate(ctrl) N per pad (virtual work over both fingers).
+  double ClosingRate(double ctrl) const;
 };
 
 // A robot of a compiled model.

@@ -117,7 +117,7 @@ MujocoWorld::MujocoWorld(scenarios::Scenario scenario, const MujocoWorldOptions&
                                                              half_heights, camera_options);
     // a top-down grasp holds the pads' centre at the robot's grasp height above the table, and
     // the tool site as far above it as the pads lie beyond it when closed on the object's width
-    // (0 for slide fingers; 8.6 mm for the 2F-140 on the 20 mm cube), as the skills place it
+    // (0 for slide fingers; 2.6 mm for the 2F-140 on the 20 mm cube), as the skills place it
     std::vector<std::vector<double>> depths;
     for (const RobotBinding& binding : robots_) {
       const sim::GripperKinematics& fingers = binding.model.kinematics;

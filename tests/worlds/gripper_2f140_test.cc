@@ -155,23 +155,64 @@ TEST_F(Gripper2f140Test, KinematicsInvertAndMalformedLinkageFactsAreRefused) {
   EXPECT_DOUBLE_EQ(slide.CommandForGap(0.05), 0.025);
   EXPECT_DOUBLE_EQ(slide.CommandForGap(0.0), 0.0);
   EXPECT_DOUBLE_EQ(slide.PadDepth(0.025), 0.0);
-  // the file's own data binds; w0 > L, a negative depth or two numbers are refused
-  EXPECT_NO_THROW(BindRobot(*LinkageFileWith("0.100 0.070 0.0285857"), ""));
-  for (const char* bad : {"0.100 0.120 0.02", "0.100 0.070 -0.01", "0.100 0.070"}) {
+  // the old three-value form (links along the approach axis fully open) still binds, with
+  // a0 = 0: closed at asin(w0 / L), the pads rising all the way
+  const GripperKinematics along =
+      BindRobot(*LinkageFileWith("0.100 0.070 0.0285857"), "").kinematics;
+  EXPECT_EQ(along.open_angle, 0.0);
+  EXPECT_NEAR(along.CommandForGap(0.0), std::asin(0.7), 1e-12);
+  EXPECT_NEAR(along.PadDepth(along.CommandForGap(0.0)), 0.0285857 - 0.1 * (1 - std::sqrt(0.51)),
+              1e-9);
+  // pads that cannot meet (w0 > L (1 + sin a0)), an angle outside [0, pi/2), two or five
+  // numbers are refused
+  for (const char* bad : {"0.100 0.120 0.02", "0.100 0.070", "0.100 0.150 0.0 0.4115",
+                          "0.100 0.070 0.0 -0.1", "0.100 0.070 0.0 1.6", "0.1 0.07 0 0.4 1"}) {
     EXPECT_THROW(BindRobot(*LinkageFileWith(bad), ""), std::invalid_argument) << bad;
   }
 }
 
+// The model's design, from its kinematics alone: the links splay outward fully open, the
+// fingertips are lowest mid-stroke where the links lie along the approach axis (gap 60 mm),
+// and the tool site is the pads' centre when closed.
+TEST_F(Gripper2f140Test, FingertipsAreLowestMidStroke) {
+  const double a0 = kinematics().open_angle;
+  const double closed = kinematics().CommandForGap(0.0);
+  ASSERT_GT(a0, 0.0);
+  ASSERT_LT(a0, closed);
+  EXPECT_NEAR(kinematics().GapForCommand(a0), 0.140 - 2 * 0.100 * std::sin(a0), 1e-12);
+  EXPECT_NEAR(kinematics().PadDepth(closed), 0.0, 1e-6);
+  double deepest = -1.0, at = -1.0;
+  for (int k = 0; k <= 100; ++k) {
+    const double ctrl = closed * k / 100.0;
+    if (kinematics().PadDepth(ctrl) > deepest) {
+      deepest = kinematics().PadDepth(ctrl);
+      at = ctrl;
+    }
+  }
+  EXPECT_NEAR(at, a0, closed / 100.0);
+  EXPECT_GT(deepest - kinematics().PadDepth(0.0), 0.005);
+  EXPECT_GT(deepest - kinematics().PadDepth(closed), 0.003);
+  // the squeeze the servo's torque gives: tau / (2 L cos(a0 - phi)), least at phi = a0
+  EXPECT_NEAR(kinematics().ClosingRate(a0), 2 * 0.100, 1e-12);
+  EXPECT_LT(kinematics().ClosingRate(0.0), kinematics().ClosingRate(a0));
+  EXPECT_LT(kinematics().ClosingRate(closed), kinematics().ClosingRate(a0));
+}
+
 TEST_F(Gripper2f140Test, OpeningAndPadDepthFollowTheLinkageKinematics) {
   const double closed = kinematics().CommandForGap(0.0);
-  for (double ctrl : {0.0, 0.15, 0.30, robot_.gripper_rest, 0.65, closed}) {
+  std::vector<double> depths;
+  for (double ctrl :
+       {0.0, 0.15, 0.30, kinematics().open_angle, robot_.gripper_rest, 0.65, closed}) {
     Command(ctrl, 0.6);
+    depths.push_back(Depth());
     std::printf("ctrl %.4f rad: gap %.2f mm (kinematics %.2f), pad depth %.2f mm (%.2f)\n", ctrl,
                 1e3 * Gap(), 1e3 * kinematics().GapForCommand(ctrl), 1e3 * Depth(),
                 1e3 * kinematics().PadDepth(ctrl));
     EXPECT_NEAR(Gap(), kinematics().GapForCommand(ctrl), 1e-3) << "ctrl " << ctrl;
     EXPECT_NEAR(Depth(), kinematics().PadDepth(ctrl), 1e-3) << "ctrl " << ctrl;
   }
+  // on the physics too the pads are lowest mid-stroke (links along the approach axis)
+  EXPECT_EQ(std::max_element(depths.begin(), depths.end()) - depths.begin(), 3);
   ExpectNoDataWarnings();
 }
 
@@ -204,11 +245,17 @@ TEST_F(Gripper2f140Test, GripsTheCubeWithinTheDatasheetForceAndCarriesItWithoutS
   ASSERT_EQ(pick.outcome, SkillOutcome::kOk) << pick.detail;
   ASSERT_TRUE(skills.Holding(ur5e));
   // the squeeze at full command: the servo's force limit through the linkage at this opening,
-  // 2 F L cos(phi) = tau (virtual work over both fingers)
+  // F 2 L cos(a0 - phi) = tau (virtual work over both fingers)
   const double grip = NormalForce(robot_.left_pad);
   const double phi = kinematics().CommandForGap(Gap());
   const double tau = model().actuator_forcerange[2 * robot_.gripper + 1];
-  const double predicted = tau / (2.0 * kinematics().link_length * std::cos(phi));
+  const double predicted = tau / kinematics().ClosingRate(phi);
+  // and within the datasheet's 10..125 N over the whole stroke
+  for (double gap : {0.0, 0.02, 0.06, 0.1, 0.14}) {
+    const double squeeze = tau / kinematics().ClosingRate(kinematics().CommandForGap(gap));
+    EXPECT_GE(squeeze, 10.0) << gap;
+    EXPECT_LE(squeeze, 125.0) << gap;
+  }
   std::printf("holding: gap %.2f mm, grip force left %.1f N, right %.1f N (predicted %.1f N)\n",
               1e3 * Gap(), grip, NormalForce(robot_.right_pad), predicted);
   EXPECT_GE(grip, 10.0);
