@@ -1,7 +1,8 @@
 # The paper's cell with the UR5e carrying the Robotiq 2F-140 linkage gripper
 # (models/ur5e_2f140.xml: parallelogram fingers kept parallel by joint couplings, one servo, the
-# pads rising as they close) instead of paper.yaml's two slide fingers. Everything else,
-# reach sets included, is paper.yaml's; `ecaif run` on MuJoCo checks the reach against physics.
+# links splayed outward fully open, the pads lowest mid-stroke) instead of paper.yaml's two slide
+# fingers. Everything else, reach sets included, is paper.yaml's; `ecaif run` on MuJoCo checks the
+# reach against physics.
 # Outside scenarios/data on purpose: the main job (`ecaif bench`, bench/expected.yaml) runs every
 # file there, and this variant is not part of the paper's suite.
 format: ecaif-scenario/1
