@@ -38,7 +38,9 @@ grid:
 robots:                 # the controlled whats, in action order
   - name: UR5e
     home: UO
-    model: ../../models/ur5e.xml       # MJCF of the arm; its names get the prefix ur5e_
+    model: ../../models/ur5e_2f140.xml # MJCF of the arm and its Robotiq 2F-140 linkage gripper
+                                       # (the slide fingers: scenarios/grippers/paper_slide.yaml);
+                                       # its names get the prefix ur5e_
     base: {xyz: [-0.40, 0.40, 0.0], rpy: [0, 0, 0]}   # m, rad: pose of the arm's base in W
     # configured safety zone: the UR5e tool may not go to x > x_max (m, world frame); it is
     # what keeps CO, P5, P10 and P15 out of UR5e's reach set (the arm could touch them)

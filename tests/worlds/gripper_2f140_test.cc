@@ -149,7 +149,7 @@ TEST_F(Gripper2f140Test, KinematicsInvertAndMalformedLinkageFactsAreRefused) {
   EXPECT_DOUBLE_EQ(kinematics().CommandForGap(0.2), 0.0);
   EXPECT_DOUBLE_EQ(kinematics().GapForCommand(2.0), kinematics().GapForCommand(10.0));
   // slide fingers (models/ur5e.xml states no finger_linkage): ctrl = half the gap, pads level
-  const PaperCell slides = LoadPaperCell();
+  const PaperCell slides = LoadPaperCell("S1a", "scenarios/grippers/paper_slide.yaml");
   const GripperKinematics& slide = slides.Robot("UR5e").kinematics;
   EXPECT_EQ(slide.link_length, 0.0);
   EXPECT_DOUBLE_EQ(slide.CommandForGap(0.05), 0.025);

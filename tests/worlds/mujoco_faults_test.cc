@@ -21,8 +21,9 @@ namespace {
 // Every test fails on any MuJoCo warning (sim::MujocoTest): faults stay within honest physics.
 class MujocoFaultsTest : public sim::MujocoTest {
  protected:
-  static scenarios::Scenario Paper(const std::vector<std::string>& overrides) {
-    return scenarios::LoadScenario(sim::RepoPath("scenarios/data/paper.yaml"), overrides);
+  static scenarios::Scenario Paper(const std::vector<std::string>& overrides,
+                                   const char* file = "scenarios/data/paper.yaml") {
+    return scenarios::LoadScenario(sim::RepoPath(file), overrides);
   }
   static int P(const scenarios::Scenario& s, const char* name) {
     return scenarios::FindPoint(s.grid, name);
@@ -46,9 +47,11 @@ class MujocoFaultsTest : public sim::MujocoTest {
 };
 
 TEST_F(MujocoFaultsTest, AGraspSlipDropsTheCarriedObject) {
+  // the slide fingers (where this seed's drop lands is the gripper's: the linkage's lands at P14)
   const scenarios::Scenario s =
       Paper({"faults.grasp_slip.probability=1", "faults.grasp_slip.force_scale=0",
-             "faults.grasp_slip.duration=0.3"});
+             "faults.grasp_slip.duration=0.3"},
+            "scenarios/grippers/paper_slide.yaml");
   MujocoWorld world(s);
   world.Reset(scenarios::FindCase(s, "S1a"), 0);
   ASSERT_EQ(world.Apply({R(s, "UR5e"), P(s, "P7")}).outcome, scenarios::Outcome::kGrasped);
