@@ -90,7 +90,7 @@ std::unique_ptr<sim::CameraObserver> MakeCameraObserver(const mjModel& model, co
 // how far below the tool site `robot` holds the centre of each object (m): a top-down grasp
 // holds the pads' centre at the robot's grasp height above the table, and the tool site as far
 // above it as the pads lie beyond it when closed on the object's width (0 for slide fingers;
-// 8.6 mm for the 2F-140 on the 20 mm cube), as the skills place it
+// 2.6 mm for the 2F-140 on the 20 mm cube), as the skills place it
 std::vector<double> HeldDepths(const sim::RobotModel& robot,
                                const std::vector<scenarios::Object>& objects) {
   const sim::GripperKinematics& fingers = robot.kinematics;

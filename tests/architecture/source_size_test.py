@@ -5,9 +5,8 @@
 
 Reads every .h, .cc and .py file under the project's source folders (the files git tracks when
 ROOT is a git checkout, else every such file on disk; build*/ folders and tests/testdata/ aside)
-and names each one over the limit with its line count. A file on the allow-list below may be
-longer until it is split; an entry whose file fits (or no longer exists) fails too, so that the
-list only shrinks.
+and names each one over the limit with its line count. There are no exceptions: a file that
+outgrows the limit is split along a seam.
 """
 
 import os
@@ -18,14 +17,6 @@ LIMIT = 500
 FOLDERS = ("agents", "bench", "common", "core", "examples", "io", "python", "scenarios", "sim",
            "worlds", "tests", "scripts")
 SUFFIXES = (".h", ".cc", ".py")
-
-# Files still over the limit while their rooms are split in other branches; each goes when its
-# split is merged. Empty this list, do not extend it.
-ALLOWED = {
-    # split pending along their seams (each a next step of the rooms' issue)
-    "sim/cell.cc",
-    "sim/skills.cc",
-}
 
 
 def skipped(path):
@@ -63,16 +54,9 @@ def main():
     problems = []
     counts = {path: line_count(os.path.join(root, path)) for path in source_files(root)}
     for path, count in counts.items():
-        if count > LIMIT and path not in ALLOWED:
+        if count > LIMIT:
             problems.append("%s: %d lines, expected at most %d (split it along a seam)" %
                             (path, count, LIMIT))
-    for path in sorted(ALLOWED):
-        if path not in counts:
-            problems.append("%s: on the allow-list of %s but not a source file any more: remove "
-                            "it from the list" % (path, __file__))
-        elif counts[path] <= LIMIT:
-            problems.append("%s: %d lines, on the allow-list of %s but within %d: remove it from "
-                            "the list" % (path, counts[path], __file__, LIMIT))
     for problem in problems:
         print(problem)
     print("source_size: %d files checked, %d problems" % (len(counts), len(problems)))
