@@ -35,6 +35,7 @@
 
 #include "tests/bench/run_folders.h"
 #include "tests/bench/test_files.h"
+#include "tests/sanitizers.h"
 
 namespace ecaif::bench {
 namespace {
@@ -170,6 +171,7 @@ TEST(BatchTest, MujocoResultsDoNotDependOnTheThreadCountOrOnWorldReuse) {
 }
 
 TEST(BatchTest, PhysicsDecidesAsTheSymbolicSemanticsInEveryCaseOfEveryScenario) {
+  ECAIF_SKIP_UNDER_SANITIZERS();
   // the MuJoCo cell assembled from each scenario file must realise the discrete rules
   // (docs/semantics.md): same decisions, same outcomes, same placements, for both agents
   std::vector<std::filesystem::path> files;

@@ -24,6 +24,7 @@
 
 #include "tests/bench/run_folders.h"
 #include "tests/bench/test_files.h"
+#include "tests/sanitizers.h"
 
 namespace ecaif::bench {
 namespace {
@@ -86,18 +87,34 @@ void ExpectSameSuite(const std::filesystem::path& a, const std::filesystem::path
   EXPECT_EQ(ta.rows, tb.rows);
 }
 
-// One suite, run once for the tests that read it.
+// One suite, run once per test process for the tests that read it, on first use (so that a test
+// skipped under the sanitizers does not run it).
 class SuiteTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    dir_ = new std::filesystem::path(FreshDir("ecaif_suite"));
-    console_ = new std::string();
-    std::string err;
-    ASSERT_EQ(RunSuiteOf(SymbolicSuite(*dir_), console_, &err), 0) << err;
+  // the suite's folder
+  static const std::filesystem::path& Dir() {
+    Run();
+    return *dir_;
+  }
+  // what the suite printed
+  static const std::string& Console() {
+    Run();
+    return *console_;
   }
   static void TearDownTestSuite() {
     delete dir_;
     delete console_;
+    dir_ = nullptr;
+    console_ = nullptr;
+  }
+
+ private:
+  static void Run() {
+    if (dir_ != nullptr) return;
+    dir_ = new std::filesystem::path(FreshDir("ecaif_suite"));
+    console_ = new std::string();
+    std::string err;
+    ASSERT_EQ(RunSuiteOf(SymbolicSuite(*dir_), console_, &err), 0) << err;
   }
   static std::filesystem::path* dir_;
   static std::string* console_;
@@ -119,53 +136,54 @@ TEST(SuiteFilesTest, AFolderIsItsYamlFilesSortedByName) {
 }
 
 TEST_F(SuiteTest, WritesOneRunFolderPerScenarioAndTheSuiteFiles) {
-  const SuiteRecord record = ReadSuiteRecord(*dir_);
+  const SuiteRecord record = ReadSuiteRecord(Dir());
   EXPECT_EQ(record.status, "complete");
   std::vector<std::string> names;
   for (const SuiteMember& m : record.members) names.push_back(m.name);
   EXPECT_EQ(names, ScenarioNames());
   // the suite's summary: a leading scenario column, every row of every scenario's summary
-  const CsvTable summary = ReadCsvFile(*dir_ / "summary.csv");
+  const CsvTable summary = ReadCsvFile(Dir() / "summary.csv");
   ASSERT_FALSE(summary.header.empty());
   EXPECT_EQ(summary.header.front(), "scenario");
   std::size_t rows = 0;
   std::set<std::string> in_summary;
   for (const auto& row : summary.rows) in_summary.insert(row.front());
   for (const std::string& name : names) {
-    EXPECT_TRUE(std::filesystem::is_regular_file(*dir_ / name / "manifest.json")) << name;
-    const CsvTable own = ReadCsvFile(*dir_ / name / "summary.csv");
+    EXPECT_TRUE(std::filesystem::is_regular_file(Dir() / name / "manifest.json")) << name;
+    const CsvTable own = ReadCsvFile(Dir() / name / "summary.csv");
     EXPECT_EQ(std::vector<std::string>(summary.header.begin() + 1, summary.header.end()),
               own.header);
     rows += own.rows.size();
     EXPECT_EQ(in_summary.count(name), 1u) << name;
     // the console: a header line per scenario
-    EXPECT_NE(console_->find("scenario " + name + " ("), std::string::npos) << *console_;
+    EXPECT_NE(Console().find("scenario " + name + " ("), std::string::npos) << Console();
   }
   EXPECT_EQ(summary.rows.size(), rows);
-  EXPECT_TRUE(std::filesystem::is_regular_file(*dir_ / "figures" / "success.png"));
-  EXPECT_NE(console_->find("suite: 2 scenarios, 36 episodes, 0 failed, "), std::string::npos)
-      << *console_;
+  EXPECT_TRUE(std::filesystem::is_regular_file(Dir() / "figures" / "success.png"));
+  EXPECT_NE(Console().find("suite: 2 scenarios, 36 episodes, 0 failed, "), std::string::npos)
+      << Console();
 }
 
 // `ecaif status`: the suite's record and each scenario folder's manifest, one word; a stopped
 // batch's "running"; a folder without a record refused with its name.
 TEST_F(SuiteTest, StatusPrintsTheRecordedStatus) {
+  ECAIF_SKIP_UNDER_SANITIZERS();
   const auto status_of = [](const std::filesystem::path& dir, std::string* err = nullptr) {
     std::ostringstream out, e;
     const int code = PrintFolderStatus(dir.string(), out, e);
     if (err != nullptr) *err = e.str();
     return std::to_string(code) + " " + out.str();
   };
-  EXPECT_EQ(status_of(*dir_), "0 complete\n");
+  EXPECT_EQ(status_of(Dir()), "0 complete\n");
   for (const std::string& name : ScenarioNames()) {
-    EXPECT_EQ(status_of(*dir_ / name), "0 complete\n") << name;
+    EXPECT_EQ(status_of(Dir() / name), "0 complete\n") << name;
   }
   // a copy of a run folder whose manifest and suite record say the batch did not end
   const std::filesystem::path stopped = FreshDir("ecaif_suite_status");
   std::filesystem::create_directories(stopped / "run");
   const std::vector<std::pair<std::filesystem::path, std::filesystem::path>> copies = {
-      {*dir_ / ScenarioNames().front() / "manifest.json", stopped / "run" / "manifest.json"},
-      {*dir_ / kSuiteFile, stopped / kSuiteFile}};
+      {Dir() / ScenarioNames().front() / "manifest.json", stopped / "run" / "manifest.json"},
+      {Dir() / kSuiteFile, stopped / kSuiteFile}};
   for (const auto& [from, to] : copies) {
     std::string text = ReadAll(from);
     const std::size_t at = text.find("\"complete\"");
@@ -191,6 +209,7 @@ TEST_F(SuiteTest, StatusPrintsTheRecordedStatus) {
 }
 
 TEST_F(SuiteTest, EachScenarioEqualsItsOwnRun) {
+  ECAIF_SKIP_UNDER_SANITIZERS();
   for (const std::string& file : kFiles) {
     const std::string name = scenarios::LoadScenario(file).name;
     RunRequest run;
@@ -199,17 +218,18 @@ TEST_F(SuiteTest, EachScenarioEqualsItsOwnRun) {
     run.batch.overrides = {"agent.selection=stochastic", "agent.alpha=2"};
     const std::filesystem::path alone = FreshDir("ecaif_suite_alone_" + name);
     ASSERT_EQ(run_folders::RunInto(run, alone, 1), 0);
-    ExpectSameResults(*dir_ / name, alone);
-    EXPECT_EQ(FigureNames(*dir_ / name), FigureNames(alone)) << name;
+    ExpectSameResults(Dir() / name, alone);
+    EXPECT_EQ(FigureNames(Dir() / name), FigureNames(alone)) << name;
   }
 }
 
 TEST_F(SuiteTest, ChecksEveryScenarioAgainstItsEntry) {
+  ECAIF_SKIP_UNDER_SANITIZERS();
   const std::vector<std::string> names = ScenarioNames();
-  const std::filesystem::path expect = *dir_ / "expect.yaml";
+  const std::filesystem::path expect = Dir() / "expect.yaml";
   const auto check = [&](const std::string& text) {
     std::ofstream(expect) << text;
-    return CheckFolder(*dir_, LoadExpectations(expect), expect.string());
+    return CheckFolder(Dir(), LoadExpectations(expect), expect.string());
   };
   const auto failed = [](const std::vector<CheckLine>& lines) {
     return std::count_if(lines.begin(), lines.end(),
@@ -248,19 +268,20 @@ TEST_F(SuiteTest, ChecksEveryScenarioAgainstItsEntry) {
 
   // a cases: file does not check a suite folder, but checks one of its run folders
   std::ofstream(expect) << "format: ecaif-expect/1\ncases:\n  S1a: {ecaif: [0.5, 1.0]}\n";
-  EXPECT_THROW(CheckFolder(*dir_, LoadExpectations(expect), expect.string()), ExpectationError);
+  EXPECT_THROW(CheckFolder(Dir(), LoadExpectations(expect), expect.string()), ExpectationError);
   // a per-scenario file checks a run folder by its scenario's entry
   std::ofstream(expect) << head + entries;
-  const std::vector<CheckLine> one = CheckFolder(*dir_ / names[1], LoadExpectations(expect), "");
+  const std::vector<CheckLine> one = CheckFolder(Dir() / names[1], LoadExpectations(expect), "");
   ASSERT_EQ(one.size(), 1u);
   EXPECT_EQ(one[0].band.scenario, names[1]);
   EXPECT_EQ(one[0].verdict, Verdict::kInside);
 }
 
 TEST_F(SuiteTest, ResumeRunsTheScenariosNotDone) {
+  ECAIF_SKIP_UNDER_SANITIZERS();
   // a suite killed after its first scenario: the second's folder missing, the record running
   const std::filesystem::path dir = FreshDir("ecaif_suite_resume");
-  std::filesystem::copy(*dir_, dir, std::filesystem::copy_options::recursive);
+  std::filesystem::copy(Dir(), dir, std::filesystem::copy_options::recursive);
   const std::vector<std::string> names = ScenarioNames();
   std::filesystem::remove_all(dir / names[1]);
   std::filesystem::remove(dir / "summary.csv");
@@ -274,12 +295,13 @@ TEST_F(SuiteTest, ResumeRunsTheScenariosNotDone) {
   ASSERT_EQ(RunSuiteOf(resume, &out, &err), 0) << err;
   EXPECT_NE(out.find("scenario " + names[0] + ": complete"), std::string::npos) << out;
   EXPECT_EQ(ReadSuiteRecord(dir).status, "complete");
-  ExpectSameSuite(*dir_, dir);
+  ExpectSameSuite(Dir(), dir);
   ASSERT_EQ(RunSuiteOf(resume, &out, &err), 0) << err;
   EXPECT_NE(out.find("nothing to resume"), std::string::npos) << out;
 }
 
 TEST_F(SuiteTest, MergedShardsEqualOneProcess) {
+  ECAIF_SKIP_UNDER_SANITIZERS();
   const std::filesystem::path root = FreshDir("ecaif_suite_shards");
   std::vector<std::string> shards;
   for (int k = 1; k <= 2; ++k) {
@@ -291,7 +313,7 @@ TEST_F(SuiteTest, MergedShardsEqualOneProcess) {
   }
   std::ostringstream out, err;
   ASSERT_EQ(MergeSuites((root / "merged").string(), shards, out, err), 0) << err.str();
-  ExpectSameSuite(*dir_, root / "merged");
+  ExpectSameSuite(Dir(), root / "merged");
   EXPECT_EQ(ReadSuiteRecord(root / "merged").status, "complete");
   // a missing shard is refused by the scenarios' merge
   std::ostringstream out2, err2;

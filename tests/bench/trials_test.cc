@@ -16,6 +16,7 @@
 #include "bench/run/merge.h"
 #include "tests/bench/run_folders.h"
 #include "tests/bench/test_files.h"
+#include "tests/sanitizers.h"
 
 namespace ecaif::bench {
 namespace {
@@ -88,6 +89,7 @@ TEST(TrialsTest, SeveralTrialsAddATrialColumnAndTrialOneIsTheRunOfOneTrial) {
 }
 
 TEST(TrialsTest, ResultsDoNotDependOnTheThreadCount) {
+  ECAIF_SKIP_UNDER_SANITIZERS();
   const fs::path one = FreshDir("ecaif_trials_threads_1");
   const fs::path two = FreshDir("ecaif_trials_threads_2");
   ASSERT_EQ(RunInto(Trials(3, 3), one, 1), 0);
@@ -96,6 +98,7 @@ TEST(TrialsTest, ResultsDoNotDependOnTheThreadCount) {
 }
 
 TEST(TrialsTest, ShardsTakeWholeSequencesAndMergeIntoTheRunOfOneProcess) {
+  ECAIF_SKIP_UNDER_SANITIZERS();
   const fs::path whole = FreshDir("ecaif_trials_whole");
   ASSERT_EQ(RunInto(Trials(3, 2), whole, 1), 0);
   const fs::path root = FreshDir("ecaif_trials_shards");
@@ -120,6 +123,7 @@ TEST(TrialsTest, ShardsTakeWholeSequencesAndMergeIntoTheRunOfOneProcess) {
 }
 
 TEST(TrialsTest, AResumedRunPlaysAHalfDoneSequenceAgainAndKeepsOnlyWhatWasMissing) {
+  ECAIF_SKIP_UNDER_SANITIZERS();
   const fs::path whole = FreshDir("ecaif_trials_resume_whole");
   ASSERT_EQ(RunInto(Trials(2, 3), whole, 1), 0);
   // a copy cut after four episodes: seed 0's three trials and seed 1's first

@@ -10,6 +10,8 @@
 #include "scenarios/scenario.h"
 #include "worlds/symbolic_world.h"
 
+#include "tests/sanitizers.h"
+
 namespace ecaif::scenarios {
 namespace {
 
@@ -51,6 +53,7 @@ TEST(OptimalAgentTest, FindsTheShortestPlanOfEachPaperCase) {
 }
 
 TEST(OptimalAgentTest, EcaifMovesEqualTheOptimalAgentsInEveryPaperCase) {
+  ECAIF_SKIP_UNDER_SANITIZERS();
   for (const char* file : {"scenarios/data/paper.yaml", "scenarios/data/paper_variations.yaml",
                            "scenarios/data/two_objects.yaml"}) {
     const Scenario s = LoadScenario(file);

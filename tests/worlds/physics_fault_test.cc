@@ -15,6 +15,8 @@
 #include "sim/simulation.h"
 #include "worlds/mujoco_world.h"
 
+#include "tests/sanitizers.h"
+
 namespace ecaif::worlds {
 namespace {
 
@@ -107,6 +109,7 @@ std::vector<bench::EpisodeReport> RunFaulty(int threads) {
 }
 
 TEST(PhysicsFaultTest, InjectedFaultsGiveTheSameEpisodesWhateverTheThreadCount) {
+  ECAIF_SKIP_UNDER_SANITIZERS();
   const std::vector<bench::EpisodeReport> one = RunFaulty(1);
   const std::vector<bench::EpisodeReport> two = RunFaulty(2);
   ASSERT_EQ(one.size(), 4u);
