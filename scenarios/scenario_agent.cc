@@ -149,6 +149,27 @@ Fields<AgentSettings> ModelFields() {
       Member("drop_probability", Need::kOptional, &A::drop_probability,
              RealIn(0.0, false, 1.0, true))
           .When([](const A&, const Scenario& s) { return ModelsDisplacedObjects(s); }),
+      Custom<A>(
+          "drop_landing", Need::kOptional,
+          [](const KeyIn& k, Env&, A* a) {
+            const std::string landing = ReadString(k.ctx, k.value, k.path);
+            if (landing == "near_path") {
+              a->drop_landing = DropLanding::kNearPath;
+            } else if (landing == "anywhere") {
+              a->drop_landing = DropLanding::kAnywhere;
+            } else {
+              Fail(k.ctx, k.value,
+                   "expected near_path or anywhere for " + k.path + ", found '" + landing + "'");
+            }
+          },
+          [](YAML::Emitter& out, const A& a, const Scenario&) {
+            out << (a.drop_landing == DropLanding::kAnywhere ? "anywhere" : "near_path");
+          })
+          .When([](const A&, const Scenario& s) { return ModelsDisplacedObjects(s); }),
+      Member("drop_radius", Need::kOptional, &A::drop_radius, RealIn(0.0, true, 1e9, false))
+          .When([](const A& a, const Scenario& s) {
+            return ModelsDisplacedObjects(s) && a.drop_landing == DropLanding::kNearPath;
+          }),
       // likewise the baseline's schedule only when it is not the paper's
       Custom<A>(
           "baseline_schedule", Need::kOptional,

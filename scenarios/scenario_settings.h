@@ -28,6 +28,11 @@ enum class BaselineSchedule {
 // file's `auto` (the default), `false` or `true`.
 enum class DisplacedObjects { kAuto, kOff, kOn };
 
+// Where the models expect a dropped object to land (AgentSettings::drop_landing): near the
+// carry's path (the grid points within AgentSettings::drop_radius of the straight x-y line from
+// where the carry starts to where it ends), or anywhere on the grid.
+enum class DropLanding { kNearPath, kAnywhere };
+
 // The agents' settings, shared by every controller. The defaults reproduce the paper
 // (docs/method.md: pymdp's defaults and policy_len 4).
 struct AgentSettings {
@@ -95,9 +100,18 @@ struct AgentSettings {
   // change they expect, so that seeing one is not an impossible observation. In [0, 1).
   double displacement_probability = 0.01;
   // With displaced-object values: the probability that the models give a carry of dropping its
-  // object on the way, which then lies at any grid point, centred or displaced, evenly (a
-  // grasp slip). In [0, 1).
+  // object on the way (a grasp slip), which then lies at one of the points drop_landing names,
+  // centred or displaced, evenly. In [0, 1).
   double drop_probability = 0.01;
+  // With displaced-object values: where a dropped object may land. kNearPath (the default): the
+  // grid points within drop_radius of the carry's path, so that a carry's predicted belief
+  // spreads over a few values instead of every point's two; kAnywhere: every grid point (the
+  // model before 2026-12-21, whose decisions take about 100 times as long).
+  DropLanding drop_landing = DropLanding::kNearPath;
+  // With drop_landing kNearPath: the largest x-y distance (metres, > 0) of a grid point from the
+  // straight line between the carry's start and end points at which a drop may leave the
+  // object; the start and end points are always included.
+  double drop_radius = 0.05;
   // The schedule of the agent-centric baseline (agent kind "aif"): algorithm1 (the default,
   // the paper's) or every_robot.
   BaselineSchedule baseline_schedule = BaselineSchedule::kAlgorithm1;

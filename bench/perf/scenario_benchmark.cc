@@ -2,6 +2,10 @@
 //  - BM_EcaifDecision/H: one EC-AIF decision (infer states, infer policies with the tree
 //    planner, select) at the first timestep of S1b, on the model the builder makes, horizon H.
 //    Targets (issue 3): H = 4 <= 1 ms median, H = 8 <= 20 ms on the 2-core machine.
+//  - BM_FaultDecision/landing: the same first decision of S1b, horizon 4, with the models'
+//    displaced-object values on (agent.displaced_objects, as grasp slips or pushes turn them on):
+//    a carry may drop its object near its path (landing 0, agent.drop_landing near_path, the
+//    default) or anywhere (1). Target (issue 24): a median decision <= 5 ms under faults.
 //  - BM_SymbolicEpisode/case/agent: whole Algorithm-1 episodes on the symbolic world, default
 //    settings; items_per_second is episodes per second.
 // Run from the repository root (the scenario path is relative), e.g.
@@ -49,6 +53,29 @@ void BM_EcaifDecision(benchmark::State& state) {
   state.counters["nodes"] = static_cast<double>(nodes);
 }
 BENCHMARK(BM_EcaifDecision)->DenseRange(1, 8)->Unit(benchmark::kMicrosecond);
+
+void BM_FaultDecision(benchmark::State& state) {
+  const bool anywhere = state.range(0) == 1;
+  const Scenario s = LoadScenario(
+      kPaper, {"agent.displaced_objects=true",
+               std::string("agent.drop_landing=") + (anywhere ? "anywhere" : "near_path")});
+  const Case& c = FindCase(s, "S1b");
+  const ControllerModel cm = BuildEcaifModel(s, c, 0);
+  const core::AgentOptions options = MakeAgentOptions(s.agent);
+  worlds::SymbolicWorld world(s);
+  world.Reset(c, 0);
+  const core::Observation obs = ToModelObservation(cm, world.Observe());
+  const core::AgentBeliefs beliefs;
+  core::Rng rng(0);
+  std::size_t nodes = 0;
+  for (auto _ : state) {
+    const core::Decision d = core::Decide(cm.model, options, beliefs, obs, rng);
+    nodes = d.policies.nodes_evaluated;
+    benchmark::DoNotOptimize(d.action);
+  }
+  state.counters["nodes"] = static_cast<double>(nodes);
+}
+BENCHMARK(BM_FaultDecision)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_SymbolicEpisode(benchmark::State& state, const char* case_name, AgentKind kind) {
   const Scenario& s = Paper();

@@ -3,6 +3,7 @@ ecaif_add_test(ecaif_scenarios_tests
     episode_runner_test.cc
     faults_test.cc
     model_builder_test.cc
+    model_transitions_test.cc
     optimal_agent_test.cc
     planning_horizon_test.cc
     detected_layout_test.cc

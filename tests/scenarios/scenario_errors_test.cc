@@ -99,7 +99,8 @@ TEST(ScenarioTest, OverrideErrorsNameTheOverride) {
       "planner, si_horizon, si_window, si_policy_prune_threshold, si_state_prune_threshold, "
       "si_prune_penalty, use_utility, use_states_info_gain, a_noise, c_value, observation_model, "
       "prune_mass, "
-      "displaced_objects, displacement_probability, drop_probability, baseline_schedule, b_noise, "
+      "displaced_objects, displacement_probability, drop_probability, drop_landing, drop_radius, "
+      "baseline_schedule, b_noise, "
       "learn_A, learn_B, learn_D, lr_pA, lr_pB, lr_pD, pA_scale, pB_scale, pD_scale, "
       "use_param_info_gain in agent, "
       "found unknown "
@@ -121,6 +122,12 @@ TEST(ScenarioTest, OverrideErrorsNameTheOverride) {
   EXPECT_EQ(ErrorOf(Tiny(), {"agent.displaced_objects=sometimes"}),
             "override \"agent.displaced_objects=sometimes\":1:25: expected true, false or auto "
             "for agent.displaced_objects, found 'sometimes'");
+  EXPECT_EQ(ErrorOf(Tiny(), {"agent.drop_landing=everywhere"}),
+            "override \"agent.drop_landing=everywhere\":1:20: expected near_path or anywhere for "
+            "agent.drop_landing, found 'everywhere'");
+  EXPECT_EQ(ErrorOf(Tiny(), {"agent.drop_radius=0"}),
+            "override \"agent.drop_radius=0\":1:19: expected a number in (0, 1e+09] for "
+            "agent.drop_radius, found '0'");
 }
 TEST(ScenarioTest, ObserverErrors) {
   EXPECT_EQ(ErrorOf(Tiny(), {"observer.kind=eyes"}),
