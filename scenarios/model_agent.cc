@@ -69,7 +69,7 @@ ModelAgent::ModelAgent(const Scenario& scenario, std::string name,
     : scenario_(scenario),
       name_(std::move(name)),
       models_(std::move(models)),
-      options_(MakeAgentOptions(scenario.agent)) {
+      options_(MakeAgentOptions(scenario)) {
   if (!models_) throw std::invalid_argument("ModelAgent: no models");
   for (const auto& [case_name, case_models] : *models_) {
     if (!case_models || case_models->kind == AgentKind::kOptimal) {
@@ -91,8 +91,8 @@ void ModelAgent::ResetTrial(const Case& c, std::uint64_t seed, int trial) {
   }
   case_models_ = found->second.get();
   // the case's horizon (models built without BuildCaseModels have none: the file's)
-  options_ = case_models_->horizon > 0 ? MakeAgentOptions(scenario_.agent, case_models_->horizon)
-                                       : MakeAgentOptions(scenario_.agent);
+  options_ = case_models_->horizon > 0 ? MakeAgentOptions(scenario_, case_models_->horizon)
+                                       : MakeAgentOptions(scenario_);
   every_robot_ = case_models_->kind == AgentKind::kBaselineEveryRobot ||
                  (case_models_->kind == AgentKind::kBaseline &&
                   scenario_.agent.baseline_schedule == BaselineSchedule::kEveryRobot);

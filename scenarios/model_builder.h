@@ -145,6 +145,10 @@ int PlanningHorizon(const Scenario& scenario, const Case& c);
 // horizon h (PlanningHorizon) in place of the one the planner uses.
 core::AgentOptions MakeAgentOptions(const AgentSettings& settings);
 core::AgentOptions MakeAgentOptions(const AgentSettings& settings, int horizon);
+// MakeAgentOptions of scenario.agent with the planners' cut that PlannerPruneMass resolves (the
+// overloads above take agent.prune_mass as it is: 0 under auto). What the agents of a run use.
+core::AgentOptions MakeAgentOptions(const Scenario& scenario);
+core::AgentOptions MakeAgentOptions(const Scenario& scenario, int horizon);
 
 // Gives `model` the prior concentrations of what `settings` learns (pymdp
 // utils.dirichlet_like): pA = pA_scale * A with learn_A, pB = pB_scale * B with learn_B, pD =

@@ -135,4 +135,16 @@ void AddConcentrations(const AgentSettings& settings, core::GenerativeModel* mod
   }
 }
 
+core::AgentOptions MakeAgentOptions(const Scenario& scenario) {
+  core::AgentOptions options = MakeAgentOptions(scenario.agent);
+  options.planner.prune_mass = PlannerPruneMass(scenario);
+  return options;
+}
+
+core::AgentOptions MakeAgentOptions(const Scenario& scenario, int horizon) {
+  core::AgentOptions options = MakeAgentOptions(scenario.agent, horizon);
+  options.planner.prune_mass = PlannerPruneMass(scenario);
+  return options;
+}
+
 }  // namespace ecaif::scenarios

@@ -271,6 +271,12 @@ bool FaultsDisplaceObjects(const Scenario& scenario);
 // true, or auto (the default) and FaultsDisplaceObjects.
 bool ModelsDisplacedObjects(const Scenario& scenario);
 
+// Returns the planners' cut (core::PlannerOptions::prune_mass) for `scenario`: agent.prune_mass
+// as the file gives it, or with agent.prune_mass auto (the default) 0 when the models have no
+// displaced-object values (ModelsDisplacedObjects) and agent.drop_probability +
+// agent.displacement_probability when they have (at most 0.5).
+double PlannerPruneMass(const Scenario& scenario);
+
 // Returns the scenario as the world plays it: `scenario` with its unmodelled facts made facts
 // of the rules, i.e. obstacles = unmodelled.obstacles and every robot's reach without its
 // unmodelled.unreachable points (unmodelled itself is kept, for the physical world's

@@ -135,8 +135,27 @@ Fields<AgentSettings> ModelFields() {
           .When([](const A& a, const Scenario&) { return !a.observation_model.empty(); }),
       // the approximate mode written only when on, so that an exact run writes what it wrote
       // before it
-      Member("prune_mass", Need::kOptional, &A::prune_mass, RealIn(0.0, false, 1.0, true))
-          .When([](const A& a, const Scenario&) { return a.prune_mass > 0; }),
+      // the approximate mode written only when the file chose it, so that a run on auto writes
+      // what it wrote before auto
+      Custom<A>(
+          "prune_mass", Need::kOptional,
+          [](const KeyIn& k, Env&, A* a) {
+            if (k.value.IsScalar() && k.value.Scalar() == "auto") {
+              a->prune_mass_auto = true;
+              a->prune_mass = 0.0;
+              return;
+            }
+            double number = 0.0;
+            if (!k.value.IsScalar() || !YAML::convert<double>::decode(k.value, number)) {
+              Fail(k.ctx, k.value,
+                   "expected a number in [0, 1) or auto for " + k.path + ", found " +
+                       Found(k.value));
+            }
+            a->prune_mass = ReadDoubleIn(k.ctx, k.value, k.path, 0.0, false, 1.0, true);
+            a->prune_mass_auto = false;
+          },
+          [](YAML::Emitter& out, const A& a, const Scenario&) { out << FormatDouble(a.prune_mass); })
+          .When([](const A& a, const Scenario&) { return !a.prune_mass_auto; }),
       // the displaced-object setting only when it is not auto, and its probability only when
       // the models have those values
       Member("displaced_objects", Need::kOptional, &A::displaced_objects, DisplacedSetting())
@@ -159,11 +178,11 @@ Fields<AgentSettings> ModelFields() {
               a->drop_landing = DropLanding::kAnywhere;
             } else {
               Fail(k.ctx, k.value,
-                   "expected near_path or anywhere for " + k.path + ", found '" + landing + "'");
+                   "expected anywhere or near_path for " + k.path + ", found '" + landing + "'");
             }
           },
           [](YAML::Emitter& out, const A& a, const Scenario&) {
-            out << (a.drop_landing == DropLanding::kAnywhere ? "anywhere" : "near_path");
+            out << (a.drop_landing == DropLanding::kNearPath ? "near_path" : "anywhere");
           })
           .When([](const A&, const Scenario& s) { return ModelsDisplacedObjects(s); }),
       Member("drop_radius", Need::kOptional, &A::drop_radius, RealIn(0.0, true, 1e9, false))

@@ -82,6 +82,13 @@ bool ModelsDisplacedObjects(const Scenario& scenario) {
   return FaultsDisplaceObjects(scenario);
 }
 
+double PlannerPruneMass(const Scenario& scenario) {
+  const AgentSettings& a = scenario.agent;
+  if (!a.prune_mass_auto) return a.prune_mass;
+  if (!ModelsDisplacedObjects(scenario)) return 0.0;
+  return std::min(a.drop_probability + a.displacement_probability, 0.5);
+}
+
 std::vector<int> FinalTargets(const Case& c) {
   std::vector<int> targets = c.targets;
   for (const Event& e : c.events) {

@@ -28,10 +28,10 @@ enum class BaselineSchedule {
 // file's `auto` (the default), `false` or `true`.
 enum class DisplacedObjects { kAuto, kOff, kOn };
 
-// Where the models expect a dropped object to land (AgentSettings::drop_landing): near the
-// carry's path (the grid points within AgentSettings::drop_radius of the straight x-y line from
-// where the carry starts to where it ends), or anywhere on the grid.
-enum class DropLanding { kNearPath, kAnywhere };
+// Where the models expect a dropped object to land (AgentSettings::drop_landing): anywhere on the
+// grid, or near the carry's path (the grid points within AgentSettings::drop_radius of the
+// straight x-y line from where the carry starts to where it ends, and the carrier's home).
+enum class DropLanding { kAnywhere, kNearPath };
 
 // The agents' settings, shared by every controller. The defaults reproduce the paper
 // (docs/method.md: pymdp's defaults and policy_len 4).
@@ -86,8 +86,15 @@ struct AgentSettings {
   // Log-preference on the target point of the object modality (0 elsewhere), finite.
   double c_value = 1.0;
   // The planners' approximate mode (core::PlannerOptions::prune_mass): each belief cut to the
-  // smallest support holding 1 - prune_mass of its mass; 0 (the default) is exact. In [0, 1).
+  // smallest support holding 1 - prune_mass of its mass; 0 is exact. In [0, 1). Used as given
+  // when prune_mass_auto is false.
   double prune_mass = 0.0;
+  // True (the default, the file's `prune_mass: auto` or no key): the planners' cut is
+  // PlannerPruneMass's, 0 (exact) unless the models have displaced-object values, and then
+  // drop_probability + displacement_probability, the mass of the unintended changes the models
+  // expect, so that planning under faults costs what it costs without them while state
+  // inference keeps every change (docs/method.md, "Decisions under faults").
+  bool prune_mass_auto = true;
   // Whether every model's object `where` also has an off-centre value per point (OffCentre,
   // scenarios/rules.h): an object a fault left near a point but outside the case's success
   // tolerance is then seen as displaced, not as placed, and the agents pick it up again
@@ -103,11 +110,13 @@ struct AgentSettings {
   // object on the way (a grasp slip), which then lies at one of the points drop_landing names,
   // centred or displaced, evenly. In [0, 1).
   double drop_probability = 0.01;
-  // With displaced-object values: where a dropped object may land. kNearPath (the default): the
-  // grid points within drop_radius of the carry's path, so that a carry's predicted belief
-  // spreads over a few values instead of every point's two; kAnywhere: every grid point (the
-  // model before 2026-12-21, whose decisions take about 100 times as long).
-  DropLanding drop_landing = DropLanding::kNearPath;
+  // With displaced-object values: where a dropped object may land. kAnywhere (the default):
+  // every grid point, so that no landing is an impossible observation (MuJoCo's slips have left
+  // a cube 0.12 m from the straight line of its carry); kNearPath: the grid points within
+  // drop_radius of the carry's path and the carrying robot's home, so that a carry's predicted
+  // belief spreads over a few values instead of every point's two (the exact planner's decision
+  // with the object in hand then takes a sixth of the time).
+  DropLanding drop_landing = DropLanding::kAnywhere;
   // With drop_landing kNearPath: the largest x-y distance (metres, > 0) of a grid point from the
   // straight line between the carry's start and end points at which a drop may leave the
   // object; the start and end points are always included.

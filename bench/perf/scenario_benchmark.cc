@@ -2,10 +2,12 @@
 //  - BM_EcaifDecision/H: one EC-AIF decision (infer states, infer policies with the tree
 //    planner, select) at the first timestep of S1b, on the model the builder makes, horizon H.
 //    Targets (issue 3): H = 4 <= 1 ms median, H = 8 <= 20 ms on the 2-core machine.
-//  - BM_FaultDecision/landing: the same first decision of S1b, horizon 4, with the models'
-//    displaced-object values on (agent.displaced_objects, as grasp slips or pushes turn them on):
-//    a carry may drop its object near its path (landing 0, agent.drop_landing near_path, the
-//    default) or anywhere (1). Target (issue 24): a median decision <= 5 ms under faults.
+//  - BM_FaultDecision/case/landing/exact: the second EC-AIF decision of S1b (case 0) or S2c
+//    (1, where COBOTTA's posture changes), UR5e holding the object at P7, horizon 4, with the models' displaced-object values on (as grasp slips or pushes turn
+//    them on): a carry may drop its object near its path (landing 0, agent.drop_landing
+//    near_path) or anywhere (1, the default); the planners cut the unintended changes'
+//    mass (exact 0: agent.prune_mass auto, the default) or plan exactly (1). Target (issue 24):
+//    a median decision <= 5 ms under faults.
 //  - BM_SymbolicEpisode/case/agent: whole Algorithm-1 episodes on the symbolic world, default
 //    settings; items_per_second is episodes per second.
 // Run from the repository root (the scenario path is relative), e.g.
@@ -55,18 +57,26 @@ void BM_EcaifDecision(benchmark::State& state) {
 BENCHMARK(BM_EcaifDecision)->DenseRange(1, 8)->Unit(benchmark::kMicrosecond);
 
 void BM_FaultDecision(benchmark::State& state) {
-  const bool anywhere = state.range(0) == 1;
+  const char* case_name = state.range(0) == 0 ? "S1b" : "S2c";
+  const bool anywhere = state.range(1) == 1;
+  const bool exact = state.range(2) == 1;
   const Scenario s = LoadScenario(
       kPaper, {"agent.displaced_objects=true",
-               std::string("agent.drop_landing=") + (anywhere ? "anywhere" : "near_path")});
-  const Case& c = FindCase(s, "S1b");
+               std::string("agent.drop_landing=") + (anywhere ? "anywhere" : "near_path"),
+               exact ? "agent.prune_mass=0" : "agent.prune_mass=auto"});
+  const Case& c = FindCase(s, case_name);
   const ControllerModel cm = BuildEcaifModel(s, c, 0);
-  const core::AgentOptions options = MakeAgentOptions(s.agent);
+  const core::AgentOptions options = MakeAgentOptions(s);
   worlds::SymbolicWorld world(s);
   world.Reset(c, 0);
-  const core::Observation obs = ToModelObservation(cm, world.Observe());
-  const core::AgentBeliefs beliefs;
   core::Rng rng(0);
+  // the first decision grasps the object at P7; the benchmark is the second, UR5e's decision
+  // with the object in its hand, whose every Move is a carry that may drop it
+  const core::Decision first =
+      core::Decide(cm.model, options, {}, ToModelObservation(cm, world.Observe()), rng);
+  world.Apply(cm.controls[static_cast<std::size_t>(first.action[0])]);
+  const core::AgentBeliefs beliefs = core::Remember(first, first.action);
+  const core::Observation obs = ToModelObservation(cm, world.Observe());
   std::size_t nodes = 0;
   for (auto _ : state) {
     const core::Decision d = core::Decide(cm.model, options, beliefs, obs, rng);
@@ -75,7 +85,8 @@ void BM_FaultDecision(benchmark::State& state) {
   }
   state.counters["nodes"] = static_cast<double>(nodes);
 }
-BENCHMARK(BM_FaultDecision)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+// {S1b, S2c} x {near_path, anywhere} x {prune_mass auto, exact}
+BENCHMARK(BM_FaultDecision)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 void BM_SymbolicEpisode(benchmark::State& state, const char* case_name, AgentKind kind) {
   const Scenario& s = Paper();

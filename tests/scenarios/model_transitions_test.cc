@@ -77,8 +77,10 @@ std::vector<std::pair<long, double>> CarryColumn(const std::vector<std::string>&
 
 TEST(DropLandingTest, ACarryDropsItsObjectEvenlyOverTheLandingPointsBothWays) {
   // no displacement, so that the column holds the carry and its drops alone
-  const std::vector<std::string> near = {"agent.displaced_objects=true",
-                                         "agent.displacement_probability=0"};
+  const std::vector<std::string> anywhere = {"agent.displaced_objects=true",
+                                             "agent.displacement_probability=0"};
+  std::vector<std::string> near = anywhere;
+  near.push_back("agent.drop_landing=near_path");
   // a column of `values` landing values (points x centred or off-centre): the drop that lands
   // centred where the carry arrives is the arrival itself, so one entry carries 0.99 (1 -
   // agent.drop_probability) and its share of the drop, the others 0.01 / values each
@@ -99,13 +101,11 @@ TEST(DropLandingTest, ACarryDropsItsObjectEvenlyOverTheLandingPointsBothWays) {
     EXPECT_EQ(arrived, 1);
     EXPECT_NEAR(sum, 1.0, 1e-12);
   };
-  // near the path (the default): P7, P12 and UO
+  // near the path: P7, P12 and UO
   check(CarryColumn(near, "P7", "P12"), 2 * 3);
   // P7 to Int: P7, P8, Int and UR5e's home UO (0.054 m from the line, in as the home)
   check(CarryColumn(near, "P7", "Int"), 2 * 4);
-  // anywhere: every one of the 15 points
-  std::vector<std::string> anywhere = near;
-  anywhere.push_back("agent.drop_landing=anywhere");
+  // anywhere (the default): every one of the 15 points
   check(CarryColumn(anywhere, "P7", "P12"), 2 * 15);
 }
 

@@ -123,8 +123,14 @@ TEST(ScenarioTest, OverrideErrorsNameTheOverride) {
             "override \"agent.displaced_objects=sometimes\":1:25: expected true, false or auto "
             "for agent.displaced_objects, found 'sometimes'");
   EXPECT_EQ(ErrorOf(Tiny(), {"agent.drop_landing=everywhere"}),
-            "override \"agent.drop_landing=everywhere\":1:20: expected near_path or anywhere for "
+            "override \"agent.drop_landing=everywhere\":1:20: expected anywhere or near_path for "
             "agent.drop_landing, found 'everywhere'");
+  EXPECT_EQ(ErrorOf(Tiny(), {"agent.prune_mass=some"}),
+            "override \"agent.prune_mass=some\":1:18: expected a number in [0, 1) or auto for "
+            "agent.prune_mass, found 'some'");
+  EXPECT_EQ(ErrorOf(Tiny(), {"agent.prune_mass=1"}),
+            "override \"agent.prune_mass=1\":1:18: expected a number in [0, 1) for "
+            "agent.prune_mass, found '1'");
   EXPECT_EQ(ErrorOf(Tiny(), {"agent.drop_radius=0"}),
             "override \"agent.drop_radius=0\":1:19: expected a number in (0, 1e+09] for "
             "agent.drop_radius, found '0'");

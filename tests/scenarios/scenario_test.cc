@@ -1,3 +1,4 @@
+#include "scenarios/model_builder.h"
 #include "scenarios/scenario.h"
 
 #include <array>
@@ -309,6 +310,35 @@ TEST(ScenarioTest, TheDisplacedObjectSettingIsSavedWhenItIsNotAuto) {
     EXPECT_EQ(again.agent.displaced_objects, s.agent.displaced_objects) << value;
     EXPECT_EQ(ModelsDisplacedObjects(again), std::string(value) == "true") << value;
   }
+}
+
+TEST(ScenarioTest, ThePlannersCutIsTheUnintendedChangesMassUnderFaultsOnAuto) {
+  // fault-free on auto: exact, and nothing written
+  const Scenario plain = LoadScenario(kPaper);
+  EXPECT_TRUE(plain.agent.prune_mass_auto);
+  EXPECT_EQ(PlannerPruneMass(plain), 0.0);
+  EXPECT_EQ(MakeAgentOptions(plain).planner.prune_mass, 0.0);
+  EXPECT_EQ(SaveScenario(plain).find("prune_mass"), std::string::npos);
+  // slips on auto: drop_probability + displacement_probability, for the agents of a run only
+  const Scenario slips = LoadScenario(kPaper, {"faults.grasp_slip.probability=0.1",
+                                               "agent.drop_probability=0.03"});
+  EXPECT_DOUBLE_EQ(PlannerPruneMass(slips), 0.03 + 0.01);
+  EXPECT_DOUBLE_EQ(MakeAgentOptions(slips).planner.prune_mass, 0.04);
+  EXPECT_DOUBLE_EQ(MakeAgentOptions(slips, 3).planner.prune_mass, 0.04);
+  EXPECT_EQ(MakeAgentOptions(slips.agent).planner.prune_mass, 0.0);
+  EXPECT_EQ(SaveScenario(slips).find("prune_mass"), std::string::npos);
+  // a number the file gives wins, 0 included, and is written and read back
+  for (const char* value : {"0", "0.005"}) {
+    const Scenario s = LoadScenario(
+        kPaper, {"faults.grasp_slip.probability=0.1", std::string("agent.prune_mass=") + value});
+    EXPECT_FALSE(s.agent.prune_mass_auto) << value;
+    EXPECT_EQ(PlannerPruneMass(s), std::stod(value)) << value;
+    const Scenario again = ParseScenario(SaveScenario(s), "saved.yaml", "/");
+    EXPECT_FALSE(again.agent.prune_mass_auto) << value;
+    EXPECT_EQ(PlannerPruneMass(again), std::stod(value)) << value;
+  }
+  EXPECT_TRUE(LoadScenario(kPaper, {"agent.prune_mass=0.1", "agent.prune_mass=auto"})
+                  .agent.prune_mass_auto);
 }
 
 TEST(ScenarioTest, TheObserverIsTheGroundTruthByDefaultAndSavedOnlyWhenItIsNot) {
