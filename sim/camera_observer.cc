@@ -116,33 +116,80 @@ HueChroma ToHueChroma(double r, double g, double b) {
   return hc;
 }
 
+namespace {
+
+// MatchesColour's test with what depends on the target alone worked out once: the same
+// arithmetic, so the same answer, and the hue (the dearest part) only of a pixel that passes
+// the chroma and saturation tests.
+class ColourMatcher {
+ public:
+  ColourMatcher(const std::array<double, 3>& target, const ColourSegmentation& segmentation)
+      : segmentation_(segmentation), want_(ToHueChroma(target[0], target[1], target[2])) {
+    grey_ = want_.chroma < 1e-6;
+    if (!grey_) min_saturation_ = segmentation.min_saturation_fraction * (want_.chroma / want_.value);
+  }
+
+  bool operator()(std::uint8_t r8, std::uint8_t g8, std::uint8_t b8) const {
+    if (grey_) return false;
+    const std::array<double, 256>& channel = Channels();
+    const double r = channel[r8];
+    const double g = channel[g8];
+    const double b = channel[b8];
+    // ToHueChroma's chroma and value
+    const double value = std::max({r, g, b});
+    const double chroma = value - std::min({r, g, b});
+    if (chroma < segmentation_.min_chroma || chroma <= 0.0) return false;
+    if (chroma / value < min_saturation_) return false;
+    const HueChroma have = ToHueChroma(r, g, b);
+    double distance = std::abs(have.hue - want_.hue);
+    distance = std::min(distance, 360.0 - distance);
+    return distance <= segmentation_.hue_tolerance;
+  }
+
+ private:
+  ColourSegmentation segmentation_;
+  HueChroma want_;
+  bool grey_ = false;
+  double min_saturation_ = 0.0;
+
+  // k / 255.0 for every 8-bit k, as MatchesColour gives ToHueChroma a channel
+  static const std::array<double, 256>& Channels() {
+    static const std::array<double, 256> channels = [] {
+      std::array<double, 256> c{};
+      for (int k = 0; k < 256; ++k) c[static_cast<std::size_t>(k)] = k / 255.0;
+      return c;
+    }();
+    return channels;
+  }
+};
+
+}  // namespace
+
 bool MatchesColour(std::uint8_t r, std::uint8_t g, std::uint8_t b,
                    const std::array<double, 3>& target, const ColourSegmentation& segmentation) {
-  const HueChroma want = ToHueChroma(target[0], target[1], target[2]);
-  if (want.chroma < 1e-6) return false;
-  const HueChroma have = ToHueChroma(r / 255.0, g / 255.0, b / 255.0);
-  if (have.chroma < segmentation.min_chroma || have.chroma <= 0.0) return false;
-  const double saturation = have.chroma / have.value;
-  const double want_saturation = want.chroma / want.value;
-  if (saturation < segmentation.min_saturation_fraction * want_saturation) return false;
-  double distance = std::abs(have.hue - want.hue);
-  distance = std::min(distance, 360.0 - distance);
-  return distance <= segmentation.hue_tolerance;
+  return ColourMatcher(target, segmentation)(r, g, b);
 }
 
 std::optional<ColourBlob> FindColourBlob(const Image& image, const std::array<double, 3>& target,
                                          const ColourSegmentation& segmentation) {
+  std::vector<std::uint8_t> scratch;
+  return FindColourBlob(image, target, segmentation, &scratch);
+}
+
+std::optional<ColourBlob> FindColourBlob(const Image& image, const std::array<double, 3>& target,
+                                         const ColourSegmentation& segmentation,
+                                         std::vector<std::uint8_t>* scratch) {
   const std::size_t size = static_cast<std::size_t>(std::max(image.width, 0)) *
                            static_cast<std::size_t>(std::max(image.height, 0));
   if (image.width <= 0 || image.height <= 0 || image.rgb.size() != 3 * size) {
     throw std::invalid_argument("FindColourBlob: the image buffer does not match its size");
   }
-  std::vector<std::uint8_t> match(size, 0);
+  std::vector<std::uint8_t>& match = *scratch;
+  match.resize(size);
+  const ColourMatcher matches(target, segmentation);
+  const std::uint8_t* rgb = image.rgb.data();
   for (std::size_t i = 0; i < size; ++i) {
-    match[i] = MatchesColour(image.rgb[3 * i], image.rgb[3 * i + 1], image.rgb[3 * i + 2], target,
-                             segmentation)
-                   ? 1
-                   : 0;
+    match[i] = matches(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]) ? 1 : 0;
   }
   // 4-connected regions by flood fill, in row-major order of their first pixel
   std::vector<int> stack;
@@ -196,12 +243,16 @@ struct CameraObserver::Impl {
   std::vector<std::vector<double>> held_depths;
   // one renderer per image size, made at the first render
   std::map<std::pair<int, int>, std::unique_ptr<Renderer>> renderers;
+  // Estimate's image and segmentation memory, kept from one estimate to the next
+  Image image;
+  std::vector<std::uint8_t> scratch;
 
   Renderer& RendererOf(const CameraModel& camera) {
     std::unique_ptr<Renderer>& renderer = renderers[{camera.width, camera.height}];
     if (!renderer) {
       renderer = std::make_unique<Renderer>(*model, camera.width, camera.height, options.quality);
       renderer->set_show_sites(!options.hide_sites);
+      renderer->set_hidden_geoms(options.hidden_geoms);
     }
     return *renderer;
   }
@@ -277,10 +328,11 @@ CameraEstimates CameraObserver::Estimate(const mjData& data, const WorldSnapshot
   std::vector<int> count(num_objects, 0);
   for (std::size_t c = 0; c < impl_->cameras.size(); ++c) {
     const CameraModel& camera = impl_->cameras[c];
-    const Image image = Render(data, static_cast<int>(c));
+    const Image& image = impl_->image;
+    impl_->RendererOf(camera).Render(data, camera.name, &impl_->image);
     for (std::size_t o = 0; o < num_objects; ++o) {
-      const std::optional<ColourBlob> blob =
-          FindColourBlob(image, impl_->object_rgb[o], impl_->options.segmentation);
+      const std::optional<ColourBlob> blob = FindColourBlob(
+          image, impl_->object_rgb[o], impl_->options.segmentation, &impl_->scratch);
       if (!blob) continue;
       const std::optional<Eigen::Vector3d> p_W =
           BackProjectToPlane(camera, blob->centroid, plane_z[o]);

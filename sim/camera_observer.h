@@ -131,6 +131,11 @@ struct ColourBlob {
 // whose buffer does not hold width * height * 3 bytes.
 std::optional<ColourBlob> FindColourBlob(const Image& image, const std::array<double, 3>& target,
                                          const ColourSegmentation& segmentation);
+// The same with `scratch` as its working memory (resized as needed), so that repeated calls do
+// not allocate.
+std::optional<ColourBlob> FindColourBlob(const Image& image, const std::array<double, 3>& target,
+                                         const ColourSegmentation& segmentation,
+                                         std::vector<std::uint8_t>* scratch);
 
 // One object seen by one camera.
 struct CameraDetection {
@@ -164,6 +169,13 @@ struct CameraObserverOptions {
   // shadows and no multisampling, which the segmentation does not need (docs/performance.md,
   // "The camera observer").
   RenderQuality quality{false, 0};
+  // Geoms (by name) the renders leave out (sim::Renderer::set_hidden_geoms; a name the model
+  // lacks is ignored). By default the scene's floor (models/scene.xml), half of a render's time
+  // (docs/performance.md, "The camera observer"): it lies below the table and everything on it
+  // and matches no object's colour, so without shadows and reflections its pixels, now the
+  // black background's, are the only ones that change, and no match does. An object below the
+  // floor's top would be seen through it.
+  std::vector<std::string> hidden_geoms{"floor"};
 };
 
 // The object observer of a set of cameras of one model. It renders through one sim::Renderer
@@ -191,7 +203,7 @@ class CameraObserver {
   const std::vector<CameraModel>& cameras() const;
 
   // Renders camera `camera` (an index of cameras()) of `data` (kinematics current), with the
-  // sites hidden when the options say so. Throws std::out_of_range for a bad index.
+  // sites and geoms hidden that the options say. Throws std::out_of_range for a bad index.
   Image Render(const mjData& data, int camera);
 
   // How far (m) below the tool site of hand h the centre of object o lies while h holds it in a

@@ -26,6 +26,8 @@ struct Renderer::Impl {
   mjvCamera camera;
   mjvOption option;
   mjrContext mjr;
+  // ids of the geoms the renders leave out, sorted
+  std::vector<int> hidden_geoms;
 
   ~Impl() {
     mjr_freeContext(&mjr);
@@ -81,6 +83,12 @@ Renderer::Renderer(const mjModel& model, int width, int height, const RenderQual
 }
 
 Image Renderer::Render(const mjData& data, const std::string& camera) {
+  Image image;
+  Render(data, camera, &image);
+  return image;
+}
+
+void Renderer::Render(const mjData& data, const std::string& camera, Image* image) {
   Impl& impl = *impl_;
   const int camera_id = mj_name2id(impl.model, mjOBJ_CAMERA, camera.c_str());
   if (camera_id < 0) {
@@ -92,26 +100,46 @@ Image Renderer::Render(const mjData& data, const std::string& camera) {
   // mjv_updateScene only reads the data
   mjv_updateScene(impl.model, const_cast<mjData*>(&data), &impl.option, nullptr, &impl.camera,
                   mjCAT_ALL, &impl.scene);
+  if (!impl.hidden_geoms.empty()) {
+    int kept = 0;
+    for (int i = 0; i < impl.scene.ngeom; ++i) {
+      const mjvGeom& geom = impl.scene.geoms[i];
+      if (geom.objtype == mjOBJ_GEOM && std::binary_search(impl.hidden_geoms.begin(),
+                                                           impl.hidden_geoms.end(), geom.objid)) {
+        continue;
+      }
+      impl.scene.geoms[kept++] = geom;
+    }
+    impl.scene.ngeom = kept;
+  }
   const mjrRect viewport = {0, 0, impl.width, impl.height};
   mjr_render(viewport, &impl.scene, &impl.mjr);
-  Image image;
-  image.width = impl.width;
-  image.height = impl.height;
-  image.rgb.resize(static_cast<size_t>(impl.width) * impl.height * 3);
-  mjr_readPixels(image.rgb.data(), nullptr, viewport, &impl.mjr);
+  image->width = impl.width;
+  image->height = impl.height;
+  image->rgb.resize(static_cast<size_t>(impl.width) * impl.height * 3);
+  std::uint8_t* rgb = image->rgb.data();
+  mjr_readPixels(rgb, nullptr, viewport, &impl.mjr);
   // OpenGL rows run bottom to top: swap them in place
   const size_t row = static_cast<size_t>(impl.width) * 3;
   for (int y = 0; y < impl.height / 2; ++y) {
-    std::swap_ranges(image.rgb.data() + y * row, image.rgb.data() + (y + 1) * row,
-                     image.rgb.data() + (impl.height - 1 - y) * row);
+    std::swap_ranges(rgb + y * row, rgb + (y + 1) * row, rgb + (impl.height - 1 - y) * row);
   }
-  return image;
 }
 
 void Renderer::set_show_sites(bool show) {
   mjvOption defaults;
   mjv_defaultOption(&defaults);
   for (int g = 0; g < mjNGROUP; ++g) impl_->option.sitegroup[g] = show ? defaults.sitegroup[g] : 0;
+}
+
+void Renderer::set_hidden_geoms(const std::vector<std::string>& names) {
+  std::vector<int> ids;
+  for (const std::string& name : names) {
+    const int id = mj_name2id(impl_->model, mjOBJ_GEOM, name.c_str());
+    if (id >= 0) ids.push_back(id);
+  }
+  std::sort(ids.begin(), ids.end());
+  impl_->hidden_geoms = std::move(ids);
 }
 #else
 struct Renderer::Impl {};
@@ -122,7 +150,11 @@ Renderer::Renderer(const mjModel&, int, int, const RenderQuality&) {
 
 Image Renderer::Render(const mjData&, const std::string&) { return {}; }
 
+void Renderer::Render(const mjData&, const std::string&, Image*) {}
+
 void Renderer::set_show_sites(bool) {}
+
+void Renderer::set_hidden_geoms(const std::vector<std::string>&) {}
 #endif
 
 Renderer::~Renderer() = default;

@@ -46,11 +46,19 @@ class Renderer {
   // Renders `data` (kinematics must be current) from the named fixed camera. Throws SimError
   // when the model has no such camera.
   Image Render(const mjData& data, const std::string& camera);
+  // The same into `image`, reusing its buffer (no allocation when it already has this size).
+  void Render(const mjData& data, const std::string& camera, Image* image);
 
   // Whether later renders draw sites in the groups MuJoCo shows by default (0, 1 and 2; true
   // when the renderer is made) or no site at all (false): a camera observer hides the grid
   // markers so that they do not confuse its colour segmentation.
   void set_show_sites(bool show);
+
+  // Geoms (by name) that later renders leave out; none when the renderer is made. A name the
+  // model lacks is ignored. Without shadows and reflections a geom changes no other pixel than
+  // those it covers, so leaving one out only shows what lies behind it (the background where
+  // nothing does).
+  void set_hidden_geoms(const std::vector<std::string>& names);
 
  private:
   struct Impl;

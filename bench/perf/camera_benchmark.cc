@@ -4,8 +4,9 @@
 //   build/bin/ecaif_camera_benchmark
 // Rows: BM_CameraObservation (render both cameras, segment, back-project, fuse and snap: one
 // observation of the objects, as MujocoWorld::Observe makes it for a new state),
-// BM_CameraRender (one 640 x 480 render through OSMesa), BM_RenderQuality (one render of the
-// overhead camera with and without shadows and multisampling, at 640 and 320 pixels wide),
+// BM_CameraRender (one 640 x 480 render through OSMesa, as the observer renders), BM_RenderQuality
+// (one render of the overhead camera with and without shadows, multisampling and the floor, at
+// 640 and 320 pixels wide),
 // BM_ColourSegmentation (FindColourBlob on
 // one render) and BM_GroundTruthObservation (sim::Discretize). Wall time: OSMesa's rasteriser may
 // use threads of its own.
@@ -73,8 +74,9 @@ void BM_CameraRender(benchmark::State& state) {
 }
 BENCHMARK(BM_CameraRender)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// One render of the overhead camera at each setting: shadows (0/1), multisamples (0, 4) and the
-// image width (the height 3/4 of it), to see what a render's time goes into.
+// One render of the overhead camera at each setting: shadows (0/1), multisamples (0, 4), the
+// image width (the height 3/4 of it) and the floor (1: drawn, 0: left out as the camera
+// observer leaves it), to see what a render's time goes into.
 void BM_RenderQuality(benchmark::State& state) {
   worlds::MujocoWorld& world = World();
   sim::RenderQuality quality;
@@ -83,6 +85,7 @@ void BM_RenderQuality(benchmark::State& state) {
   const int width = static_cast<int>(state.range(2));
   sim::Renderer renderer(world.simulation().model(), width, width * 3 / 4, quality);
   renderer.set_show_sites(false);
+  if (state.range(3) == 0) renderer.set_hidden_geoms({"floor"});
   renderer.Render(world.simulation().data(), "overhead");
   for (auto _ : state) {
     sim::Image image = renderer.Render(world.simulation().data(), "overhead");
@@ -90,12 +93,13 @@ void BM_RenderQuality(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RenderQuality)
-    ->ArgNames({"shadows", "samples", "width"})
-    ->Args({1, 4, 640})
-    ->Args({0, 4, 640})
-    ->Args({1, 0, 640})
-    ->Args({0, 0, 640})
-    ->Args({0, 0, 320})
+    ->ArgNames({"shadows", "samples", "width", "floor"})
+    ->Args({1, 4, 640, 1})
+    ->Args({0, 4, 640, 1})
+    ->Args({1, 0, 640, 1})
+    ->Args({0, 0, 640, 1})
+    ->Args({0, 0, 320, 1})
+    ->Args({0, 0, 640, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

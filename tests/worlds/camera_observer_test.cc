@@ -328,6 +328,51 @@ TEST_F(CameraObserverTest, OneStateRendersOneImageAndOneObservation) {
   EXPECT_EQ(seen.hands, Discretize(snapshot, paper.Grid(), {}, options).hands);
 }
 
+// The observer leaves the floor out of its renders (CameraObserverOptions::hidden_geoms): that
+// changes only the pixels where the floor was seen, all now the background's one colour, and no
+// pixel's match of either colour, with the cube resting at every point of the paper's grid.
+TEST_F(CameraObserverTest, LeavingOutTheFloorChangesNoMatch) {
+  PaperCell paper = LoadPaperCell();
+  CameraObserverOptions with_floor;
+  with_floor.hidden_geoms.clear();
+  std::vector<std::array<double, 3>> rgb;
+  std::vector<double> half_heights;
+  for (const scenarios::Object& object : paper.scenario.objects) {
+    rgb.push_back({object.rgba[0], object.rgba[1], object.rgba[2]});
+    half_heights.push_back(0.5 * object.size[2]);
+  }
+  CameraObserver floor(paper.simulation().model(), CellCameras(paper.simulation()), rgb,
+                       half_heights, with_floor);
+  CameraObserver observer = MakeObserver(paper, CellCameras(paper.simulation()));
+  const ColourSegmentation segmentation;
+  std::size_t changed = 0;
+  for (const GridPoint& point : paper.scenario.grid.points) {
+    PlaceObject(&paper, 0, paper.Xy(point.name));
+    for (int c = 0; c < 2; ++c) {
+      const Image a = floor.Render(paper.simulation().data(), c);
+      const Image b = observer.Render(paper.simulation().data(), c);
+      ASSERT_EQ(a.rgb.size(), b.rgb.size());
+      std::optional<std::array<std::uint8_t, 3>> background;
+      for (std::size_t i = 0; i < a.rgb.size() / 3; ++i) {
+        const std::uint8_t* pa = &a.rgb[3 * i];
+        const std::uint8_t* pb = &b.rgb[3 * i];
+        for (const std::array<double, 3>& colour : {kRed, kBlue}) {
+          ASSERT_EQ(MatchesColour(pa[0], pa[1], pa[2], colour, segmentation),
+                    MatchesColour(pb[0], pb[1], pb[2], colour, segmentation))
+              << point.name << ", camera " << c << ", pixel " << i;
+        }
+        if (std::equal(pa, pa + 3, pb)) continue;
+        ++changed;
+        const std::array<std::uint8_t, 3> now{pb[0], pb[1], pb[2]};
+        if (!background) background = now;
+        ASSERT_EQ(*background, now) << point.name << ", camera " << c << ", pixel " << i;
+      }
+    }
+  }
+  // the floor is in view
+  EXPECT_GT(changed, 0u);
+}
+
 TEST_F(CameraObserverTest, AnObjectNoCameraSeesIsMissing) {
   PaperCell paper = LoadPaperCell();
   // under the table top, out of every camera's sight
