@@ -72,9 +72,13 @@ Renderer::Renderer(const mjModel& model, int width, int height, const RenderQual
   mjv_makeScene(&model, &impl.scene, 2000);
   impl.scene.flags[mjRND_SHADOW] = quality.shadows ? 1 : 0;
   // the context's buffers follow the model's visual settings: a copy of its top-level struct
-  // (the arrays shared, only read) carries another sample count
+  // (the arrays shared, only read) carries another sample count, and an offscreen buffer of the
+  // render's size rather than the model's largest (the rasteriser bins and clears all of it;
+  // the viewport, and so every pixel, is the same)
   mjModel settings = model;
   if (quality.samples >= 0) settings.vis.quality.offsamples = quality.samples;
+  settings.vis.global.offwidth = width;
+  settings.vis.global.offheight = height;
   mjr_makeContext(&settings, &impl.mjr, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &impl.mjr);
   if (impl.mjr.currentBuffer != mjFB_OFFSCREEN) {
