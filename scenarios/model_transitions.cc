@@ -62,8 +62,8 @@ std::vector<std::pair<DiscreteState, double>> WithDisplacements(const Scenario& 
 }
 
 // The states a transition `t` from `before` may end in, and their probabilities: t.next alone,
-// or, when t is a carry (kPlaced) by robot `robot` and the models have displaced-object values, with
-// agent.drop_probability the carried object dropped on the way instead: at one of the points
+// or, when t is a carry (kPlaced) by robot `robot` and the models have displaced-object values,
+// with agent.drop_probability the carried object dropped on the way instead: at one of the points
 // DropLandingPoints gives (agent.drop_landing, agent.drop_radius), centred or displaced, evenly
 // (a point the component has no value for counts as the object outside, when it has that
 // value). The hands are as in t.next (a hand that lost its object returns to rest). Another

@@ -133,8 +133,6 @@ Fields<AgentSettings> ModelFields() {
       // a fitted observation model only when one is named (ParseScenario reads the file)
       Member("observation_model", Need::kOptional, &A::observation_model, Path())
           .When([](const A& a, const Scenario&) { return !a.observation_model.empty(); }),
-      // the approximate mode written only when on, so that an exact run writes what it wrote
-      // before it
       // the approximate mode written only when the file chose it, so that a run on auto writes
       // what it wrote before auto
       Custom<A>(
@@ -154,7 +152,9 @@ Fields<AgentSettings> ModelFields() {
             a->prune_mass = ReadDoubleIn(k.ctx, k.value, k.path, 0.0, false, 1.0, true);
             a->prune_mass_auto = false;
           },
-          [](YAML::Emitter& out, const A& a, const Scenario&) { out << FormatDouble(a.prune_mass); })
+          [](YAML::Emitter& out, const A& a, const Scenario&) {
+            out << FormatDouble(a.prune_mass);
+          })
           .When([](const A& a, const Scenario&) { return !a.prune_mass_auto; }),
       // the displaced-object setting only when it is not auto, and its probability only when
       // the models have those values

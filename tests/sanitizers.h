@@ -26,8 +26,8 @@ inline constexpr bool kSanitized = false;
 // Skips the calling test in a sanitizer build. For the tests that replay whole batches or suites
 // only to compare their files (a minute or more each under ASan): the code they run is run under
 // the sanitizers by shorter tests, and the Release build's ctest (scripts/test) runs them all.
-// docs/reliability.md, "CI and its time", lists them.
-#define ECAIF_SKIP_UNDER_SANITIZERS()                                                   \
-  if (::ecaif::testing_support::kSanitized)                                             \
+// docs/reliability.md, "Sanitizers", lists them.
+#define ECAIF_SKIP_UNDER_SANITIZERS()                                                      \
+  if (::ecaif::testing_support::kSanitized)                                                \
   GTEST_SKIP() << "a whole-batch replay: run by the Release build's ctest, not under the " \
                   "sanitizers"

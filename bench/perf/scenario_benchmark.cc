@@ -3,11 +3,11 @@
 //    planner, select) at the first timestep of S1b, on the model the builder makes, horizon H.
 //    Targets (issue 3): H = 4 <= 1 ms median, H = 8 <= 20 ms on the 2-core machine.
 //  - BM_FaultDecision/case/landing/exact: the second EC-AIF decision of S1b (case 0) or S2c
-//    (1, where COBOTTA's posture changes), UR5e holding the object at P7, horizon 4, with the models' displaced-object values on (as grasp slips or pushes turn
-//    them on): a carry may drop its object near its path (landing 0, agent.drop_landing
-//    near_path) or anywhere (1, the default); the planners cut the unintended changes'
-//    mass (exact 0: agent.prune_mass auto, the default) or plan exactly (1). Target (issue 24):
-//    a median decision <= 5 ms under faults.
+//    (1, where COBOTTA's posture changes), UR5e holding the object at P7, horizon 4, with the
+//    models' displaced-object values on (as grasp slips or pushes turn them on): a carry may drop
+//    its object near its path (landing 0, agent.drop_landing near_path) or anywhere (1, the
+//    default); the planners cut the unintended changes' mass (exact 0: agent.prune_mass auto, the
+//    default) or plan exactly (1). Target (issue 24): a median decision <= 5 ms under faults.
 //  - BM_SymbolicEpisode/case/agent: whole Algorithm-1 episodes on the symbolic world, default
 //    settings; items_per_second is episodes per second.
 // Run from the repository root (the scenario path is relative), e.g.

@@ -62,10 +62,9 @@ std::vector<std::pair<long, double>> CarryColumn(const std::vector<std::string>&
   DiscreteState holding = InitialState(s, c);
   holding.hands[static_cast<std::size_t>(ur5e)] = FindPoint(s.grid, from);
   holding.objects[0] = FindPoint(s.grid, from);
-  const auto control =
-      std::find_if(cm.controls.begin(), cm.controls.end(), [&](const RobotAction& a) {
-        return a.robot == ur5e && a.point == FindPoint(s.grid, to);
-      });
+  const auto control = std::find_if(
+      cm.controls.begin(), cm.controls.end(),
+      [&](const RobotAction& a) { return a.robot == ur5e && a.point == FindPoint(s.grid, to); });
   const core::SparseMatrix& B =
       cm.model.B[0][static_cast<std::size_t>(control - cm.controls.begin())];
   std::vector<std::pair<long, double>> column;

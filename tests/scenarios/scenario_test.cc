@@ -1,5 +1,5 @@
-#include "scenarios/model_builder.h"
 #include "scenarios/scenario.h"
+#include "scenarios/model_builder.h"
 
 #include <array>
 #include <cmath>
@@ -320,8 +320,8 @@ TEST(ScenarioTest, ThePlannersCutIsTheUnintendedChangesMassUnderFaultsOnAuto) {
   EXPECT_EQ(MakeAgentOptions(plain).planner.prune_mass, 0.0);
   EXPECT_EQ(SaveScenario(plain).find("prune_mass"), std::string::npos);
   // slips on auto: drop_probability + displacement_probability, for the agents of a run only
-  const Scenario slips = LoadScenario(kPaper, {"faults.grasp_slip.probability=0.1",
-                                               "agent.drop_probability=0.03"});
+  const Scenario slips =
+      LoadScenario(kPaper, {"faults.grasp_slip.probability=0.1", "agent.drop_probability=0.03"});
   EXPECT_DOUBLE_EQ(PlannerPruneMass(slips), 0.03 + 0.01);
   EXPECT_DOUBLE_EQ(MakeAgentOptions(slips).planner.prune_mass, 0.04);
   EXPECT_DOUBLE_EQ(MakeAgentOptions(slips, 3).planner.prune_mass, 0.04);
