@@ -121,8 +121,57 @@ Fields<AgentSettings> PlanningFields() {
   };
 }
 
+// agent.prune_mass: auto (the default) or a number in [0, 1); the approximate mode written only
+// when the file chose it, so that a run on auto writes what it wrote before auto
+Field<AgentSettings> PruneMassField() {
+  using A = AgentSettings;
+  return Custom<A>(
+             "prune_mass", Need::kOptional,
+             [](const KeyIn& k, Env&, A* a) {
+               if (k.value.IsScalar() && k.value.Scalar() == "auto") {
+                 a->prune_mass_auto = true;
+                 a->prune_mass = 0.0;
+                 return;
+               }
+               double number = 0.0;
+               if (!k.value.IsScalar() || !YAML::convert<double>::decode(k.value, number)) {
+                 Fail(k.ctx, k.value,
+                      "expected a number in [0, 1) or auto for " + k.path + ", found " +
+                          Found(k.value));
+               }
+               a->prune_mass = ReadDoubleIn(k.ctx, k.value, k.path, 0.0, false, 1.0, true);
+               a->prune_mass_auto = false;
+             },
+             [](YAML::Emitter& out, const A& a, const Scenario&) {
+               out << FormatDouble(a.prune_mass);
+             })
+      .When([](const A& a, const Scenario&) { return !a.prune_mass_auto; });
+}
+
+// agent.drop_landing: anywhere or near_path, written when the models have displaced-object values
+Field<AgentSettings> DropLandingField() {
+  using A = AgentSettings;
+  return Custom<A>(
+             "drop_landing", Need::kOptional,
+             [](const KeyIn& k, Env&, A* a) {
+               const std::string landing = ReadString(k.ctx, k.value, k.path);
+               if (landing == "near_path") {
+                 a->drop_landing = DropLanding::kNearPath;
+               } else if (landing == "anywhere") {
+                 a->drop_landing = DropLanding::kAnywhere;
+               } else {
+                 Fail(k.ctx, k.value,
+                      "expected anywhere or near_path for " + k.path + ", found '" + landing + "'");
+               }
+             },
+             [](YAML::Emitter& out, const A& a, const Scenario&) {
+               out << (a.drop_landing == DropLanding::kNearPath ? "near_path" : "anywhere");
+             })
+      .When([](const A&, const Scenario& s) { return ModelsDisplacedObjects(s); });
+}
+
 // What the models hold: the expected-free-energy terms, the observation model and its noise,
-// the preference, the approximate mode, displaced objects and the baseline's schedule.
+// the preference and the approximate mode.
 Fields<AgentSettings> ModelFields() {
   using A = AgentSettings;
   return {
@@ -133,29 +182,15 @@ Fields<AgentSettings> ModelFields() {
       // a fitted observation model only when one is named (ParseScenario reads the file)
       Member("observation_model", Need::kOptional, &A::observation_model, Path())
           .When([](const A& a, const Scenario&) { return !a.observation_model.empty(); }),
-      // the approximate mode written only when the file chose it, so that a run on auto writes
-      // what it wrote before auto
-      Custom<A>(
-          "prune_mass", Need::kOptional,
-          [](const KeyIn& k, Env&, A* a) {
-            if (k.value.IsScalar() && k.value.Scalar() == "auto") {
-              a->prune_mass_auto = true;
-              a->prune_mass = 0.0;
-              return;
-            }
-            double number = 0.0;
-            if (!k.value.IsScalar() || !YAML::convert<double>::decode(k.value, number)) {
-              Fail(k.ctx, k.value,
-                   "expected a number in [0, 1) or auto for " + k.path + ", found " +
-                       Found(k.value));
-            }
-            a->prune_mass = ReadDoubleIn(k.ctx, k.value, k.path, 0.0, false, 1.0, true);
-            a->prune_mass_auto = false;
-          },
-          [](YAML::Emitter& out, const A& a, const Scenario&) {
-            out << FormatDouble(a.prune_mass);
-          })
-          .When([](const A& a, const Scenario&) { return !a.prune_mass_auto; }),
+      PruneMassField(),
+  };
+}
+
+// Displaced objects: whether the models have the values, and the unintended changes they expect
+// (displacements, drops and where a drop lands).
+Fields<AgentSettings> DisplacedObjectFields() {
+  using A = AgentSettings;
+  return {
       // the displaced-object setting only when it is not auto, and its probability only when
       // the models have those values
       Member("displaced_objects", Need::kOptional, &A::displaced_objects, DisplacedSetting())
@@ -168,28 +203,19 @@ Fields<AgentSettings> ModelFields() {
       Member("drop_probability", Need::kOptional, &A::drop_probability,
              RealIn(0.0, false, 1.0, true))
           .When([](const A&, const Scenario& s) { return ModelsDisplacedObjects(s); }),
-      Custom<A>(
-          "drop_landing", Need::kOptional,
-          [](const KeyIn& k, Env&, A* a) {
-            const std::string landing = ReadString(k.ctx, k.value, k.path);
-            if (landing == "near_path") {
-              a->drop_landing = DropLanding::kNearPath;
-            } else if (landing == "anywhere") {
-              a->drop_landing = DropLanding::kAnywhere;
-            } else {
-              Fail(k.ctx, k.value,
-                   "expected anywhere or near_path for " + k.path + ", found '" + landing + "'");
-            }
-          },
-          [](YAML::Emitter& out, const A& a, const Scenario&) {
-            out << (a.drop_landing == DropLanding::kNearPath ? "near_path" : "anywhere");
-          })
-          .When([](const A&, const Scenario& s) { return ModelsDisplacedObjects(s); }),
+      DropLandingField(),
       Member("drop_radius", Need::kOptional, &A::drop_radius, RealIn(0.0, true, 1e9, false))
           .When([](const A& a, const Scenario& s) {
             return ModelsDisplacedObjects(s) && a.drop_landing == DropLanding::kNearPath;
           }),
-      // likewise the baseline's schedule only when it is not the paper's
+  };
+}
+
+// The agent-centric baseline's schedule.
+Fields<AgentSettings> BaselineFields() {
+  using A = AgentSettings;
+  return {
+      // the baseline's schedule only when it is not the paper's
       Custom<A>(
           "baseline_schedule", Need::kOptional,
           [](const KeyIn& k, Env&, A* a) {
@@ -248,7 +274,8 @@ Fields<AgentSettings> LearningFields() {
 // The agent section, in the order that messages list its keys.
 const Fields<AgentSettings>& AgentFields() {
   static const Fields<AgentSettings> fields =
-      Joined({PlanningFields(), ModelFields(), LearningFields()});
+      Joined({PlanningFields(), ModelFields(), DisplacedObjectFields(), BaselineFields(),
+              LearningFields()});
   return fields;
 }
 
