@@ -35,6 +35,19 @@ const Scenario& Paper() {
   return scenario;
 }
 
+// Times the decision of `cm`'s model from `beliefs` on `obs` and counts the beliefs it evaluated.
+void TimeDecisions(benchmark::State& state, const ControllerModel& cm,
+                   const core::AgentOptions& options, const core::AgentBeliefs& beliefs,
+                   const core::Observation& obs, core::Rng& rng) {
+  std::size_t nodes = 0;
+  for (auto _ : state) {
+    const core::Decision d = core::Decide(cm.model, options, beliefs, obs, rng);
+    nodes = d.policies.nodes_evaluated;
+    benchmark::DoNotOptimize(d.action);
+  }
+  state.counters["nodes"] = static_cast<double>(nodes);
+}
+
 void BM_EcaifDecision(benchmark::State& state) {
   const Scenario& s = Paper();
   const Case& c = FindCase(s, "S1b");
@@ -46,13 +59,7 @@ void BM_EcaifDecision(benchmark::State& state) {
   const core::Observation obs = ToModelObservation(cm, world.Observe());
   const core::AgentBeliefs beliefs;
   core::Rng rng(0);
-  std::size_t nodes = 0;
-  for (auto _ : state) {
-    const core::Decision d = core::Decide(cm.model, options, beliefs, obs, rng);
-    nodes = d.policies.nodes_evaluated;
-    benchmark::DoNotOptimize(d.action);
-  }
-  state.counters["nodes"] = static_cast<double>(nodes);
+  TimeDecisions(state, cm, options, beliefs, obs, rng);
 }
 BENCHMARK(BM_EcaifDecision)->DenseRange(1, 8)->Unit(benchmark::kMicrosecond);
 
@@ -77,13 +84,7 @@ void BM_FaultDecision(benchmark::State& state) {
   world.Apply(cm.controls[static_cast<std::size_t>(first.action[0])]);
   const core::AgentBeliefs beliefs = core::Remember(first, first.action);
   const core::Observation obs = ToModelObservation(cm, world.Observe());
-  std::size_t nodes = 0;
-  for (auto _ : state) {
-    const core::Decision d = core::Decide(cm.model, options, beliefs, obs, rng);
-    nodes = d.policies.nodes_evaluated;
-    benchmark::DoNotOptimize(d.action);
-  }
-  state.counters["nodes"] = static_cast<double>(nodes);
+  TimeDecisions(state, cm, options, beliefs, obs, rng);
 }
 // {S1b, S2c} x {near_path, anywhere} x {prune_mass auto, exact}
 BENCHMARK(BM_FaultDecision)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
