@@ -85,8 +85,9 @@ bool ModelsDisplacedObjects(const Scenario& scenario) {
 double PlannerPruneMass(const Scenario& scenario) {
   const AgentSettings& a = scenario.agent;
   if (!a.prune_mass_auto) return a.prune_mass;
-  if (!ModelsDisplacedObjects(scenario)) return 0.0;
-  return std::min(a.drop_probability + a.displacement_probability, 0.5);
+  const double search_cut = a.planner == core::PlannerKind::kSophisticated ? kSearchTailMass : 0.0;
+  if (!ModelsDisplacedObjects(scenario)) return search_cut;
+  return std::min(search_cut + a.drop_probability + a.displacement_probability, 0.5);
 }
 
 std::vector<int> FinalTargets(const Case& c) {

@@ -23,10 +23,12 @@
 //    `seeds` seeds each, observation noise obs_noise_pct %: shares of the same action (and of
 //    the same action or an exact tie), the largest errors, and the time of both planners
 //    (in core_agreement_benchmark.cc).
-//  - BM_SIFirstDecision/noise/H/in_depth: the first decision of S1b by sophisticated inference
-//    (policy_len 1, si_horizon H) with agent.a_noise = {0, 0.01, 0.05, 0.2}[noise]: pymdp's
-//    search (in_depth 0, planner si_pymdp) or the search in depth (1, planner si, window 16);
-//    counters: nodes searched, memo hits, and the chosen action's marginal.
+//  - BM_SIFirstDecision/noise/H/in_depth/cut: the first decision of S1b by sophisticated
+//    inference (policy_len 1, si_horizon H) with agent.a_noise = {0, 0.01, 0.05, 0.2}[noise]:
+//    pymdp's search (in_depth 0, planner si_pymdp) or the search in depth (1, planner si,
+//    window 16), its node beliefs cut to mass 1 - {0, 1e-3, 1e-2, 0.05}[cut]
+//    (PlannerOptions::prune_mass); counters: nodes searched, memo hits, and the chosen action's
+//    marginal.
 //  - BM_SIReference/noise/H/reference: the same decision by the search in depth, fast
 //    (reference 0) or by the reference recursion (1), which the tests check the fast one
 //    against.
@@ -243,6 +245,9 @@ void BM_MergedBeliefs(benchmark::State& state) {
   state.counters["peak_MB"] = PeakResidentMegabytes();
 }
 
+// The node cuts of BM_SIFirstDecision.
+constexpr double kSearchCut[] = {0.0, 1e-3, 1e-2, 0.05, 1e-6, 1e-9, 1e-12};
+
 void BM_SIFirstDecision(benchmark::State& state) {
   const sc::Scenario scenario = Paper(kNoise[state.range(0)], 1);
   const auto [model, obs] = FirstStep(scenario, sc::FindCase(scenario, "S1b"));
@@ -250,6 +255,7 @@ void BM_SIFirstDecision(benchmark::State& state) {
   options.planner.kind = state.range(2) == 0 ? core::PlannerKind::kSophisticatedPymdp
                                              : core::PlannerKind::kSophisticated;
   options.planner.si.horizon = static_cast<int>(state.range(1));
+  options.planner.prune_mass = kSearchCut[state.range(3)];
   core::Rng rng(0);
   core::Decision decision;
   for (auto _ : state) {
@@ -328,15 +334,16 @@ BENCHMARK(BM_Grid60FirstDecision)
     ->Iterations(1);
 
 BENCHMARK(BM_SIFirstDecision)
-    ->Args({2, 3, 0})
-    ->Args({0, 3, 0})
-    ->Args({2, 2, 1})
-    ->Args({2, 3, 1})
-    ->Args({2, 4, 1})
-    ->Args({2, 6, 1})
-    ->Args({0, 4, 1})
-    ->Args({0, 8, 1})
-    ->ArgNames({"noise", "H", "in_depth"})
+    ->Args({2, 3, 0, 0})
+    ->Args({0, 3, 0, 0})
+    ->Args({2, 2, 1, 0})
+    ->Args({2, 3, 1, 0})
+    ->Args({2, 4, 1, 0})
+    ->Args({2, 6, 1, 0})
+    ->Args({0, 4, 1, 0})
+    ->Args({0, 8, 1, 0})
+    ->ArgsProduct({{0, 2}, {4, 6, 8}, {1}, {1, 2, 3}})
+    ->ArgNames({"noise", "H", "in_depth", "cut"})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SIReference)
     ->ArgsProduct({{2}, {2}, {0, 1}})

@@ -377,7 +377,7 @@ class FastSearch {
       ++memo_hits_;
       return found->second;
     }
-    const double value = Value(Posterior(step.qs, k), n);
+    const double value = Value(planners::NodeBelief(Posterior(step.qs, k), options_), n);
     outcome_memo_.emplace(key, value);
     return value;
   }
@@ -462,7 +462,7 @@ PolicyPosterior InferPoliciesSophisticated(const GenerativeModel& model, const B
   if (options.si.reference) return InferPoliciesSophisticatedReference(model, qs, options);
   planners::ValidateSophisticated(model, options);
   FastSearch search(model, options);
-  NodeResult root = search.Search(qs, 0);
+  NodeResult root = search.Search(planners::NodeBelief(qs, options), 0);
   PolicyPosterior posterior =
       planners::FinishSophisticated(model, std::move(root.G), std::move(root.q),
                                     std::move(root.utility), std::move(root.info_gain));

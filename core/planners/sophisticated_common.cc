@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -96,6 +97,56 @@ double InductiveCost(const Belief& qs, const Belief& predicted,
 
 namespace planners {
 
+namespace {
+
+// A state whose probability is within this relative distance of the least probable kept one is
+// kept with it, so that states of equal probability (up to rounding) are kept or cut together.
+constexpr double kTieTolerance = 1e-6;
+
+// Returns `q` cut to its most probable states holding at least 1 - mass of its total (and the
+// states tied with the least of them), rescaled to that total; `q` itself when that keeps
+// every nonzero state.
+Eigen::VectorXd CutTail(const Eigen::VectorXd& q, double mass) {
+  std::vector<double> values;
+  double total = 0.0;
+  for (Eigen::Index s = 0; s < q.size(); ++s) {
+    if (q[s] == 0.0) continue;
+    values.push_back(q[s]);
+    total += q[s];
+  }
+  if (values.size() <= 1) return q;
+  // the largest values in decreasing order until their running sum reaches `keep`, sorting
+  // only as long a prefix as that needs (growing it fourfold)
+  const double keep = (1.0 - mass) * total;
+  double kept = 0.0;
+  std::size_t count = 0;
+  std::size_t ordered = 0;
+  std::size_t prefix = std::min<std::size_t>(16, values.size());
+  while (true) {
+    std::partial_sort(values.begin() + static_cast<std::ptrdiff_t>(ordered),
+                      values.begin() + static_cast<std::ptrdiff_t>(prefix), values.end(),
+                      std::greater<>());
+    while (count < prefix && kept < keep) kept += values[count++];
+    if (kept >= keep || prefix == values.size()) break;
+    ordered = prefix;
+    prefix = std::min(values.size(), prefix * 4);
+  }
+  const double floor = values[count - 1] * (1.0 - kTieTolerance);
+  Eigen::VectorXd cut = Eigen::VectorXd::Zero(q.size());
+  double cut_total = 0.0;
+  std::size_t cut_count = 0;
+  for (Eigen::Index s = 0; s < q.size(); ++s) {
+    if (!(q[s] >= floor)) continue;
+    cut[s] = q[s];
+    cut_total += q[s];
+    ++cut_count;
+  }
+  if (cut_count == values.size()) return q;
+  return cut * (total / cut_total);
+}
+
+}  // namespace
+
 void ValidateSophisticated(const GenerativeModel& model, const PlannerOptions& options) {
   const SophisticatedOptions& si = options.si;
   const auto fail = [](const std::string& message) {
@@ -118,6 +169,9 @@ void ValidateSophisticated(const GenerativeModel& model, const PlannerOptions& o
   if (!(si.prune_penalty >= 0.0 && std::isfinite(si.prune_penalty))) {
     fail("si_prune_penalty is " + std::to_string(si.prune_penalty) +
          ", expected a finite value >= 0");
+  }
+  if (!(options.prune_mass >= 0.0 && options.prune_mass < 1.0)) {
+    fail("prune_mass is " + std::to_string(options.prune_mass) + ", expected a value in [0, 1)");
   }
   if (!(si.window >= 1.0)) {
     fail("si_window is " + std::to_string(si.window) + ", expected >= 1");
@@ -146,6 +200,14 @@ void ValidateSophisticated(const GenerativeModel& model, const PlannerOptions& o
 
 double SearchGamma(const PlannerOptions& options) {
   return options.kind == PlannerKind::kSophisticatedPymdp ? 1.0 : options.gamma;
+}
+
+Belief NodeBelief(const Belief& qs, const PlannerOptions& options) {
+  if (options.kind != PlannerKind::kSophisticated || options.prune_mass == 0.0) return qs;
+  Belief cut;
+  cut.reserve(qs.size());
+  for (const Eigen::VectorXd& factor : qs) cut.push_back(CutTail(factor, options.prune_mass));
+  return cut;
 }
 
 double SearchThreshold(const Eigen::VectorXd& q, const PlannerOptions& options) {

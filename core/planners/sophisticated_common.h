@@ -17,6 +17,12 @@ void ValidateSophisticated(const GenerativeModel& model, const PlannerOptions& o
 // not the agent's gamma), options.gamma for kSophisticated.
 double SearchGamma(const PlannerOptions& options);
 
+// Returns the belief a node of the search starts from, given the root's posterior or a searched
+// outcome's: `qs` cut by PruneBelief to 1 - options.prune_mass of each factor's mass in
+// kSophisticated, `qs` itself in kSophisticatedPymdp (pymdp's search cuts no belief) or at
+// prune_mass 0.
+Belief NodeBelief(const Belief& qs, const PlannerOptions& options);
+
 // Returns the smallest q a policy of a node whose one-step posterior is `q` needs to be
 // searched: si.policy_prune_threshold (kSophisticatedPymdp), max q / si.window
 // (kSophisticated; 0 for an infinite window).

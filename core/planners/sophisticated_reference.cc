@@ -82,7 +82,8 @@ class ReferenceSearch {
           double probability = 1.0;
           for (std::size_t m = 0; m < k.size(); ++m) probability *= outcomes[p][m][k[m]];
           if (probability < options_.si.state_prune_threshold) continue;
-          const Belief next = InferStates(model_, k, predicted[p], options_.si.inference);
+          const Belief next = planners::NodeBelief(
+              InferStates(model_, k, predicted[p], options_.si.inference), options_);
           const NodeResult child = Search(next, n + 1);
           result.G[pi] += child.q.dot(child.G) * probability;
         } while (NextOutcome(k));
@@ -120,7 +121,7 @@ PolicyPosterior InferPoliciesSophisticatedReference(const GenerativeModel& model
                                                     const PlannerOptions& options) {
   planners::ValidateSophisticated(model, options);
   ReferenceSearch search(model, options);
-  NodeResult root = search.Search(qs, 0);
+  NodeResult root = search.Search(planners::NodeBelief(qs, options), 0);
   PolicyPosterior posterior =
       planners::FinishSophisticated(model, std::move(root.G), std::move(root.q),
                                     std::move(root.utility), std::move(root.info_gain));

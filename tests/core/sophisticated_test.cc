@@ -13,6 +13,7 @@
 
 #include "core/agent.h"
 #include "core/component_layout.h"
+#include "core/planners/sophisticated_common.h"
 #include "core/sophisticated.h"
 #include "io/model_file.h"
 #include "tests/core/expect_near.h"
@@ -170,6 +171,8 @@ TEST_P(FastVersusReferenceTest, SameGAndPosteriorOnRandomModels) {
       options.si.state_prune_threshold = trial == 0 ? 1.0 / 16.0 : 0.02 * trial;
       options.si.window = trial == 2 ? std::numeric_limits<double>::infinity() : 16.0;
       options.gamma = 4.0;
+      // the in-depth search cuts its nodes' beliefs in later trials (pymdp's search ignores it)
+      options.prune_mass = 0.02 * trial;
       if (trial == 1) {
         // inductive planning toward a random goal state of every factor
         Belief goal;
@@ -231,6 +234,90 @@ TEST(SophisticatedWorldTest, FastEqualsReferenceOnTheNoisyWorldModel) {
   }
 }
 
+// The same with the in-depth search's node beliefs cut to 1 - 1e-3 of their mass (the
+// default of its scenario setting): the fast search, with and without the layout, equals the
+// reference, and the cut merges the beliefs of moves that only shift the noise's tails, so the
+// search scores a fraction of the exact search's nodes.
+TEST(SophisticatedWorldTest, TheCutSearchEqualsItsReferenceAndScoresFewNodes) {
+  io::ModelFile file = io::LoadModelFile("tests/testdata/pymdp/world_ecaif_P5_L1_noisyA.json");
+  GenerativeModel with_layout = file.model;
+  with_layout.layout = MakeComponentLayout(file.model, {15, 15, 15});
+  for (std::size_t k = 0; k < file.steps.size(); k += 2) {
+    SCOPED_TRACE("step " + std::to_string(k));
+    PlannerOptions options = file.options.planner;
+    options.kind = PlannerKind::kSophisticated;
+    options.si.horizon = 2;
+    options.prune_mass = 1e-3;
+    const Belief& qs = *file.steps[k].qs;
+    const PolicyPosterior fast = InferPoliciesSophisticated(with_layout, qs, options);
+    const PolicyPosterior general = InferPoliciesSophisticated(file.model, qs, options);
+    options.si.reference = true;
+    const PolicyPosterior reference = InferPoliciesSophisticated(file.model, qs, options);
+    ExpectNear(fast.G, reference.G, "G");
+    ExpectNear(fast.q_pi, reference.q_pi, "q_pi");
+    ExpectNear(general.G, reference.G, "G without layout");
+  }
+  PlannerOptions options = file.options.planner;
+  options.kind = PlannerKind::kSophisticated;
+  options.si.horizon = 3;
+  const Belief& qs = *file.steps.front().qs;
+  const PolicyPosterior exact = InferPoliciesSophisticated(with_layout, qs, options);
+  options.prune_mass = 1e-3;
+  const PolicyPosterior cut = InferPoliciesSophisticated(with_layout, qs, options);
+  EXPECT_LT(cut.nodes_evaluated * 4, exact.nodes_evaluated);
+  Eigen::Index exact_best = 0;
+  Eigen::Index cut_best = 0;
+  exact.q_pi.maxCoeff(&exact_best);
+  cut.q_pi.maxCoeff(&cut_best);
+  EXPECT_EQ(cut_best, exact_best);
+}
+
+// pymdp's search cuts no belief: prune_mass changes none of its numbers.
+TEST(SophisticatedTest, PymdpModeIgnoresTheCut) {
+  std::mt19937_64 rng(11);
+  const GenerativeModel model = RandomModel({{4}, {3}, {3}, false, {}}, rng);
+  const Belief qs = RandomBelief(model, rng);
+  PlannerOptions options;
+  options.kind = PlannerKind::kSophisticatedPymdp;
+  options.si.horizon = 3;
+  options.si.policy_prune_threshold = 0.01;
+  options.si.state_prune_threshold = 0.01;
+  const PolicyPosterior exact = InferPoliciesSophisticated(model, qs, options);
+  options.prune_mass = 0.3;
+  const PolicyPosterior cut = InferPoliciesSophisticated(model, qs, options);
+  EXPECT_EQ(cut.G, exact.G);
+  EXPECT_EQ(cut.nodes_evaluated, exact.nodes_evaluated);
+  options.kind = PlannerKind::kSophisticated;
+  EXPECT_NE(InferPoliciesSophisticated(model, qs, options).G, exact.G);
+}
+
+// The in-depth search's node cut, hand-computed: the most probable states up to 1 - mass of the
+// total, with the states tied with the least of them, rescaled to the total.
+TEST(SophisticatedTest, NodeBeliefKeepsTheLikelyStatesAndTheirTies) {
+  PlannerOptions options;
+  options.kind = PlannerKind::kSophisticated;
+  const auto cut = [&](const Eigen::VectorXd& q, double mass) {
+    options.prune_mass = mass;
+    return planners::NodeBelief({q}, options).at(0);
+  };
+  Eigen::VectorXd q(5);
+  q << 0.05, 0.5, 0.1, 0.3, 0.05;
+  // 0.5 + 0.3 = 0.8 < 0.88, + 0.1 = 0.9 >= 0.88
+  Eigen::VectorXd expected(5);
+  expected << 0.0, 0.5 / 0.9, 0.1 / 0.9, 0.3 / 0.9, 0.0;
+  ExpectNear(cut(q, 0.12), expected, "mass 0.12");
+  // needing one of two equal states keeps both: nothing is cut
+  Eigen::VectorXd tied(5);
+  tied << 0.1, 0.4, 0.1, 0.3, 0.1;
+  EXPECT_EQ(cut(tied, 0.25), tied);
+  expected << 0.0, 0.4 / 0.7, 0.0, 0.3 / 0.7, 0.0;
+  ExpectNear(cut(tied, 0.35), expected, "mass 0.35");
+  // exact at 0, and in pymdp's search whatever the mass
+  EXPECT_EQ(cut(q, 0.0), q);
+  options.kind = PlannerKind::kSophisticatedPymdp;
+  EXPECT_EQ(planners::NodeBelief({q}, options).at(0), q);
+}
+
 TEST(SophisticatedTest, RefusesPolicyLenAboveOneAndBadSettings) {
   std::mt19937_64 rng(5);
   const GenerativeModel model = RandomModel({{3}, {2}, {2}, false, {}}, rng);
@@ -256,6 +343,9 @@ TEST(SophisticatedTest, RefusesPolicyLenAboveOneAndBadSettings) {
   options.si.window = 0.5;
   EXPECT_THROW(InferPolicies(model, qs, options), std::invalid_argument);
   options.si.window = 2.0;
+  options.prune_mass = 1.0;
+  EXPECT_THROW(InferPolicies(model, qs, options), std::invalid_argument);
+  options.prune_mass = 0.5;
   EXPECT_NO_THROW(InferPolicies(model, qs, options));
 }
 
