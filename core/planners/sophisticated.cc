@@ -55,6 +55,9 @@ struct KeyHash {
 // and, once computed, its searched value (the outcome-weighted values of the nodes after it).
 struct Step {
   Belief qs;
+  // With a sparse belief (FastSearch::sparse_): its nonzero states in increasing order; empty
+  // when the belief is dense.
+  std::vector<int> support;
   Key key;
   std::vector<Eigen::VectorXd> outcomes;  // [m]: qo[m] = A[m] qs, over every state
   double utility = 0.0;
@@ -90,6 +93,9 @@ class FastSearch {
       for (const SparseMatrix& b : controls) per_control.push_back(DeterministicTarget(b));
       targets_.push_back(std::move(per_control));
     }
+    sparse_ = grid_inverse_ > 0.0 && layout_ != nullptr && targets_.size() == 1 &&
+              std::all_of(targets_[0].begin(), targets_[0].end(),
+                          [](const std::vector<int>& target) { return !target.empty(); });
     const std::size_t num_modalities = model.A.size();
     if (layout_ != nullptr) {
       // per modality and component value: sum_o a log(a + exp(-16)) of its likelihood column
@@ -135,10 +141,11 @@ class FastSearch {
     std::vector<std::size_t> step_of(actions_.size());
     std::unordered_map<Key, std::size_t, KeyHash> step_by_key;
     const bool leaf = n >= options_.si.horizon - 1;
+    const std::vector<int> support = Support(qs);
     if (leaf) {
       // the last level searches nothing after its steps: one reused step, no keys
       for (Eigen::Index pi = 0; pi < num_policies; ++pi) {
-        Predict(qs, actions_[static_cast<std::size_t>(pi)], leaf_step_.qs);
+        Predict(qs, support, actions_[static_cast<std::size_t>(pi)], leaf_step_);
         Score(leaf_step_);
         const double inductive = options_.si.inductive.empty()
                                      ? 0.0
@@ -152,14 +159,16 @@ class FastSearch {
       return result;
     }
     for (Eigen::Index pi = 0; pi < num_policies; ++pi) {
-      Belief predicted;
-      Predict(qs, actions_[static_cast<std::size_t>(pi)], predicted);
-      const Key key = Hash(predicted, -1);
+      // predicted into a kept step, moved out only when its belief is new (the loop searches
+      // nothing, so no deeper node uses the kept step meanwhile)
+      Step& predicted = predicted_step_;
+      Predict(qs, support, actions_[static_cast<std::size_t>(pi)], predicted);
+      const Key key = Hash(predicted.qs, predicted.support, -1);
       const auto [found, added] = step_by_key.emplace(key, steps.size());
       if (added) {
-        steps.emplace_back();
+        steps.push_back(std::move(predicted));
+        predicted = Step{};
         Step& step = steps.back();
-        step.qs = std::move(predicted);
         step.key = key;
         Score(step);
         if (!options_.si.inductive.empty()) {
@@ -192,20 +201,55 @@ class FastSearch {
   std::size_t memo_hits() const { return memo_hits_; }
 
  private:
-  // Writes PredictStates(qs, action) into `next` (its buffers reused), a deterministic
+  // Returns the nonzero states of `qs` in increasing order when the search is sparse and they
+  // are at most a quarter of its states; empty (dense) otherwise.
+  std::vector<int> Support(const Belief& qs) const {
+    std::vector<int> support;
+    if (!sparse_) return support;
+    const Eigen::VectorXd& q = qs[0];
+    const Eigen::Index most = q.size() / 4;
+    for (Eigen::Index s = 0; s < q.size(); ++s) {
+      if (q[s] == 0.0) continue;
+      if (static_cast<Eigen::Index>(support.size()) == most) return {};
+      support.push_back(static_cast<int>(s));
+    }
+    return support;
+  }
+
+  // Writes PredictStates(qs, action) into `next.qs` (its buffers reused), a deterministic
   // B[f][u] applied as its map: state s adds its probability to target[s], in increasing s, the
-  // sparse product's sums bit for bit.
-  void Predict(const Belief& qs, const Action& action, Belief& next) const {
-    next.resize(qs.size());
+  // sparse product's sums bit for bit. With a sparse `support` (the nonzero states of qs) only
+  // those states are mapped (the others would add 0), and next.support is the predicted
+  // belief's; otherwise it is empty.
+  void Predict(const Belief& qs, const std::vector<int>& support, const Action& action,
+               Step& next) const {
+    next.support.clear();
+    if (!support.empty()) {
+      const std::vector<int>& target = targets_[0][static_cast<std::size_t>(action[0])];
+      next.qs.resize(1);
+      next.qs[0].setZero(qs[0].size());
+      double* out = next.qs[0].data();
+      const double* in = qs[0].data();
+      for (int s : support) {
+        out[target[static_cast<std::size_t>(s)]] += in[s];
+        next.support.push_back(target[static_cast<std::size_t>(s)]);
+      }
+      std::sort(next.support.begin(), next.support.end());
+      next.support.erase(std::unique(next.support.begin(), next.support.end()),
+                         next.support.end());
+      return;
+    }
+    Belief& belief = next.qs;
+    belief.resize(qs.size());
     for (std::size_t f = 0; f < qs.size(); ++f) {
       const auto u = static_cast<std::size_t>(action[f]);
       const std::vector<int>& target = targets_[f][u];
       if (target.empty()) {
-        next[f] = model_.B[f][u] * qs[f];
+        belief[f] = model_.B[f][u] * qs[f];
         continue;
       }
-      next[f].setZero(qs[f].size());
-      double* out = next[f].data();
+      belief[f].setZero(qs[f].size());
+      double* out = belief[f].data();
       const double* in = qs[f].data();
       for (std::size_t s = 0; s < target.size(); ++s) out[target[s]] += in[s];
     }
@@ -228,34 +272,10 @@ class FastSearch {
         marginals_[m].setZero();
         kept_marginals_[m].setZero();
       }
-      // runs along the last component: its marginals entry by entry, the others once per run
-      const std::size_t last = num_modalities - 1;
-      const Eigen::Index run = layout_->sizes[last];
-      const Eigen::Index runs = joint->size() / run;
-      double* full_last = marginals_[last].data();
-      double* kept_last = kept_marginals_[last].data();
-      std::vector<int>& digit = digits_;
-      digit.assign(last, 0);
-      for (Eigen::Index r = 0; r < runs; ++r) {
-        const double* x = joint->data() + r * run;
-        double full = 0.0;
-        double kept = 0.0;
-        for (Eigen::Index i = 0; i < run; ++i) {
-          const double v = x[i];
-          const double k = v > threshold ? v : 0.0;
-          full_last[i] += v;
-          kept_last[i] += k;
-          full += v;
-          kept += k;
-        }
-        for (std::size_t m = last; m-- > 0;) {
-          marginals_[m][digit[m]] += full;
-          kept_marginals_[m][digit[m]] += kept;
-        }
-        for (std::size_t m = last; m-- > 0;) {
-          if (++digit[m] < layout_->sizes[m]) break;
-          digit[m] = 0;
-        }
+      if (step.support.empty()) {
+        AddMarginals(*joint);
+      } else {
+        AddSparseMarginals(*joint, step.support);
       }
       for (std::size_t m = 0; m < num_modalities; ++m) {
         step.outcomes[m] = layout_->likelihood[m] * marginals_[m];
@@ -282,6 +302,71 @@ class FastSearch {
       }
     }
     step.utility = ExpectedUtility(step.outcomes, log_preferences_);
+  }
+
+  // Adds to marginals_ and kept_marginals_ the components' marginals of `joint` over every state
+  // and over the states above exp(-16), by runs along the last component: its marginals entry
+  // by entry, the others once per run.
+  void AddMarginals(const Eigen::VectorXd& joint) {
+    const double threshold = InfoGainThreshold();
+    const std::size_t last = layout_->sizes.size() - 1;
+    const Eigen::Index run = layout_->sizes[last];
+    const Eigen::Index runs = joint.size() / run;
+    double* full_last = marginals_[last].data();
+    double* kept_last = kept_marginals_[last].data();
+    std::vector<int>& digit = digits_;
+    digit.assign(last, 0);
+    for (Eigen::Index r = 0; r < runs; ++r) {
+      const double* x = joint.data() + r * run;
+      double full = 0.0;
+      double kept = 0.0;
+      for (Eigen::Index i = 0; i < run; ++i) {
+        const double v = x[i];
+        const double k = v > threshold ? v : 0.0;
+        full_last[i] += v;
+        kept_last[i] += k;
+        full += v;
+        kept += k;
+      }
+      for (std::size_t m = last; m-- > 0;) {
+        marginals_[m][digit[m]] += full;
+        kept_marginals_[m][digit[m]] += kept;
+      }
+      for (std::size_t m = last; m-- > 0;) {
+        if (++digit[m] < layout_->sizes[m]) break;
+        digit[m] = 0;
+      }
+    }
+  }
+
+  // AddMarginals over the nonzero states `support` of `joint` (increasing) alone: the same sums
+  // in the same order, bit for bit, since every other state would add 0.
+  void AddSparseMarginals(const Eigen::VectorXd& joint, const std::vector<int>& support) {
+    const double threshold = InfoGainThreshold();
+    const std::size_t last = layout_->sizes.size() - 1;
+    const int run = layout_->sizes[last];
+    double* full_last = marginals_[last].data();
+    double* kept_last = kept_marginals_[last].data();
+    const std::size_t num_modalities = layout_->sizes.size();
+    std::size_t i = 0;
+    while (i < support.size()) {
+      const int r = support[i] / run;
+      double full = 0.0;
+      double kept = 0.0;
+      for (; i < support.size() && support[i] / run == r; ++i) {
+        const double v = joint[support[i]];
+        const double k = v > threshold ? v : 0.0;
+        full_last[support[i] % run] += v;
+        kept_last[support[i] % run] += k;
+        full += v;
+        kept += k;
+      }
+      const int* values = &layout_->values[static_cast<std::size_t>(r) * run * num_modalities];
+      for (std::size_t m = last; m-- > 0;) {
+        marginals_[m][values[m]] += full;
+        kept_marginals_[m][values[m]] += kept;
+      }
+    }
   }
 
   // Returns sum over the joint outcomes k of `step` with probability p >= state_prune_threshold
@@ -384,7 +469,7 @@ class FastSearch {
 
   // Returns q . G of the node of `qs` at depth `n`, from the memo when it was searched before.
   double Value(const Belief& qs, int n) {
-    const Key key = Hash(qs, n);
+    const Key key = Hash(qs, Support(qs), n);
     const auto found = memo_.find(key);
     if (found != memo_.end()) {
       ++memo_hits_;
@@ -401,7 +486,9 @@ class FastSearch {
   // entries that round to 0) mixed with a random salt and odd multiplier per state and lane,
   // the factors' sums then mixed in order. The entries' terms are independent of each other, so
   // the sum is computed in parallel lanes.
-  Key Hash(const Belief& qs, int n) {
+  // With a sparse `support` (the nonzero states of one factor, on the grid) only those add
+  // their terms; the others would add nothing.
+  Key Hash(const Belief& qs, const std::vector<int>& support, int n) {
     std::uint64_t a = 0x243f6a8885a308d3ULL ^ static_cast<std::uint64_t>(n);
     std::uint64_t b = 0x13198a2e03707344ULL + static_cast<std::uint64_t>(n);
     for (std::size_t f = 0; f < qs.size(); ++f) {
@@ -409,8 +496,15 @@ class FastSearch {
       GrowSalts(static_cast<std::size_t>(size));
       std::uint64_t sum_a = 0;
       std::uint64_t sum_b = 0;
-      KeyLanes(qs[f].data(), size, grid_inverse_, salt_a_.data(), salt_b_.data(),
-               multiplier_a_.data(), multiplier_b_.data(), sum_a, sum_b);
+      if (support.empty()) {
+        KeyLanes(qs[f].data(), size, grid_inverse_, salt_a_.data(), salt_b_.data(),
+                 multiplier_a_.data(), multiplier_b_.data(), sum_a, sum_b);
+      } else {
+        for (int s : support) {
+          KeyLanes(qs[f].data() + s, 1, grid_inverse_, salt_a_.data() + s, salt_b_.data() + s,
+                   multiplier_a_.data() + s, multiplier_b_.data() + s, sum_a, sum_b);
+        }
+      }
       a = common::Splitmix64(a ^ sum_a ^ (0xfffff000ULL + f));
       b = common::Splitmix64(b + sum_b + f);
     }
@@ -436,13 +530,17 @@ class FastSearch {
   const std::vector<Action> actions_;
   const std::vector<Eigen::VectorXd> log_preferences_;
   const ComponentLayout* layout_;
+  // Beliefs may be walked over their nonzero states (Support): one factor, deterministic B, a
+  // layout and keys on the memo grid (where a zero entry adds nothing to a key).
+  bool sparse_ = false;
   std::vector<Eigen::VectorXd> value_log_likelihood_;  // layout: [m][component value]
   std::vector<Eigen::VectorXd> state_log_likelihood_;  // no layout: [m][flat joint state]
   std::vector<Eigen::VectorXd> marginals_;             // layout: buffers per modality
   std::vector<Eigen::VectorXd> kept_marginals_;
   std::vector<Eigen::VectorXd> rows_;  // layout: per modality, the observed row of a_m
   std::vector<int> digits_;
-  Step leaf_step_;  // the last level's step, reused from policy to policy
+  Step leaf_step_;       // the last level's step, reused from policy to policy
+  Step predicted_step_;  // the other levels' predicted step until it proves new
   std::vector<std::vector<std::vector<int>>> targets_;  // [f][u][s], empty unless deterministic
   std::vector<std::uint64_t> salt_a_;  // Hash: per state, salts and odd multipliers
   std::vector<std::uint64_t> salt_b_;

@@ -2,6 +2,7 @@
 // enumeration on seeded random models (several factors, horizons 1 to 4).
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -155,6 +156,45 @@ TEST(PruneToMassTest, KeepsTheSmallestSupportHoldingTheMass) {
   const auto tie = PruneToMass(entries, 0.06);
   ASSERT_EQ(tie.size(), 4u);
   EXPECT_EQ(tie[0].first, 0);
+}
+
+// PruneToMass orders only the prefix it keeps; its result is the full sort's, bit for bit, on
+// beliefs of every size with and without ties, whatever the mass.
+TEST(PruneToMassTest, EqualsTheFullSortOnRandomBeliefs) {
+  const auto full_sort = [](std::vector<std::pair<int, double>> entries, double mass) {
+    if (mass == 0.0 || entries.size() <= 1) return entries;
+    double total = 0.0;
+    for (const auto& entry : entries) total += entry.second;
+    std::vector<std::pair<int, double>> order = entries;
+    std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) {
+      return x.second != y.second ? x.second > y.second : x.first < y.first;
+    });
+    double kept = 0.0;
+    std::size_t count = 0;
+    while (count < order.size() && kept < (1.0 - mass) * total) kept += order[count++].second;
+    if (count == order.size()) return entries;
+    order.resize(count);
+    std::sort(order.begin(), order.end());
+    for (auto& entry : order) entry.second *= total / kept;
+    return order;
+  };
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  for (int size : {2, 15, 16, 17, 64, 65, 300, 3375}) {
+    for (int trial = 0; trial < 6; ++trial) {
+      std::vector<std::pair<int, double>> entries;
+      for (int s = 0; s < size; ++s) {
+        // trials 3 to 5 draw from a few values, so that many entries tie
+        const double u = uniform(rng);
+        const double value = trial >= 3 ? std::floor(u * 4.0) / 4.0 + 0.25 : std::pow(u, 8.0);
+        entries.emplace_back(s, value);
+      }
+      for (double mass : {1e-6, 1e-3, 0.02, 0.3, 0.9}) {
+        EXPECT_EQ(PruneToMass(entries, mass), full_sort(entries, mass))
+            << size << " states, trial " << trial << ", mass " << mass;
+      }
+    }
+  }
 }
 
 TEST(PruneToMassTest, BothPlannersCutAlike) {
