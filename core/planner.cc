@@ -66,6 +66,10 @@ PolicyPosterior InferPolicies(const GenerativeModel& model, const Belief& qs,
   return posterior;
 }
 
+double AutoPruneMass(PlannerKind kind) {
+  return kind == PlannerKind::kSophisticated ? kSearchTailMass : 0.0;
+}
+
 bool CutLeavesDense(const Belief& qs, double prune_mass) {
   if (qs.size() != 1 || qs[0].size() == 0) return false;
   std::vector<std::pair<int, double>> entries;

@@ -150,6 +150,17 @@ struct PolicyPosterior {
   bool cut = false;
 };
 
+// The mass the search in depth (kSophisticated) leaves out of every node's belief when its cut is
+// chosen automatically (AutoPruneMass): the tails a noisy observation model spreads over every
+// state, which keep apart the beliefs of moves that change nothing and so multiply the nodes
+// the search must score (docs/method.md, "Sophisticated inference").
+inline constexpr double kSearchTailMass = 1e-3;
+
+// Returns the cut (PlannerOptions::prune_mass) a planner of `kind` takes when none is given:
+// kSearchTailMass for kSophisticated, 0 (exact) for the others. The scenario files'
+// `agent.prune_mass: auto`, `ecaif infer --prune-mass auto` and ecaif.Agent's prune_mass="auto".
+double AutoPruneMass(PlannerKind kind);
+
 // Infers the policy posterior from the current belief `qs` with the planner options.kind.
 // Throws std::invalid_argument on inconsistent sizes (E of the wrong length, policy_len < 1,
 // prune_mass outside [0, 1))

@@ -271,14 +271,9 @@ bool FaultsDisplaceObjects(const Scenario& scenario);
 // true, or auto (the default) and FaultsDisplaceObjects.
 bool ModelsDisplacedObjects(const Scenario& scenario);
 
-// The mass the in-depth SI (planner si) leaves out of every node's belief under agent.prune_mass
-// auto: the tails a noisy observation model spreads over every state, which keep apart the
-// beliefs of moves that change nothing and so multiply the nodes the search must score (docs/method.md, "Sophisticated inference").
-inline constexpr double kSearchTailMass = 1e-3;
-
 // Returns the planners' cut (core::PlannerOptions::prune_mass) for `scenario`: agent.prune_mass
 // as the file gives it, or with agent.prune_mass auto (the default) the sum of
-// kSearchTailMass for the planner si (0 for the others) and, when the models have
+// core::AutoPruneMass of the planner (1e-3 for si, 0 for the others) and, when the models have
 // displaced-object values (ModelsDisplacedObjects), agent.drop_probability +
 // agent.displacement_probability (the sum at most 0.5).
 double PlannerPruneMass(const Scenario& scenario);

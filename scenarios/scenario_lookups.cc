@@ -85,7 +85,7 @@ bool ModelsDisplacedObjects(const Scenario& scenario) {
 double PlannerPruneMass(const Scenario& scenario) {
   const AgentSettings& a = scenario.agent;
   if (!a.prune_mass_auto) return a.prune_mass;
-  const double search_cut = a.planner == core::PlannerKind::kSophisticated ? kSearchTailMass : 0.0;
+  const double search_cut = core::AutoPruneMass(a.planner);
   if (!ModelsDisplacedObjects(scenario)) return search_cut;
   return std::min(search_cut + a.drop_probability + a.displacement_probability, 0.5);
 }

@@ -90,8 +90,8 @@ struct AgentSettings {
   // when prune_mass_auto is false.
   double prune_mass = 0.0;
   // True (the default, the file's `prune_mass: auto` or no key): the planners' cut is
-  // PlannerPruneMass's: for the planner si kSearchTailMass, the noise's tails, and 0 (exact)
-  // for the others; plus, when the models have displaced-object values, drop_probability +
+  // PlannerPruneMass's: core::AutoPruneMass of the planner (for si the noise's tails, 1e-3; 0,
+  // exact, for the others); plus, when the models have displaced-object values, drop_probability +
   // displacement_probability, the mass of the unintended changes the models expect, so that
   // planning under faults costs what it costs without them while state inference keeps every
   // change (docs/method.md, "Decisions under faults" and "Sophisticated inference").

@@ -151,6 +151,7 @@ void RunLearning(const io::ModelFile& file, const core::AgentOptions& options,
 nlohmann::json RunInfer(const io::ModelFile& file, const InferRequest& request) {
   core::AgentOptions options = file.options;
   if (request.planner) options.planner.kind = *request.planner;
+  options.planner.prune_mass = request.prune_mass.value_or(core::AutoPruneMass(options.planner.kind));
   if (request.full)
     options.planner.max_materialized_policies = std::numeric_limits<std::size_t>::max();
   core::Rng rng(request.seed);
@@ -158,6 +159,7 @@ nlohmann::json RunInfer(const io::ModelFile& file, const InferRequest& request) 
   nlohmann::json out;
   out["name"] = file.name;
   out["planner"] = core::PlannerName(options.planner.kind);
+  out["prune_mass"] = options.planner.prune_mass;
   out["steps"] = nlohmann::json::array();
   if (Learns(file)) {
     RunLearning(file, options, request, rng, out);
@@ -188,10 +190,27 @@ void AddInferCommand(CLI::App& app, int& exit_code) {
                    "inference) or si (sophisticated inference in depth); default: the file's "
                    "(si_pymdp when agent.sophisticated is true, tree otherwise)")
       ->check(CLI::IsMember({"tree", "enumerate", "si_pymdp", "si"}));
+  auto prune_mass = std::make_shared<std::string>("auto");
+  command
+      ->add_option("--prune-mass", *prune_mass,
+                   "The planners' cut: each belief cut to its most probable states holding 1 - "
+                   "this of its mass, in [0, 1) (0: exact), or auto: 0.001 for si, 0 for the "
+                   "others (docs/method.md)")
+      ->check([](const std::string& value) -> std::string {
+        if (value == "auto") return "";
+        try {
+          std::size_t used = 0;
+          const double number = std::stod(value, &used);
+          if (used == value.size() && number >= 0.0 && number < 1.0) return "";
+        } catch (const std::exception&) {
+        }
+        return "expected a number in [0, 1) or auto, found '" + value + "'";
+      });
   command->add_flag("--full", request->full, "Print G and q_pi even above 100000 policies");
   command->add_option("--seed", request->seed, "Seed for stochastic action selection");
-  command->callback([request, planner, &exit_code]() {
+  command->callback([request, planner, prune_mass, &exit_code]() {
     if (!planner->empty()) request->planner = core::ParsePlannerKind(*planner);
+    if (*prune_mass != "auto") request->prune_mass = std::stod(*prune_mass);
     try {
       const io::ModelFile file = io::LoadModelFile(request->path);
       std::cout << RunInfer(file, *request).dump() << '\n';

@@ -17,6 +17,9 @@ struct InferRequest {
   std::string path;  // the model file
   // The policy inference; unset: the file's (tree, or si_pymdp with agent.sophisticated).
   std::optional<core::PlannerKind> planner;
+  // The planners' cut (core::PlannerOptions::prune_mass), in [0, 1); unset: core::AutoPruneMass
+  // of the planner (1e-3 for si, 0 for the others).
+  std::optional<double> prune_mass;
   bool full = false;            // print q_pi and G even above 100000 policies
   unsigned long long seed = 0;  // seeds stochastic selection
 };

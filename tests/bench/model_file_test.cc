@@ -314,6 +314,24 @@ TEST(ModelFileTest, InferRunsTheSophisticatedFixturesAsPymdpDid) {
   EXPECT_EQ(RunInfer(file, request)["planner"], "tree");
 }
 
+TEST(ModelFileTest, InferCutsTheSearchInDepthOnAutoAndAsTold) {
+  const ModelFile file = LoadModelFile("tests/testdata/pymdp/si_tmaze_H3.json");
+  InferRequest request;
+  EXPECT_EQ(RunInfer(file, request)["prune_mass"], 0.0);  // si_pymdp: exact, as pymdp
+  request.planner = core::PlannerKind::kSophisticated;
+  const nlohmann::json cut = RunInfer(file, request);
+  EXPECT_EQ(cut["prune_mass"], core::kSearchTailMass);
+  request.prune_mass = 0.0;
+  const nlohmann::json exact = RunInfer(file, request);
+  EXPECT_EQ(exact["prune_mass"], 0.0);
+  // the T-maze's beliefs have no tails below 1e-3 to cut: the same decisions
+  for (std::size_t k = 0; k < file.steps.size(); ++k) {
+    EXPECT_EQ(cut["steps"][k]["action"], exact["steps"][k]["action"]) << k;
+  }
+  request.prune_mass = 0.5;
+  EXPECT_EQ(RunInfer(file, request)["prune_mass"], 0.5);
+}
+
 TEST(InferCommandTest, BadFileExitsWithTwoAndOneLine) {
   const std::string bad = testing::TempDir() + "/ecaif_bad_model.json";
   std::ofstream(bad) << Replace(ValidFile(), "[0.5, 0.5]", "[0.7, 0.5]");

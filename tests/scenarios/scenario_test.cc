@@ -344,13 +344,13 @@ TEST(ScenarioTest, ThePlannersCutIsTheUnintendedChangesMassUnderFaultsOnAuto) {
 TEST(ScenarioTest, TheInDepthSearchCutsTheNoisesTailsOnAuto) {
   const std::vector<std::string> si = {"agent.planner=si", "agent.policy_len=1"};
   const Scenario plain = LoadScenario(kPaper, si);
-  EXPECT_EQ(PlannerPruneMass(plain), kSearchTailMass);
-  EXPECT_EQ(MakeAgentOptions(plain).planner.prune_mass, kSearchTailMass);
+  EXPECT_EQ(PlannerPruneMass(plain), core::kSearchTailMass);
+  EXPECT_EQ(MakeAgentOptions(plain).planner.prune_mass, core::kSearchTailMass);
   EXPECT_EQ(SaveScenario(plain).find("prune_mass"), std::string::npos);
   // with faults, the unintended changes' mass as well
   std::vector<std::string> slips = si;
   slips.emplace_back("faults.grasp_slip.probability=0.1");
-  EXPECT_DOUBLE_EQ(PlannerPruneMass(LoadScenario(kPaper, slips)), kSearchTailMass + 0.02);
+  EXPECT_DOUBLE_EQ(PlannerPruneMass(LoadScenario(kPaper, slips)), core::kSearchTailMass + 0.02);
   // pymdp's search, and a number the file gives, as before
   EXPECT_EQ(PlannerPruneMass(LoadScenario(kPaper, {"agent.planner=si_pymdp", "agent.policy_len=1"})),
             0.0);
