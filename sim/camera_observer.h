@@ -166,9 +166,13 @@ struct CameraObserverOptions {
   // confuse the segmentation. On by default.
   bool hide_sites = true;
   // What the renders draw beyond geometry and lighting (sim::RenderQuality): by default no
-  // shadows and no multisampling, which the segmentation does not need (docs/performance.md,
-  // "The camera observer").
-  RenderQuality quality{false, 0};
+  // shadows and no multisampling, which the segmentation does not need, and the round shapes
+  // (the robots' capsules and cylinders) at 12 slices and 6 stacks instead of the model's 28 and
+  // 16, half of what remained of a render's time (docs/performance.md, "The camera observer").
+  // A coarser outline moves a round link's silhouette inwards by up to 3.4 % of its radius: it
+  // can uncover a sliver of an object the link hides, on the paper's grid never a blob (fewer
+  // pixels than ColourSegmentation::min_pixels) and never another observation.
+  RenderQuality quality{false, 0, 12, 6};
   // Geoms (by name) the renders leave out (sim::Renderer::set_hidden_geoms; a name the model
   // lacks is ignored). By default the scene's floor (models/scene.xml), half of a render's time
   // (docs/performance.md, "The camera observer"): it lies below the table and everything on it

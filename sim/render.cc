@@ -38,11 +38,23 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(const mjModel& model, int width, int height, const RenderQuality& quality)
-    : impl_(new Impl) {
+namespace {
+
+// Throws SimError for a size or quality the Renderer cannot render at (see its constructor).
+void CheckRenderArguments(const mjModel& model, int width, int height,
+                          const RenderQuality& quality) {
   if (quality.samples < -1) {
     throw SimError("render samples must be -1 (the model's) or >= 0, got " +
                    std::to_string(quality.samples));
+  }
+  // MuJoCo divides by slices and by stacks / 2 when it builds the shapes
+  if (quality.slices != -1 && quality.slices < 3) {
+    throw SimError("render slices must be -1 (the model's) or >= 3, got " +
+                   std::to_string(quality.slices));
+  }
+  if (quality.stacks != -1 && quality.stacks < 2) {
+    throw SimError("render stacks must be -1 (the model's) or >= 2, got " +
+                   std::to_string(quality.stacks));
   }
   if (width <= 0 || height <= 0 || width > model.vis.global.offwidth ||
       height > model.vis.global.offheight) {
@@ -51,6 +63,14 @@ Renderer::Renderer(const mjModel& model, int width, int height, const RenderQual
                    std::to_string(model.vis.global.offwidth) + "x" +
                    std::to_string(model.vis.global.offheight));
   }
+}
+
+}  // namespace
+
+Renderer::Renderer(const mjModel& model, int width, int height, const RenderQuality& quality) {
+  // before the Impl, whose destructor frees the MuJoCo structs that only the code below makes
+  CheckRenderArguments(model, width, height, quality);
+  impl_ = std::make_unique<Impl>();
   InstallMujocoHandlers();
   Impl& impl = *impl_;
   impl.model = &model;
@@ -71,12 +91,14 @@ Renderer::Renderer(const mjModel& model, int width, int height, const RenderQual
   }
   mjv_makeScene(&model, &impl.scene, 2000);
   impl.scene.flags[mjRND_SHADOW] = quality.shadows ? 1 : 0;
-  // the context's buffers follow the model's visual settings: a copy of its top-level struct
-  // (the arrays shared, only read) carries another sample count, and an offscreen buffer of the
-  // render's size rather than the model's largest (the rasteriser bins and clears all of it;
-  // the viewport, and so every pixel, is the same)
+  // the context's buffers and built-in shapes follow the model's visual settings: a copy of its
+  // top-level struct (the arrays shared, only read) carries another sample count and
+  // tessellation, and an offscreen buffer of the render's size rather than the model's largest
+  // (the rasteriser bins and clears all of it; the viewport, and so every pixel, is the same)
   mjModel settings = model;
   if (quality.samples >= 0) settings.vis.quality.offsamples = quality.samples;
+  if (quality.slices >= 0) settings.vis.quality.numslices = quality.slices;
+  if (quality.stacks >= 0) settings.vis.quality.numstacks = quality.stacks;
   settings.vis.global.offwidth = width;
   settings.vis.global.offheight = height;
   mjr_makeContext(&settings, &impl.mjr, mjFONTSCALE_100);
@@ -108,8 +130,8 @@ void Renderer::Render(const mjData& data, const std::string& camera, Image* imag
     int kept = 0;
     for (int i = 0; i < impl.scene.ngeom; ++i) {
       const mjvGeom& geom = impl.scene.geoms[i];
-      if (geom.objtype == mjOBJ_GEOM && std::binary_search(impl.hidden_geoms.begin(),
-                                                           impl.hidden_geoms.end(), geom.objid)) {
+      if (geom.objtype == mjOBJ_GEOM &&
+          std::binary_search(impl.hidden_geoms.begin(), impl.hidden_geoms.end(), geom.objid)) {
         continue;
       }
       impl.scene.geoms[kept++] = geom;

@@ -25,6 +25,18 @@ struct RenderQuality {
   // Multisamples per pixel of the offscreen buffer (0: none, no anti-aliasing), or -1 (the
   // default) for the model's <visual><quality offsamples> (4 unless the model says otherwise).
   int samples = -1;
+  // How finely the renders tessellate MuJoCo's built-in round shapes (spheres, capsules,
+  // cylinders, ellipsoids and their end caps; boxes and planes keep the model's <visual><quality
+  // numquads>): the segments around a shape's axis (>= 3), or -1 (the default) for the model's
+  // <visual><quality numslices> (28 unless the model says otherwise). Fewer segments draw a
+  // polygon whose edges lie up to radius * (1 - cos(180 / slices degrees)) inside the true
+  // circle (0.6 % of the radius at 28, 3.4 % at 12), and fewer vertices for the rasteriser to
+  // light and transform.
+  int slices = -1;
+  // The segments along a shape's axis (>= 2), or -1 (the default) for the model's <visual>
+  // <quality numstacks> (16 unless the model says otherwise): a cylinder's side has `stacks`
+  // rings of quads, a sphere, each capsule cap and each cylinder cap stacks / 2 (rounded down).
+  int stacks = -1;
 };
 
 // Offscreen renderer of one model through OSMesa (software OpenGL: no X server, EGL or GPU).
@@ -35,7 +47,8 @@ class Renderer {
   // Creates a renderer of `width` x `height` pixels for `model`. Throws SimError when OSMesa is
   // not available (built without ECAIF_WITH_OSMESA), the context cannot be created, or the size
   // is not positive or exceeds the model's <visual><global offwidth/offheight>, or the
-  // quality's samples are below -1.
+  // quality's samples are below -1, its slices neither -1 nor >= 3 or its stacks neither -1 nor
+  // >= 2.
   Renderer(const mjModel& model, int width, int height, const RenderQuality& quality = {});
   ~Renderer();
   Renderer(Renderer&&) noexcept;

@@ -6,7 +6,7 @@
 // observation of the objects, as MujocoWorld::Observe makes it for a new state),
 // BM_CameraRender (one 640 x 480 render through OSMesa, as the observer renders), BM_RenderQuality
 // (one render of the overhead camera with and without shadows, multisampling and the floor, at
-// 640 and 320 pixels wide),
+// 640 and 320 pixels wide, and at coarser tessellations of the round shapes),
 // BM_ColourSegmentation (FindColourBlob on
 // one render) and BM_GroundTruthObservation (sim::Discretize). Wall time: OSMesa's rasteriser may
 // use threads of its own.
@@ -75,13 +75,16 @@ void BM_CameraRender(benchmark::State& state) {
 BENCHMARK(BM_CameraRender)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // One render of the overhead camera at each setting: shadows (0/1), multisamples (0, 4), the
-// image width (the height 3/4 of it) and the floor (1: drawn, 0: left out as the camera
-// observer leaves it), to see what a render's time goes into.
+// image width (the height 3/4 of it), the floor (1: drawn, 0: left out as the camera observer
+// leaves it) and the tessellation of the round shapes (slices and stacks, -1: the model's),
+// to see what a render's time goes into.
 void BM_RenderQuality(benchmark::State& state) {
   worlds::MujocoWorld& world = World();
   sim::RenderQuality quality;
   quality.shadows = state.range(0) != 0;
   quality.samples = static_cast<int>(state.range(1));
+  quality.slices = static_cast<int>(state.range(4));
+  quality.stacks = static_cast<int>(state.range(5));
   const int width = static_cast<int>(state.range(2));
   sim::Renderer renderer(world.simulation().model(), width, width * 3 / 4, quality);
   renderer.set_show_sites(false);
@@ -93,13 +96,17 @@ void BM_RenderQuality(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RenderQuality)
-    ->ArgNames({"shadows", "samples", "width", "floor"})
-    ->Args({1, 4, 640, 1})
-    ->Args({0, 4, 640, 1})
-    ->Args({1, 0, 640, 1})
-    ->Args({0, 0, 640, 1})
-    ->Args({0, 0, 320, 1})
-    ->Args({0, 0, 640, 0})
+    ->ArgNames({"shadows", "samples", "width", "floor", "slices", "stacks"})
+    ->Args({1, 4, 640, 1, -1, -1})
+    ->Args({0, 4, 640, 1, -1, -1})
+    ->Args({1, 0, 640, 1, -1, -1})
+    ->Args({0, 0, 640, 1, -1, -1})
+    ->Args({0, 0, 320, 1, -1, -1})
+    ->Args({0, 0, 640, 0, -1, -1})
+    ->Args({0, 0, 640, 0, 16, 8})
+    ->Args({0, 0, 640, 0, 12, 6})
+    ->Args({0, 0, 640, 0, 8, 4})
+    ->Args({0, 0, 640, 0, 6, 4})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <set>
+#include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -43,6 +45,42 @@ TEST_F(RenderTest, OverheadFrameShowsTableRobotsAndObject) {
   if (const char* out = std::getenv("ECAIF_RENDER_OUT")) WritePng(out, image);
   EXPECT_GT(std::filesystem::file_size(png), 1000u);
   EXPECT_THROW(renderer.Render(simulation.data(), "no_such_camera"), SimError);
+}
+
+// The tessellation of the round shapes (RenderQuality::slices and stacks): -1 is the model's
+// <visual><quality numslices/numstacks>, fewer segments draw other pixels, and too few for MuJoCo
+// to build a shape are refused.
+TEST_F(RenderTest, TessellationIsTheModelsUnlessGivenAndChecked) {
+  const TestCell cell = LoadTestCell();
+  const Simulation& simulation = *cell.simulation;
+  const mjModel& model = simulation.model();
+  RenderQuality model_quality;
+  model_quality.slices = model.vis.quality.numslices;
+  model_quality.stacks = model.vis.quality.numstacks;
+  RenderQuality coarse;
+  coarse.slices = 3;
+  coarse.stacks = 2;
+  const Image by_default = Renderer(model, 320, 240).Render(simulation.data(), "overhead");
+  const Image explicit_model =
+      Renderer(model, 320, 240, model_quality).Render(simulation.data(), "overhead");
+  const Image coarsest = Renderer(model, 320, 240, coarse).Render(simulation.data(), "overhead");
+  EXPECT_EQ(by_default.rgb, explicit_model.rgb);
+  EXPECT_NE(by_default.rgb, coarsest.rgb);
+  for (const auto& [slices, stacks] : {std::pair{2, -1}, std::pair{0, -1}, std::pair{-2, -1},
+                                       std::pair{-1, 1}, std::pair{-1, 0}, std::pair{-1, -3}}) {
+    RenderQuality bad;
+    bad.slices = slices;
+    bad.stacks = stacks;
+    try {
+      Renderer renderer(model, 320, 240, bad);
+      ADD_FAILURE() << "slices " << slices << ", stacks " << stacks << " accepted";
+    } catch (const SimError& error) {
+      const std::string what = error.what();
+      EXPECT_NE(what.find(slices != -1 ? "slices" : "stacks"), std::string::npos) << what;
+      EXPECT_NE(what.find(std::to_string(slices != -1 ? slices : stacks)), std::string::npos)
+          << what;
+    }
+  }
 }
 
 }  // namespace

@@ -373,6 +373,70 @@ TEST_F(CameraObserverTest, LeavingOutTheFloorChangesNoMatch) {
   EXPECT_GT(changed, 0u);
 }
 
+// The observer draws the round shapes (the robots' capsules and cylinders) coarser than the
+// model says (CameraObserverOptions::quality): that moves the robots' outlines and shading, and
+// where a link hides the cube (P2, under the UR5e's wrist, from overhead) it uncovers a sliver
+// of it, but fewer pixels than a blob needs; every blob, estimate and point stays the same, with
+// the cube resting at every point of the paper's grid.
+TEST_F(CameraObserverTest, CoarserRoundShapesChangeNoObservation) {
+  PaperCell paper = LoadPaperCell();
+  CameraObserverOptions model_look;
+  model_look.quality.slices = -1;
+  model_look.quality.stacks = -1;
+  ASSERT_GT(CameraObserverOptions().quality.slices, 0);
+  ASSERT_LT(CameraObserverOptions().quality.slices,
+            paper.simulation().model().vis.quality.numslices);
+  std::vector<std::array<double, 3>> rgb;
+  std::vector<double> half_heights;
+  for (const scenarios::Object& object : paper.scenario.objects) {
+    rgb.push_back({object.rgba[0], object.rgba[1], object.rgba[2]});
+    half_heights.push_back(0.5 * object.size[2]);
+  }
+  CameraObserver fine(paper.simulation().model(), CellCameras(paper.simulation()), rgb,
+                      half_heights, model_look);
+  CameraObserver observer = MakeObserver(paper, CellCameras(paper.simulation()));
+  const ColourSegmentation segmentation;
+  const ObserverOptions options = OptionsOf(paper.scenario);
+  std::size_t changed = 0;
+  for (const GridPoint& point : paper.scenario.grid.points) {
+    PlaceObject(&paper, 0, paper.Xy(point.name));
+    for (int c = 0; c < 2; ++c) {
+      const Image a = fine.Render(paper.simulation().data(), c);
+      const Image b = observer.Render(paper.simulation().data(), c);
+      ASSERT_EQ(a.rgb.size(), b.rgb.size());
+      int rematched = 0;
+      for (std::size_t i = 0; i < a.rgb.size() / 3; ++i) {
+        const std::uint8_t* pa = &a.rgb[3 * i];
+        const std::uint8_t* pb = &b.rgb[3 * i];
+        if (std::equal(pa, pa + 3, pb)) continue;
+        ++changed;
+        for (const std::array<double, 3>& colour : {kRed, kBlue}) {
+          rematched += MatchesColour(pa[0], pa[1], pa[2], colour, segmentation) !=
+                       MatchesColour(pb[0], pb[1], pb[2], colour, segmentation);
+        }
+      }
+      EXPECT_LT(rematched, segmentation.min_pixels) << point.name << ", camera " << c;
+    }
+    const WorldSnapshot snapshot = paper.simulation().Observe();
+    const CameraEstimates a = fine.Estimate(paper.simulation().data(), snapshot, options.table_z);
+    const CameraEstimates b =
+        observer.Estimate(paper.simulation().data(), snapshot, options.table_z);
+    ASSERT_TRUE(a.objects[0] && b.objects[0]) << point.name;
+    EXPECT_EQ(*a.objects[0], *b.objects[0]) << point.name;
+    ASSERT_EQ(a.detections.size(), b.detections.size()) << point.name;
+    for (std::size_t d = 0; d < a.detections.size(); ++d) {
+      EXPECT_EQ(a.detections[d].camera, b.detections[d].camera) << point.name;
+      EXPECT_EQ(a.detections[d].blob.pixels, b.detections[d].blob.pixels) << point.name;
+      EXPECT_EQ(a.detections[d].blob.centroid, b.detections[d].blob.centroid) << point.name;
+    }
+    const GridObservation seen =
+        CameraObserver::DiscretizeEstimates(b, snapshot, paper.Grid(), {}, options);
+    EXPECT_EQ(seen.objects[0], paper.Index(point.name));
+  }
+  // the coarser shapes are drawn: the robots are in view
+  EXPECT_GT(changed, 0u);
+}
+
 TEST_F(CameraObserverTest, AnObjectNoCameraSeesIsMissing) {
   PaperCell paper = LoadPaperCell();
   // under the table top, out of every camera's sight
