@@ -35,7 +35,8 @@ struct RenderQuality {
   int slices = -1;
   // The segments along a shape's axis (>= 2), or -1 (the default) for the model's <visual>
   // <quality numstacks> (16 unless the model says otherwise): a cylinder's side has `stacks`
-  // rings of quads, a sphere, each capsule cap and each cylinder cap stacks / 2 (rounded down).
+  // rings of quads; each half of a sphere, each capsule cap and each cylinder cap has stacks / 2
+  // (rounded down, so at least 1).
   int stacks = -1;
 };
 
