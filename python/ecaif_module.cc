@@ -322,7 +322,8 @@ void BindPlanning(py::module_& m) {
          bool use_utility, bool use_states_info_gain, const std::string& planner,
          std::size_t max_policies, bool use_param_info_gain, int si_horizon,
          double si_policy_prune_threshold, double si_state_prune_threshold, double si_prune_penalty,
-         double si_window, bool si_reference, const std::vector<ep::DenseArray>& inductive) {
+         double si_window, bool si_reference, const std::vector<ep::DenseArray>& inductive,
+         double prune_mass) {
         const core::Belief q = ep::ToVectors(qs, "qs");
         if (q.size() != self.model.num_states.size()) {
           throw std::invalid_argument("qs: expected one vector per factor");
@@ -336,10 +337,11 @@ void BindPlanning(py::module_& m) {
         const core::SophisticatedOptions si = ep::SophisticatedOptionsOf(
             si_horizon, si_policy_prune_threshold, si_state_prune_threshold, si_prune_penalty,
             si_window, si_reference, inductive);
-        core::PolicyPosterior posterior = core::InferPolicies(
-            self.model, q,
+        core::PlannerOptions options =
             ep::PlannerOptionsOf(policy_len, gamma, use_utility, use_states_info_gain,
-                                 use_param_info_gain, planner, max_policies, si));
+                                 use_param_info_gain, planner, max_policies, si);
+        options.prune_mass = prune_mass;
+        core::PolicyPosterior posterior = core::InferPolicies(self.model, q, options);
         py::dict out;
         out["num_policies"] = posterior.num_policies;
         out["materialized"] = posterior.G.size() > 0;
@@ -355,7 +357,7 @@ void BindPlanning(py::module_& m) {
       py::arg("si_horizon") = 3, py::arg("si_policy_prune_threshold") = 1.0 / 16.0,
       py::arg("si_state_prune_threshold") = 1.0 / 16.0, py::arg("si_prune_penalty") = 512.0,
       py::arg("si_window") = 16.0, py::arg("si_reference") = false,
-      py::arg("inductive") = std::vector<ep::DenseArray>{},
+      py::arg("inductive") = std::vector<ep::DenseArray>{}, py::arg("prune_mass") = 0.0,
       "Policy inference from `qs`: a dict with num_policies, G and q_pi (per policy in "
       "construct_policies order; empty when there are more than max_policies and the tree "
       "planner does not materialise them, then materialized is False) and action_marginals "
@@ -363,7 +365,18 @@ void BindPlanning(py::module_& m) {
       "sophisticated inference) or 'si' (the in-depth search, with si_window); the si_* "
       "arguments are core::SophisticatedOptions', si_reference runs the reference search and "
       "`inductive` is the inductive-planning I (backwards_induction; SI planners only). "
-      "use_param_info_gain adds the information gain of the model's pA and pB.");
+      "use_param_info_gain adds the information gain of the model's pA and pB. prune_mass is "
+      "core::PlannerOptions::prune_mass (0: exact): the classic planners' approximate mode, "
+      "the cut of every node's belief in 'si', nothing in 'si_pymdp'.");
+
+  m.def(
+      "auto_prune_mass",
+      [](const std::string& planner) {
+        return core::AutoPruneMass(core::ParsePlannerKind(planner));
+      },
+      py::arg("planner"),
+      "The cut a planner takes when none is given (core::AutoPruneMass): 0.001 for 'si', 0 for "
+      "'tree', 'enumerate' and 'si_pymdp'.");
 
   m.def(
       "backwards_induction",

@@ -29,7 +29,7 @@ MODEL_FILE_ARGUMENTS = frozenset({
     "use_param_info_gain", "action_selection", "sampling_mode", "planner", "max_policies",
     "lr_pA", "lr_pB", "lr_pD", "modalities_to_learn", "factors_to_learn", "sophisticated",
     "si_horizon", "si_policy_prune_threshold", "si_state_prune_threshold", "si_prune_penalty",
-    "si_window", "si_reference", "I"})
+    "si_window", "si_reference", "prune_mass", "I"})
 
 
 def obj_array(arrays):
@@ -248,6 +248,20 @@ def check_sophisticated(si_horizon, si_policy_prune_threshold, si_state_prune_th
                          f"{si_prune_penalty!r}")
     if not si_window >= 1:
         raise ValueError(f"si_window: expected a value >= 1, found {si_window!r}")
+
+
+def checked_prune_mass(prune_mass):
+    """Returns `prune_mass` ("auto" or a number in [0, 1)) as given; raises ValueError naming
+    prune_mass for anything else."""
+    if isinstance(prune_mass, str):
+        if prune_mass != "auto":
+            raise ValueError(f"prune_mass: expected a number in [0, 1) or 'auto', found "
+                             f"{prune_mass!r}")
+        return prune_mass
+    if isinstance(prune_mass, bool) or not 0 <= prune_mass < 1:
+        raise ValueError(f"prune_mass: expected a number in [0, 1) or 'auto', found "
+                         f"{prune_mass!r}")
+    return float(prune_mass)
 
 
 def observation_indices(value, num_modalities):

@@ -26,6 +26,7 @@ from . import _ecaif
 from ._arguments import (ACTION_SELECTIONS, MODEL_FILE_ARGUMENTS, PLANNERS, POLICY_LIST_LIMIT,
                          SAMPLING_MODES, SOPHISTICATED_PLANNERS, arrays, check_choice,
                          check_inference_algo, check_policies, check_sophisticated,
+                         checked_prune_mass,
                          checked_num_controls, control_factors, core_planner, initial_prior,
                          list_or_none, obj_array, observation_indices, optional_obj_array,
                          policy_prior, preferences, transitions, unsupported)
@@ -51,7 +52,7 @@ _SETTINGS = ("gamma", "alpha", "use_utility", "use_states_info_gain", "use_param
              "factors_to_learn", "lr_pB", "lr_pD")
 _SOPHISTICATED_SETTINGS = ("si_horizon", "si_policy_prune_threshold",
                            "si_state_prune_threshold", "si_prune_penalty", "si_window",
-                           "si_reference")
+                           "si_reference", "prune_mass")
 
 
 def _draw(probabilities):
@@ -93,7 +94,11 @@ class Agent(Learning):
     numbers; "si_pymdp", as sophisticated=True; "si", the in-depth sophisticated search at the
     agent's gamma, which searches a policy when its q is within ``si_window`` of the best),
     ``si_window`` (16), ``si_reference`` (run the reference search of the sophisticated
-    planners: the same numbers within 1e-9), ``components`` (the joint state's component sizes,
+    planners: the same numbers within 1e-9), ``prune_mass`` ("auto", the default, or a number
+    in [0, 1): the planners' cut, each belief cut to its most probable states holding
+    1 - prune_mass of its mass; "auto" is 0.001 for "si", whose search would otherwise score
+    every belief a noisy A keeps apart, and 0, exact, for the others; "si_pymdp" cuts nothing,
+    as pymdp), ``components`` (the joint state's component sizes,
     core/component_layout.h; None finds them in A, docs/python.md) and ``max_policies`` (G and
     q_pi are returned up to this many policies, DEFAULT_MAX_POLICIES = 10 million; above it
     infer_policies returns (None, None) and only marginal sampling works; pass a larger one to
@@ -110,7 +115,7 @@ class Agent(Learning):
                  policy_sep_prior=False, save_belief_hist=False, *, H=None, sophisticated=False,
                  si_horizon=3, si_policy_prune_threshold=1 / 16, si_state_prune_threshold=1 / 16,
                  si_prune_penalty=512, ii_depth=10, ii_threshold=1 / 16, planner="tree",
-                 si_window=16.0, si_reference=False, components=None,
+                 si_window=16.0, si_reference=False, prune_mass="auto", components=None,
                  max_policies=DEFAULT_MAX_POLICIES):
         # what the core does not do
         check_inference_algo(inference_algo)
@@ -149,7 +154,7 @@ class Agent(Learning):
 
         # sophisticated inference and inductive planning (pymdp.legacy's H, I)
         self._set_sophisticated(si_horizon, si_policy_prune_threshold, si_state_prune_threshold,
-                                si_prune_penalty, si_window, si_reference)
+                                si_prune_penalty, si_window, si_reference, prune_mass)
         self._set_inductive(H, ii_threshold, ii_depth)
 
         # the other settings, stored as pymdp stores them
@@ -240,12 +245,15 @@ class Agent(Learning):
         self._learning_indices()
 
     def _set_sophisticated(self, si_horizon, si_policy_prune_threshold,
-                           si_state_prune_threshold, si_prune_penalty, si_window, si_reference):
-        """Stores the sophisticated-inference settings, as pymdp.legacy's attributes, checked:
-        raises ValueError naming a horizon < 1, a threshold outside [0, 1], a negative penalty
-        or a window < 1."""
+                           si_state_prune_threshold, si_prune_penalty, si_window, si_reference,
+                           prune_mass):
+        """Stores the sophisticated-inference settings, as pymdp.legacy's attributes, and the
+        planners' cut prune_mass, checked: raises ValueError naming a horizon < 1, a threshold
+        outside [0, 1], a negative penalty, a window < 1 or a prune_mass that is neither "auto"
+        nor in [0, 1)."""
         check_sophisticated(si_horizon, si_policy_prune_threshold, si_state_prune_threshold,
                             si_prune_penalty, si_window)
+        self.prune_mass = checked_prune_mass(prune_mass)
         self.sophisticated = self._core_planner in SOPHISTICATED_PLANNERS
         self.si_horizon = si_horizon
         self.si_policy_prune_threshold = si_policy_prune_threshold
@@ -356,6 +364,14 @@ class Agent(Learning):
         self.qs = qs
         return qs
 
+    def planner_prune_mass(self):
+        """Returns the cut the planner takes (core::PlannerOptions::prune_mass): prune_mass as
+        given, or for "auto" 0.001 with the planner "si" (its nodes' beliefs lose the noise's
+        tails, docs/method.md) and 0, exact, with the others."""
+        if self.prune_mass == "auto":
+            return _ecaif.auto_prune_mass(self._core_planner)
+        return float(self.prune_mass)
+
     def infer_policies(self):
         """Returns (q_pi, G): the posterior over policies and each policy's (negative) expected
         free energy, 1-D float64 arrays in policy order, or (None, None) above max_policies.
@@ -371,7 +387,8 @@ class Agent(Learning):
             si_state_prune_threshold=float(self.si_state_prune_threshold),
             si_prune_penalty=float(self.si_prune_penalty), si_window=float(self.si_window),
             si_reference=bool(self.si_reference),
-            inductive=[] if self.I is None else list(self.I))
+            inductive=[] if self.I is None else list(self.I),
+            prune_mass=self.planner_prune_mass())
         if result["materialized"]:
             q_pi, G = result["q_pi"], result["G"]
         else:

@@ -78,6 +78,8 @@ def test_defaults_are_pymdps():
         ({"si_state_prune_threshold": 1.5}, "si_state_prune_threshold"),
         ({"si_prune_penalty": -1.0}, "si_prune_penalty"),
         ({"si_window": 0.5, "planner": "si"}, "si_window"),
+        ({"prune_mass": 1.0, "planner": "si"}, "prune_mass"),
+        ({"prune_mass": "exact"}, "prune_mass"),
         ({"modalities_to_learn": [3]}, "modalities_to_learn"),
         ({"factors_to_learn": "some"}, "factors_to_learn"),
         ({"lr_pB": -0.5}, "lr_pB"),

@@ -162,3 +162,25 @@ def test_the_model_file_path_gives_the_same_numbers():
         np.testing.assert_allclose(G, step["G"], rtol=0, atol=TOLERANCE)
         np.testing.assert_allclose(q_pi, step["q_pi"], rtol=0, atol=TOLERANCE)
         assert action.astype(int).tolist() == step["action"], f"step {k}"
+
+
+def test_the_search_in_depth_cuts_its_nodes_on_auto():
+    # planner "si" on the paper's noisy world model: prune_mass "auto" is the core's 0.001,
+    # 0 the exact search; pymdp's search and the classic planners stay exact on auto
+    agent, steps = ecaif.Agent.from_model_file(
+        FIXTURES / "world_ecaif_P5_L1_noisyA.json", planner="si", si_horizon=2)
+    assert agent.prune_mass == "auto" and agent.planner_prune_mass() == 0.001
+    agent.infer_states(steps[0]["obs"])
+    q_auto, _ = agent.infer_policies()
+    agent.prune_mass = 0.001
+    q_cut, _ = agent.infer_policies()
+    np.testing.assert_array_equal(q_auto, q_cut)
+    agent.prune_mass = 0.0
+    q_exact, _ = agent.infer_policies()
+    assert not np.array_equal(q_exact, q_cut)
+    assert np.argmax(q_exact) == np.argmax(q_cut)
+    np.testing.assert_allclose(q_exact, q_cut, rtol=0, atol=0.05)
+    for planner in ("tree", "si_pymdp"):
+        other, _ = ecaif.Agent.from_model_file(
+            FIXTURES / "world_ecaif_P5_L1_noisyA.json", planner=planner)
+        assert other.planner_prune_mass() == 0.0
