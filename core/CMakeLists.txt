@@ -7,6 +7,7 @@ add_library(ecaif_core
   generative_model.cc
   inference.cc
   layout/contraction.cc
+  layout/exchangeable_classes.cc
   layout/outcome_classes.cc
   layout/per_state.cc
   layout_detection.cc

@@ -1,6 +1,7 @@
-// The component layout (core/component_layout.h): making and checking it, the observation
-// and utility shortcuts, and LayoutStatesInfoGain, which picks the cheapest of the three paths of
-// core/layout/info_gain_paths.h (per state, dense contraction, outcome classes) by a cost model.
+// The component layout (core/component_layout.h): making and checking it, the observation,
+// likelihood and utility shortcuts, and LayoutStatesInfoGain, which picks the cheapest of the
+// four paths of core/layout/info_gain_paths.h (per state, dense contraction, outcome classes,
+// exchangeable classes) by a cost model.
 #include "core/component_layout.h"
 
 #include <algorithm>
@@ -235,6 +236,23 @@ InfoGainPath ChooseInfoGainPath(const ComponentLayout& layout, const JointSuppor
   return direct <= contract ? InfoGainPath::kPerState : InfoGainPath::kContraction;
 }
 
+// Returns the predicted outcome's negative entropy over outcome classes (`classes` from
+// CountOutcomeClasses): through the exchangeable classes when they are fewer.
+double OutcomeClassNegativeEntropy(const ComponentLayout& layout, const JointSupport& joint,
+                                   double threshold,
+                                   const layout_internal::OutcomeClasses& classes) {
+  double count = 1.0;
+  for (const std::vector<int>& values : classes.values) {
+    count *= static_cast<double>(values.size() + 1);
+  }
+  thread_local layout_internal::ExchangeableClasses exchangeable;
+  if (layout_internal::FindExchangeableClasses(layout, joint, threshold, exchangeable) < count) {
+    return layout_internal::ExchangeableOutcomeNegativeEntropy(layout, joint, threshold,
+                                                               exchangeable);
+  }
+  return layout_internal::ClassOutcomeNegativeEntropy(layout, joint, threshold, classes);
+}
+
 }  // namespace
 
 void ValidateLayout(const GenerativeModel& model, const ComponentLayout& layout) {
@@ -312,21 +330,40 @@ std::vector<Eigen::VectorXd> LayoutPredictObservations(const ComponentLayout& la
   return qo;
 }
 
-double LayoutStatesInfoGain(const ComponentLayout& layout, const JointSupport& joint) {
+Eigen::VectorXd LayoutJointLikelihood(const ComponentLayout& layout, const Observation& obs) {
+  const std::size_t num_modalities = layout.sizes.size();
+  const Eigen::Index num_states = layout.expected_log_likelihood.size();
+  Eigen::VectorXd likelihood = Eigen::VectorXd::Ones(num_states);
+  for (std::size_t m = 0; m < num_modalities; ++m) {
+    if (obs[m] == kMissingObservation) continue;
+    // the row of a_m for the observed outcome, one entry per value of component m
+    const Eigen::VectorXd row = layout.dense_likelihood[m].row(obs[m]).transpose();
+    const int* values = layout.values.data() + m;
+    for (Eigen::Index s = 0; s < num_states; ++s) {
+      likelihood[s] *= row[values[static_cast<std::size_t>(s) * num_modalities]];
+    }
+  }
+  return likelihood;
+}
+
+double LayoutStatesInfoGain(const ComponentLayout& layout, const JointSupport& all) {
   const double threshold = InfoGainThreshold();
   double expected_log_likelihood = 0.0;
-  std::size_t support = 0;
-  for (const auto& [s, q] : joint) {
+  // the states above the threshold, once: every path reads only these
+  thread_local JointSupport joint;
+  joint.clear();
+  for (const auto& [s, q] : all) {
     if (!(q > threshold)) continue;
     expected_log_likelihood += q * layout.expected_log_likelihood[s];
-    ++support;
+    joint.emplace_back(s, q);
   }
+  const std::size_t support = joint.size();
   if (support == 0) return 0.0;
   thread_local layout_internal::OutcomeClasses classes;
   switch (ChooseInfoGainPath(layout, joint, threshold, support, classes)) {
     case InfoGainPath::kOutcomeClasses:
       return expected_log_likelihood -
-             layout_internal::ClassOutcomeNegativeEntropy(layout, joint, threshold, classes);
+             OutcomeClassNegativeEntropy(layout, joint, threshold, classes);
     case InfoGainPath::kPerState:
       return expected_log_likelihood -
              layout_internal::PerStateOutcomeNegativeEntropy(layout, joint, threshold);

@@ -72,6 +72,13 @@ void ValidateLayout(const GenerativeModel& model, const ComponentLayout& layout)
 std::vector<Eigen::VectorXd> LayoutPredictObservations(const ComponentLayout& layout,
                                                        const JointSupport& joint);
 
+// Returns JointLikelihood (core/inference.h) through the layout: per flat joint state s the
+// product over the observed modalities, in modality order, of a_m(obs[m], k_m(s)) (a missing
+// modality contributes 1). Bitwise equal to the general path, which multiplies the same
+// entries of A in the same order. Precondition: obs has one entry per modality, each missing
+// or in [0, num_obs[m]).
+Eigen::VectorXd LayoutJointLikelihood(const ComponentLayout& layout, const Observation& obs);
+
 // Returns StatesInfoGain (pymdp spm_MDP_G, see expected_free_energy.h) of a sparse joint belief
 // through the layout: the states with q(s) > exp(-16) enter both terms, as in pymdp; the
 // expected log-likelihood is their q-weighted precomputed per-state term, and the predicted

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "core/component_layout.h"
 #include "core/maths.h"
 
 namespace ecaif::core {
@@ -51,6 +52,7 @@ std::vector<Eigen::VectorXd> ExpectedLogLikelihoods(const std::vector<int>& num_
 }  // namespace
 
 Eigen::VectorXd JointLikelihood(const GenerativeModel& model, const Observation& obs) {
+  if (model.layout) return LayoutJointLikelihood(*model.layout, obs);
   const auto joint = static_cast<Eigen::Index>(NumJointStates(model.num_states));
   Eigen::VectorXd likelihood = Eigen::VectorXd::Ones(joint);
   Eigen::VectorXd row(joint);

@@ -1,12 +1,12 @@
 #pragma once
 
-// The three ways LayoutStatesInfoGain (core/component_layout.h) computes the predicted joint
+// The four ways LayoutStatesInfoGain (core/component_layout.h) computes the predicted joint
 // outcome's negative entropy sum_o q(o) log(q(o) + exp(-16)) of a sparse belief through a
 // component layout, one file each, and the pieces they share. Internal to the core: only
 // core/component_layout.cc and core/layout/*.cc include this.
 //
 // Every path reads the states of `joint` whose probability is above `threshold`
-// (InfoGainThreshold(), pymdp's exp(-16)) and ignores the others; all three agree within
+// (InfoGainThreshold(), pymdp's exp(-16)) and ignores the others; all four agree within
 // rounding (about 1e-15 relative). LayoutStatesInfoGain chooses the cheapest by a cost model.
 
 #include <cstddef>
@@ -65,5 +65,35 @@ double CountOutcomeClasses(const ComponentLayout& layout, const JointSupport& jo
 // counted as many times as it has outcomes. Costs about 10 operations per class.
 double ClassOutcomeNegativeEntropy(const ComponentLayout& layout, const JointSupport& joint,
                                    double threshold, const OutcomeClasses& classes);
+
+// The exchangeable classes of a sparse belief when every a_m has a uniform off-diagonal
+// (HasUniformOffDiagonal): per modality m, the values of component m split into groups whose
+// slices of the belief (its states above the threshold with component m at that value, as a
+// function of the other components) are equal entry by entry, and whose diagonal entries of
+// a_m are equal where the slice is not empty. All values no support state has form one group.
+// The belief and its predicted joint outcome are constant on every product of groups, so there
+// are prod_m (number of groups of m) classes, at most as many as OutcomeClasses has (a belief
+// symmetric in some values, as a posterior under a noisy identity A is, has far fewer).
+struct ExchangeableClasses {
+  std::vector<std::vector<int>> group;        // [m][value]: the group of the value
+  std::vector<std::vector<double>> size;      // [m][group]: its number of values
+  std::vector<std::vector<double>> diagonal;  // [m][group]: a_m's diagonal entry of its values
+};
+
+// Fills `classes` (its contents on entry do not matter) from the states of `joint` above
+// `threshold`, for a layout whose every a_m HasUniformOffDiagonal; returns the number of
+// classes, prod_m (number of groups of m), as a double. Slices are compared by an
+// order-independent hash and then entry by entry, so a hash collision only splits a group.
+double FindExchangeableClasses(const ComponentLayout& layout, const JointSupport& joint,
+                               double threshold, ExchangeableClasses& classes);
+
+// The exchangeable-class path (core/layout/exchangeable_classes.cc), for `classes` from
+// FindExchangeableClasses of the same joint and threshold: the belief as a tensor over the
+// products of groups, contracted along each axis m with a_m summed over each group's values,
+// each class's term counted once per outcome in it. Equal to ClassOutcomeNegativeEntropy within
+// rounding; costs about 10 operations per class after FindExchangeableClasses' few passes over
+// the support.
+double ExchangeableOutcomeNegativeEntropy(const ComponentLayout& layout, const JointSupport& joint,
+                                          double threshold, const ExchangeableClasses& classes);
 
 }  // namespace ecaif::core::layout_internal

@@ -171,6 +171,32 @@ TEST(ComponentLayoutTest, FastPathEqualsGeneralPath) {
   RecordProperty("largest_difference", Scientific(largest));
 }
 
+TEST(ComponentLayoutTest, JointLikelihoodIsBitwiseTheGeneralPaths) {
+  // the same entries of A multiplied in the same order, with and without missing modalities
+  std::mt19937_64 rng(41);
+  int checks = 0;
+  for (const Spec& spec : Specs()) {
+    for (const bool factors : {false, true}) {
+      GenerativeModel general = StructuredModel(spec.sizes, spec.num_obs, spec.kinds, factors, rng);
+      GenerativeModel fast = general;
+      fast.layout = MakeComponentLayout(fast, spec.sizes);
+      for (int trial = 0; trial < 6; ++trial) {
+        Observation obs;
+        for (int o : spec.num_obs) {
+          const int value = std::uniform_int_distribution<int>(-1, o - 1)(rng);
+          obs.push_back(value < 0 ? kMissingObservation : value);
+        }
+        const Eigen::VectorXd expected = JointLikelihood(general, obs);
+        const Eigen::VectorXd actual = JointLikelihood(fast, obs);
+        ASSERT_EQ(actual.size(), expected.size());
+        for (Eigen::Index s = 0; s < expected.size(); ++s) EXPECT_EQ(actual[s], expected[s]);
+        ++checks;
+      }
+    }
+  }
+  EXPECT_EQ(checks, 60);
+}
+
 TEST(ComponentLayoutTest, ThresholdIsPymdps) {
   // one state holds the mass, the others sit just above or below exp(-16): only those above
   // may enter, on both paths, so the gain differs from that of the one state alone

@@ -5,6 +5,7 @@ ecaif_add_test(ecaif_scenarios_tests
     model_builder_test.cc
     model_transitions_test.cc
     optimal_agent_test.cc
+    paper_layout_paths_test.cc
     planning_horizon_test.cc
     detected_layout_test.cc
     scenario_errors_test.cc
