@@ -1,7 +1,7 @@
 // The component layout (core/component_layout.h): making and checking it, the observation,
 // likelihood and utility shortcuts, and LayoutStatesInfoGain, which picks the cheapest of the
-// four paths of core/layout/info_gain_paths.h (per state, dense contraction, outcome classes,
-// exchangeable classes) by a cost model.
+// three paths of core/layout/info_gain_paths.h (per state, dense contraction, outcome classes)
+// by a cost model.
 #include "core/component_layout.h"
 
 #include <algorithm>
@@ -236,8 +236,8 @@ InfoGainPath ChooseInfoGainPath(const ComponentLayout& layout, const JointSuppor
   return direct <= contract ? InfoGainPath::kPerState : InfoGainPath::kContraction;
 }
 
-// Returns the predicted outcome's negative entropy over outcome classes (`classes` from
-// CountOutcomeClasses): through the exchangeable classes when they are fewer.
+// Returns ClassOutcomeNegativeEntropy of `joint` (`classes` from CountOutcomeClasses), with
+// the classes' representatives when there are many classes: the same number, fewer logarithms.
 double OutcomeClassNegativeEntropy(const ComponentLayout& layout, const JointSupport& joint,
                                    double threshold,
                                    const layout_internal::OutcomeClasses& classes) {
@@ -245,12 +245,13 @@ double OutcomeClassNegativeEntropy(const ComponentLayout& layout, const JointSup
   for (const std::vector<int>& values : classes.values) {
     count *= static_cast<double>(values.size() + 1);
   }
-  thread_local layout_internal::ExchangeableClasses exchangeable;
-  if (layout_internal::FindExchangeableClasses(layout, joint, threshold, exchangeable) < count) {
-    return layout_internal::ExchangeableOutcomeNegativeEntropy(layout, joint, threshold,
-                                                               exchangeable);
+  if (count < 64.0) {
+    return layout_internal::ClassOutcomeNegativeEntropy(layout, joint, threshold, classes);
   }
-  return layout_internal::ClassOutcomeNegativeEntropy(layout, joint, threshold, classes);
+  thread_local layout_internal::ClassRepresentatives representatives;
+  layout_internal::FindClassRepresentatives(layout, joint, threshold, classes, representatives);
+  return layout_internal::ClassOutcomeNegativeEntropy(layout, joint, threshold, classes,
+                                                      &representatives);
 }
 
 }  // namespace

@@ -8,7 +8,8 @@
 //    agent.a_noise = {0, 0.01, 0.05, 0.2}[noise] at policy_len L; planner 0 tree, 1 enumerate;
 //    prune 0 exact, k > 0 PlannerOptions::prune_mass = 10^-k.
 //  - BM_PaperEpisode/L/noise/dropped/prune: a whole S1b episode (T = 10) on the symbolic world,
-//    with every observation dropped when dropped = 1; counters: the slowest decision.
+//    with every observation dropped when dropped = 1; counters: the slowest decision (and
+//    BM_PaperEpisodeRepeated: the same episode 20 times, each decision's best time).
 //  - BM_MergedBeliefs/L/memo_exp: the first decision of S1b at a_noise 0.05 with beliefs merged
 //    on a grid of 10^-memo_exp: the distinct beliefs scored, and the first-action error.
 //  - BM_FailedMove/L: the model at rest given the same observation five times while it chooses a
@@ -140,7 +141,10 @@ void BM_PaperFirstDecision(benchmark::State& state) {
 // the paper's Algorithm 1 as `ecaif bench` runs it, with the planner options `planner` (kind,
 // prune_mass); with `dropped` every hand and object value reaches the agents missing
 // (faults.dropped_observations = 1, which drops every value). Reports the slowest, the first and
-// the mean decision, from the runner's own timing of each core::Decide.
+// the mean decision, from the runner's own timing of each core::Decide (wall-clock), and the
+// slowest decision best of the iterations: per decision of the episode (the same decisions in
+// every iteration: one seed) its fastest time over the iterations, the largest of those, which
+// leaves out the milliseconds the other processes of a loaded machine take from a decision.
 void Episodes(benchmark::State& state, sc::Scenario scenario, const std::string& case_name,
               const core::PlannerOptions& planner, bool dropped) {
   scenario.agent.planner = planner.kind;
@@ -154,18 +158,23 @@ void Episodes(benchmark::State& state, sc::Scenario scenario, const std::string&
   double first_ms = -1.0;
   std::size_t decisions = 0;
   bool success = false;
+  std::vector<double> best_ms;  // [k]: decision k's fastest time over the iterations
   for (auto _ : state) {
     const sc::EpisodeResult result = sc::RunEpisode(scenario, c, models, scenario.seed, world);
-    for (const sc::DecisionRecord& decision : result.decisions) {
-      const double ms = decision.latency_us / 1000.0;
+    for (std::size_t k = 0; k < result.decisions.size(); ++k) {
+      const double ms = result.decisions[k].latency_us / 1000.0;
       if (first_ms < 0) first_ms = ms;
       slowest_ms = std::max(slowest_ms, ms);
       total_ms += ms;
       ++decisions;
+      if (k >= best_ms.size()) best_ms.push_back(ms);
+      best_ms[k] = std::min(best_ms[k], ms);
     }
     success = result.episode.success;
   }
   state.counters["slowest_decision_ms"] = slowest_ms;
+  state.counters["slowest_decision_best_ms"] =
+      best_ms.empty() ? 0.0 : *std::max_element(best_ms.begin(), best_ms.end());
   state.counters["first_decision_ms"] = first_ms;
   state.counters["mean_decision_ms"] = decisions == 0 ? 0.0 : total_ms / decisions;
   state.counters["decisions"] = static_cast<double>(decisions);
@@ -179,6 +188,10 @@ void BM_PaperEpisode(benchmark::State& state) {
   Episodes(state, scenario, "S1b", Planner(0, static_cast<int>(state.range(3))),
            state.range(2) == 1);
 }
+
+// BM_PaperEpisode's episode `runs` times per iteration (Iterations(runs)): its decisions' best
+// times (slowest_decision_best_ms) are the planner's own, with few of another process's.
+void BM_PaperEpisodeRepeated(benchmark::State& state) { BM_PaperEpisode(state); }
 
 void BM_FailedMove(benchmark::State& state) {
   const sc::Scenario scenario = Paper(0.0, static_cast<int>(state.range(0)));
@@ -303,6 +316,7 @@ BENCHMARK(BM_PaperFirstDecision)
     ->ArgNames({"noise", "L", "enumerate", "prune"})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperEpisode)
+    ->Args({1, 2, 0, 0})
     ->Args({4, 0, 0, 0})
     ->Args({4, 2, 0, 0})
     ->Args({4, 0, 1, 0})
@@ -313,6 +327,11 @@ BENCHMARK(BM_PaperEpisode)
     ->ArgNames({"L", "noise", "dropped", "prune"})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+BENCHMARK(BM_PaperEpisodeRepeated)
+    ->Args({1, 2, 0, 0})
+    ->ArgNames({"L", "noise", "dropped", "prune"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(20);
 BENCHMARK(BM_MergedBeliefs)
     ->ArgsProduct({{4}, {12, 9, 6, 4, 3}})
     ->ArgNames({"L", "memo_exp"})

@@ -1,12 +1,12 @@
 #pragma once
 
-// The four ways LayoutStatesInfoGain (core/component_layout.h) computes the predicted joint
+// The three ways LayoutStatesInfoGain (core/component_layout.h) computes the predicted joint
 // outcome's negative entropy sum_o q(o) log(q(o) + exp(-16)) of a sparse belief through a
 // component layout, one file each, and the pieces they share. Internal to the core: only
 // core/component_layout.cc and core/layout/*.cc include this.
 //
 // Every path reads the states of `joint` whose probability is above `threshold`
-// (InfoGainThreshold(), pymdp's exp(-16)) and ignores the others; all four agree within
+// (InfoGainThreshold(), pymdp's exp(-16)) and ignores the others; all three agree within
 // rounding (about 1e-15 relative). LayoutStatesInfoGain chooses the cheapest by a cost model.
 
 #include <cstddef>
@@ -58,42 +58,37 @@ bool HasUniformOffDiagonal(const ComponentLayout& layout, std::size_t m);
 double CountOutcomeClasses(const ComponentLayout& layout, const JointSupport& joint,
                            double threshold, OutcomeClasses& classes);
 
+// Per modality m and outcome class c of an OutcomeClasses: of[m][c], an earlier class of axis m
+// whose value's slice of the belief (its states above the threshold with component m at that
+// value, as a function of the other components) looks equal to c's by an order-independent
+// hash, with the same count of states and the same diagonal entry of a_m; c itself when none
+// does, and for the class of the other values. Swapping two values with equal slices leaves the
+// belief and the predicted joint outcome unchanged, so their classes' probabilities are equal
+// bit for bit (the contraction computes them by the same operations on the same numbers).
+struct ClassRepresentatives {
+  std::vector<std::vector<int>> of;  // [m][class]: its representative class, <= class
+};
+
+// Fills `representatives` (its contents on entry do not matter) for `classes` from
+// CountOutcomeClasses of the same joint and threshold, every a_m HasUniformOffDiagonal: one
+// hash per state and modality. A hash collision makes a wrong representative, which
+// ClassOutcomeNegativeEntropy detects (the probabilities differ) at the cost of one logarithm.
+void FindClassRepresentatives(const ComponentLayout& layout, const JointSupport& joint,
+                              double threshold, const OutcomeClasses& classes,
+                              ClassRepresentatives& representatives);
+
 // The outcome-class path (core/layout/outcome_classes.cc), for `classes` from
 // CountOutcomeClasses of the same joint and threshold, every a_m HasUniformOffDiagonal: the
 // belief as a tensor over the support's values, contracted along each axis m with a_m
 // restricted to those values plus one row for all the other outcome values, each class's term
-// counted as many times as it has outcomes. Costs about 10 operations per class.
+// counted as many times as it has outcomes. Costs about 10 operations per class and a
+// logarithm per class, except that with `representatives` (FindClassRepresentatives) a class
+// whose representative class holds a bitwise equal probability takes its logarithm from there.
+// The result is the same bit for bit with or without them, whatever earlier classes they name
+// (of[m][c] in [0, c]); `logs` (when not null) gets the number of logarithms computed.
 double ClassOutcomeNegativeEntropy(const ComponentLayout& layout, const JointSupport& joint,
-                                   double threshold, const OutcomeClasses& classes);
-
-// The exchangeable classes of a sparse belief when every a_m has a uniform off-diagonal
-// (HasUniformOffDiagonal): per modality m, the values of component m split into groups whose
-// slices of the belief (its states above the threshold with component m at that value, as a
-// function of the other components) are equal entry by entry, and whose diagonal entries of
-// a_m are equal where the slice is not empty. All values no support state has form one group.
-// The belief and its predicted joint outcome are constant on every product of groups, so there
-// are prod_m (number of groups of m) classes, at most as many as OutcomeClasses has (a belief
-// symmetric in some values, as a posterior under a noisy identity A is, has far fewer).
-struct ExchangeableClasses {
-  std::vector<std::vector<int>> group;        // [m][value]: the group of the value
-  std::vector<std::vector<double>> size;      // [m][group]: its number of values
-  std::vector<std::vector<double>> diagonal;  // [m][group]: a_m's diagonal entry of its values
-};
-
-// Fills `classes` (its contents on entry do not matter) from the states of `joint` above
-// `threshold`, for a layout whose every a_m HasUniformOffDiagonal; returns the number of
-// classes, prod_m (number of groups of m), as a double. Slices are compared by an
-// order-independent hash and then entry by entry, so a hash collision only splits a group.
-double FindExchangeableClasses(const ComponentLayout& layout, const JointSupport& joint,
-                               double threshold, ExchangeableClasses& classes);
-
-// The exchangeable-class path (core/layout/exchangeable_classes.cc), for `classes` from
-// FindExchangeableClasses of the same joint and threshold: the belief as a tensor over the
-// products of groups, contracted along each axis m with a_m summed over each group's values,
-// each class's term counted once per outcome in it. Equal to ClassOutcomeNegativeEntropy within
-// rounding; costs about 10 operations per class after FindExchangeableClasses' few passes over
-// the support.
-double ExchangeableOutcomeNegativeEntropy(const ComponentLayout& layout, const JointSupport& joint,
-                                          double threshold, const ExchangeableClasses& classes);
+                                   double threshold, const OutcomeClasses& classes,
+                                   const ClassRepresentatives* representatives = nullptr,
+                                   std::size_t* logs = nullptr);
 
 }  // namespace ecaif::core::layout_internal

@@ -46,70 +46,178 @@ double CountOutcomeClasses(const ComponentLayout& layout, const JointSupport& jo
   return count;
 }
 
-double ClassOutcomeNegativeEntropy(const ComponentLayout& layout, const JointSupport& joint,
-                                   double threshold, const OutcomeClasses& classes) {
+namespace {
+
+// Returns the belief above `threshold` as a C-order tensor over the classes of `classes` (no
+// other class yet) in ZeroScratch buffer 0; `dims` gets each axis' number of classes.
+Eigen::VectorXd& FillClassTensor(const ComponentLayout& layout, const JointSupport& joint,
+                                 double threshold, const OutcomeClasses& classes,
+                                 std::vector<Eigen::Index>& dims) {
   const std::size_t num_modalities = layout.sizes.size();
-  std::vector<Eigen::Index> dims(num_modalities);
+  dims.resize(num_modalities);
+  Eigen::Index size = 1;
   for (std::size_t m = 0; m < num_modalities; ++m) {
     dims[m] = static_cast<Eigen::Index>(classes.values[m].size());
+    size *= dims[m];
   }
-  Eigen::Index size = 1;
-  for (Eigen::Index d : dims) size *= d;
-  Eigen::VectorXd* tensor = &ZeroScratch(0, size);
+  Eigen::VectorXd& tensor = ZeroScratch(0, size);
   for (const auto& [s, q] : joint) {
     if (!(q > threshold)) continue;
+    const int* values = layout.values.data() + static_cast<std::size_t>(s) * num_modalities;
     Eigen::Index index = 0;
     for (std::size_t m = 0; m < num_modalities; ++m) {
-      const int k = layout.values[static_cast<std::size_t>(s) * num_modalities + m];
-      index = index * dims[m] + classes.slot[m][static_cast<std::size_t>(k)];
+      index = index * dims[m] + classes.slot[m][static_cast<std::size_t>(values[m])];
     }
-    (*tensor)[index] = q;
+    tensor[index] = q;
   }
-  Eigen::VectorXd* next = &ZeroScratch(1, 0);
-  for (std::size_t m = 0; m < num_modalities; ++m) {
-    Eigen::Index pre = 1;
-    for (std::size_t j = 0; j < m; ++j) pre *= dims[j];
-    Eigen::Index post = 1;
-    for (std::size_t j = m + 1; j < num_modalities; ++j) post *= dims[j];
-    const Eigen::Index c = dims[m];
-    const double constant = layout.row_constant[m][0];
-    const Eigen::VectorXd& diagonal = layout.remainder_diagonal[m];
-    next->resize(pre * (c + 1) * post);
-    for (Eigen::Index p = 0; p < pre; ++p) {
-      const double* x = tensor->data() + p * c * post;
-      double* y = next->data() + p * (c + 1) * post;
+  return tensor;
+}
+
+// Contracts axis m of the class tensor `in` (shape `dims`) with a_m restricted to the named
+// values plus one row for the others into `out` (axis m one class longer): per position r of
+// the later axes, total = sum_k x[k] in class order, y[o] = constant * total + diagonal[o] *
+// x[o], y[other] = constant * total. The loops run over r innermost, so they vectorise, and
+// every entry is computed by the same operations in the same order as one r at a time.
+void ContractClassAxis(const ComponentLayout& layout, const OutcomeClasses& classes, std::size_t m,
+                       const std::vector<Eigen::Index>& dims, const Eigen::VectorXd& in,
+                       Eigen::VectorXd& out) {
+  Eigen::Index pre = 1;
+  for (std::size_t j = 0; j < m; ++j) pre *= dims[j];
+  Eigen::Index post = 1;
+  for (std::size_t j = m + 1; j < dims.size(); ++j) post *= dims[j];
+  const Eigen::Index c = dims[m];
+  const double constant = layout.row_constant[m][0];
+  const Eigen::VectorXd& diagonal = layout.remainder_diagonal[m];
+  const std::vector<int>& values = classes.values[m];
+  out.resize(pre * (c + 1) * post);
+  thread_local std::vector<double> totals;
+  totals.resize(static_cast<std::size_t>(post));
+  double* __restrict total = totals.data();
+  for (Eigen::Index p = 0; p < pre; ++p) {
+    const double* __restrict x = in.data() + p * c * post;
+    double* __restrict y = out.data() + p * (c + 1) * post;
+    if (post == 1) {
+      // the last axis: the sum in a register
+      double sum = 0.0;
+      for (Eigen::Index k = 0; k < c; ++k) sum += x[k];
+      for (Eigen::Index o = 0; o < c; ++o) {
+        y[o] = constant * sum + diagonal[values[static_cast<std::size_t>(o)]] * x[o];
+      }
+      y[c] = constant * sum;
+      continue;
+    }
+    for (Eigen::Index r = 0; r < post; ++r) total[r] = 0.0;
+    for (Eigen::Index k = 0; k < c; ++k) {
+      for (Eigen::Index r = 0; r < post; ++r) total[r] += x[k * post + r];
+    }
+    for (Eigen::Index o = 0; o < c; ++o) {
+      const double d = diagonal[values[static_cast<std::size_t>(o)]];
       for (Eigen::Index r = 0; r < post; ++r) {
-        double total = 0.0;
-        for (Eigen::Index k = 0; k < c; ++k) total += x[k * post + r];
-        for (Eigen::Index o = 0; o < c; ++o) {
-          y[o * post + r] = constant * total + diagonal[classes.values[m][o]] * x[o * post + r];
-        }
-        y[c * post + r] = constant * total;
+        y[o * post + r] = constant * total[r] + d * x[o * post + r];
       }
     }
-    dims[m] = c + 1;
-    std::swap(tensor, next);
+    for (Eigen::Index r = 0; r < post; ++r) y[c * post + r] = constant * total[r];
   }
-  // each class's multiplicity: 1 per named value, num_obs - |values| for the other class
-  double negative_entropy = 0.0;
-  std::vector<Eigen::Index> digit(num_modalities, 0);
-  for (Eigen::Index i = 0; i < tensor->size(); ++i) {
-    double multiplicity = 1.0;
-    for (std::size_t m = 0; m < num_modalities; ++m) {
-      if (digit[m] + 1 == dims[m]) {
-        multiplicity *= static_cast<double>(layout.sizes[m] - (dims[m] - 1));
-      }
+}
+
+// Visits the classes of a C-order class tensor of shape `dims` (each axis' last class the other
+// values) in index order, one run of the last axis at a time: calls visit(start, base, outer)
+// per run, with `start` its first index, `base` the sum of offset[m][digit m] over the earlier
+// axes m and `outer` the product of their other classes' multiplicities other[m] (integers, so
+// the product is exact in any order).
+template <typename Visit>
+void ForEachRun(const std::vector<Eigen::Index>& dims, const std::vector<double>& other,
+                const std::vector<std::vector<Eigen::Index>>& offset, Visit visit) {
+  const std::size_t last = dims.size() - 1;
+  Eigen::Index size = 1;
+  for (Eigen::Index d : dims) size *= d;
+  std::vector<Eigen::Index> digit(dims.size(), 0);
+  for (Eigen::Index start = 0; start < size; start += dims[last]) {
+    double outer = 1.0;
+    Eigen::Index base = 0;
+    for (std::size_t m = 0; m < last; ++m) {
+      if (digit[m] + 1 == dims[m]) outer *= other[m];
+      base += offset[m][static_cast<std::size_t>(digit[m])];
     }
-    const double q = (*tensor)[i];
-    if (q > 0.0 && multiplicity > 0.0) {
-      negative_entropy += multiplicity * q * std::log(q + kLogEpsilon);
-    }
-    for (std::size_t m = num_modalities; m-- > 0;) {
+    visit(start, base, outer);
+    for (std::size_t m = last; m-- > 0;) {
       if (++digit[m] < dims[m]) break;
       digit[m] = 0;
     }
   }
+}
+
+// Returns sum_i multiplicity_i q_i log(q_i + 1e-16) over the contracted class tensor `q`
+// (shape `dims`, each axis' last class the other values), in index order. With
+// `representatives`, the logarithm of a class whose representative class (its every axis'
+// class mapped by representatives->of) holds a bitwise equal q is the one computed there;
+// `logs` (when given) gets the number of logarithms computed. The logarithms are taken in a
+// first pass and summed in a second, so that the sum stays in a register.
+double SumClassTerms(const ComponentLayout& layout, const Eigen::VectorXd& q,
+                     const std::vector<Eigen::Index>& dims,
+                     const ClassRepresentatives* representatives, std::size_t* logs) {
+  const std::size_t num_modalities = dims.size();
+  thread_local std::vector<double> log_of;
+  log_of.resize(static_cast<std::size_t>(q.size()));
+  // per axis: the other class's multiplicity, and each class's representative's index offset
+  std::vector<double> other(num_modalities);
+  std::vector<std::vector<Eigen::Index>> offset(num_modalities);
+  Eigen::Index stride = 1;
+  for (std::size_t m = num_modalities; m-- > 0;) {
+    other[m] = static_cast<double>(layout.sizes[m] - (dims[m] - 1));
+    offset[m].resize(static_cast<std::size_t>(dims[m]));
+    for (Eigen::Index k = 0; k < dims[m]; ++k) {
+      const Eigen::Index r =
+          representatives != nullptr ? representatives->of[m][static_cast<std::size_t>(k)] : k;
+      offset[m][static_cast<std::size_t>(k)] = r * stride;
+    }
+    stride *= dims[m];
+  }
+  const Eigen::Index run = dims.back();
+  const Eigen::Index* last_offset = offset.back().data();
+  const double* x = q.data();
+  double* log_value = log_of.data();
+  std::size_t computed = 0;
+  ForEachRun(dims, other, offset, [&](Eigen::Index start, Eigen::Index base, double) {
+    for (Eigen::Index i = start; i < start + run; ++i) {
+      if (!(x[i] > 0.0)) continue;
+      const Eigen::Index r = base + last_offset[i - start];
+      if (r < i && x[r] == x[i]) {
+        log_value[i] = log_value[r];
+      } else {
+        log_value[i] = std::log(x[i] + kLogEpsilon);
+        ++computed;
+      }
+    }
+  });
+  const double other_last = other.back();
+  double negative_entropy = 0.0;
+  ForEachRun(dims, other, offset, [&](Eigen::Index start, Eigen::Index, double outer) {
+    for (Eigen::Index i = start; i < start + run; ++i) {
+      const double multiplicity = i + 1 == start + run ? outer * other_last : outer;
+      if (x[i] > 0.0 && multiplicity > 0.0) {
+        negative_entropy += multiplicity * x[i] * log_value[i];
+      }
+    }
+  });
+  if (logs != nullptr) *logs = computed;
   return negative_entropy;
+}
+
+}  // namespace
+
+double ClassOutcomeNegativeEntropy(const ComponentLayout& layout, const JointSupport& joint,
+                                   double threshold, const OutcomeClasses& classes,
+                                   const ClassRepresentatives* representatives, std::size_t* logs) {
+  std::vector<Eigen::Index> dims;
+  Eigen::VectorXd* tensor = &FillClassTensor(layout, joint, threshold, classes, dims);
+  Eigen::VectorXd* next = &ZeroScratch(1, 0);
+  for (std::size_t m = 0; m < dims.size(); ++m) {
+    ContractClassAxis(layout, classes, m, dims, *tensor, *next);
+    dims[m] += 1;
+    std::swap(tensor, next);
+  }
+  return SumClassTerms(layout, *tensor, dims, representatives, logs);
 }
 
 }  // namespace ecaif::core::layout_internal

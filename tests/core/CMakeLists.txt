@@ -9,6 +9,7 @@ ecaif_add_test(ecaif_core_tests
     inference_test.cc
     component_layout_test.cc
     layout/exchangeable_classes_test.cc
+    layout/outcome_classes_test.cc
     layout_detection_test.cc
     maths_test.cc
     sophisticated_test.cc

@@ -1,10 +1,11 @@
 // The component layout's paths on the paper's EC-AIF model (scenarios/data/paper.yaml, S1b,
 // agent.a_noise 0.05, 15^3 joint states): along an episode in which every observation is the
-// most likely state of the chosen move's prediction, the state information gain of every
-// posterior and of its 20 predictions equals the dense contraction's and the outcome classes'
-// (and, for the first decision's beliefs, the model's without a layout), with the new
-// exchangeable classes taken for the wide beliefs; and the joint likelihood equals the general
-// path's bit for bit.
+// most likely state of the chosen move's prediction, the outcome-class negative entropy of
+// every posterior and of its 20 predictions equals its former code's bit for bit, with the
+// classes' representatives saving logarithms on the wide beliefs, and the state information
+// gain equals the dense contraction's (and, for the first decision's beliefs, the model's
+// without a layout) within rounding; and the joint likelihood equals the general path's bit for
+// bit.
 
 #include <algorithm>
 #include <cmath>
@@ -21,6 +22,7 @@
 #include "core/maths.h"
 #include "scenarios/model_builder.h"
 #include "scenarios/scenario.h"
+#include "tests/core/layout/reference_outcome_classes.h"
 #include "worlds/symbolic_world.h"
 
 namespace ecaif::scenarios {
@@ -112,15 +114,21 @@ TEST_F(PaperLayoutPathsTest, InfoGainEqualsTheOtherPathsAlongAnEpisode) {
           expected_log_likelihood - li::ContractedOutcomeNegativeEntropy(layout, joint, threshold),
           tolerance);
       li::OutcomeClasses classes;
-      const double class_count = li::CountOutcomeClasses(layout, joint, threshold, classes);
-      EXPECT_NEAR(gain,
-                  expected_log_likelihood -
-                      li::ClassOutcomeNegativeEntropy(layout, joint, threshold, classes),
-                  tolerance);
-      li::ExchangeableClasses exchangeable;
-      if (li::FindExchangeableClasses(layout, joint, threshold, exchangeable) < class_count) {
-        ++fewer;
-      }
+      li::CountOutcomeClasses(layout, joint, threshold, classes);
+      li::ClassRepresentatives representatives;
+      li::FindClassRepresentatives(layout, joint, threshold, classes, representatives);
+      std::size_t logs = 0;
+      std::size_t all_logs = 0;
+      const double former =
+          li::test::ReferenceClassNegativeEntropy(layout, joint, threshold, classes);
+      EXPECT_EQ(li::ClassOutcomeNegativeEntropy(layout, joint, threshold, classes, &representatives,
+                                                &logs),
+                former);
+      EXPECT_EQ(
+          li::ClassOutcomeNegativeEntropy(layout, joint, threshold, classes, nullptr, &all_logs),
+          former);
+      EXPECT_NEAR(gain, expected_log_likelihood - former, tolerance);
+      if (logs * 2 < all_logs) ++fewer;
       if (t == 0) {
         EXPECT_NEAR(gain, core::StatesInfoGain(general, joint), tolerance);
       }
@@ -130,7 +138,7 @@ TEST_F(PaperLayoutPathsTest, InfoGainEqualsTheOtherPathsAlongAnEpisode) {
     obs = MostLikelyObservation(layout, predicted[decision.joint_action + 1]);
   }
   EXPECT_EQ(checks, 6 * 21);
-  // the wide beliefs of the first two decisions have fewer exchangeable classes
+  // the wide beliefs of the first two decisions need less than half the logarithms
   EXPECT_GE(fewer, 2 * 21);
 }
 
