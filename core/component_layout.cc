@@ -320,9 +320,23 @@ std::vector<Eigen::VectorXd> LayoutPredictObservations(const ComponentLayout& la
   const std::size_t num_modalities = layout.sizes.size();
   std::vector<Eigen::VectorXd> marginals;
   for (int size : layout.sizes) marginals.push_back(Eigen::VectorXd::Zero(size));
-  for (const auto& [s, q] : joint) {
-    const int* values = layout.values.data() + static_cast<std::size_t>(s) * num_modalities;
-    for (std::size_t m = 0; m < num_modalities; ++m) marginals[m][values[m]] += q;
+  for (std::size_t m = 0; m < num_modalities; ++m) {
+    // each value's sum in a register while consecutive states share it (the same additions in
+    // the same order as one store per state)
+    double* marginal = marginals[m].data();
+    const int* values = layout.values.data() + m;
+    int current = -1;
+    double sum = 0.0;
+    for (const auto& [s, q] : joint) {
+      const int k = values[static_cast<std::size_t>(s) * num_modalities];
+      if (k != current) {
+        if (current >= 0) marginal[current] = sum;
+        current = k;
+        sum = marginal[k];
+      }
+      sum += q;
+    }
+    if (current >= 0) marginal[current] = sum;
   }
   std::vector<Eigen::VectorXd> qo;
   qo.reserve(num_modalities);

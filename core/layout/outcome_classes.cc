@@ -151,8 +151,8 @@ void ForEachRun(const std::vector<Eigen::Index>& dims, const std::vector<double>
 // (shape `dims`, each axis' last class the other values), in index order. With
 // `representatives`, the logarithm of a class whose representative class (its every axis'
 // class mapped by representatives->of) holds a bitwise equal q is the one computed there;
-// `logs` (when given) gets the number of logarithms computed. The logarithms are taken in a
-// first pass and summed in a second, so that the sum stays in a register.
+// `logs` (when given) gets the number of logarithms computed. Per run of the last axis the
+// logarithms are taken first and the terms summed after, so that the sum stays in a register.
 double SumClassTerms(const ComponentLayout& layout, const Eigen::VectorXd& q,
                      const std::vector<Eigen::Index>& dims,
                      const ClassRepresentatives* representatives, std::size_t* logs) {
@@ -177,9 +177,12 @@ double SumClassTerms(const ComponentLayout& layout, const Eigen::VectorXd& q,
   const Eigen::Index* last_offset = offset.back().data();
   const double* x = q.data();
   double* log_value = log_of.data();
+  const double other_last = other.back();
   std::size_t computed = 0;
-  ForEachRun(dims, other, offset, [&](Eigen::Index start, Eigen::Index base, double) {
-    for (Eigen::Index i = start; i < start + run; ++i) {
+  double negative_entropy = 0.0;
+  ForEachRun(dims, other, offset, [&](Eigen::Index start, Eigen::Index base, double outer) {
+    const Eigen::Index end = start + run;
+    for (Eigen::Index i = start; i < end; ++i) {
       if (!(x[i] > 0.0)) continue;
       const Eigen::Index r = base + last_offset[i - start];
       if (r < i && x[r] == x[i]) {
@@ -189,16 +192,13 @@ double SumClassTerms(const ComponentLayout& layout, const Eigen::VectorXd& q,
         ++computed;
       }
     }
-  });
-  const double other_last = other.back();
-  double negative_entropy = 0.0;
-  ForEachRun(dims, other, offset, [&](Eigen::Index start, Eigen::Index, double outer) {
-    for (Eigen::Index i = start; i < start + run; ++i) {
-      const double multiplicity = i + 1 == start + run ? outer * other_last : outer;
-      if (x[i] > 0.0 && multiplicity > 0.0) {
-        negative_entropy += multiplicity * x[i] * log_value[i];
-      }
+    // the run's terms added in order, in a register (no call in this loop)
+    double sum = negative_entropy;
+    for (Eigen::Index i = start; i < end; ++i) {
+      const double multiplicity = i + 1 == end ? outer * other_last : outer;
+      if (x[i] > 0.0 && multiplicity > 0.0) sum += multiplicity * x[i] * log_value[i];
     }
+    negative_entropy = sum;
   });
   if (logs != nullptr) *logs = computed;
   return negative_entropy;

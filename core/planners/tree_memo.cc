@@ -2,6 +2,8 @@
 #include "core/planners/tree_memo.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -22,12 +24,21 @@ std::vector<int> OneHotTargets(const SparseMatrix& b) {
   const auto* outer = b.outerIndexPtr();
   const double* values = b.valuePtr();
   const auto cols = static_cast<std::size_t>(b.cols());
-  bool one_hot = true;
+  // two branch-free reductions that vectorise: any column without exactly one entry, any
+  // entry other than 1
+  unsigned not_one_entry = 0;
   for (std::size_t col = 0; col < cols; ++col) {
-    one_hot &= outer[col + 1] - outer[col] == 1;
-    one_hot &= values[col] == 1.0;
+    not_one_entry |= static_cast<unsigned>(outer[col + 1] - outer[col] - 1);
   }
-  if (!one_hot) return {};
+  // 1.0 has one bit pattern, so comparing bits is comparing values
+  constexpr std::uint64_t kOneBits = 0x3ff0000000000000ULL;
+  std::uint64_t not_one_value = 0;
+  for (std::size_t col = 0; col < cols; ++col) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, values + col, sizeof bits);
+    not_one_value |= bits ^ kOneBits;
+  }
+  if (not_one_entry != 0 || not_one_value != 0) return {};
   const auto* inner = b.innerIndexPtr();
   return std::vector<int>(inner, inner + cols);
 }

@@ -76,7 +76,12 @@ void SparseWalk::Predict(const SparseBelief& belief, const std::vector<int>& act
     Eigen::VectorXd& dense = scratch_[f];
     touched_.clear();
     const std::vector<int>& target = targets_[f][static_cast<std::size_t>(action[f])];
-    if (!target.empty()) {
+    // a wide belief's prediction is read back by one ordered pass (the same entries as sorting
+    // the touched states), so the touched states need not be listed
+    const bool wide = belief.factors[f].size() * 8 > static_cast<std::size_t>(dense.size());
+    if (!target.empty() && wide) {
+      for (const auto& [s, q] : belief.factors[f]) dense[target[static_cast<std::size_t>(s)]] += q;
+    } else if (!target.empty()) {
       for (const auto& [s, q] : belief.factors[f]) {
         const int row = target[static_cast<std::size_t>(s)];
         if (dense[row] == 0.0) touched_.push_back(row);
@@ -92,7 +97,7 @@ void SparseWalk::Predict(const SparseBelief& belief, const std::vector<int>& act
     }
     std::vector<std::pair<int, double>>& entries = next.factors[f];
     entries.clear();
-    if (touched_.size() * 8 > static_cast<std::size_t>(dense.size())) {
+    if (wide || touched_.size() * 8 > static_cast<std::size_t>(dense.size())) {
       // a dense result: one ordered pass beats sorting the touched states
       for (Eigen::Index s = 0; s < dense.size(); ++s) {
         if (dense[s] != 0.0) entries.emplace_back(static_cast<int>(s), dense[s]);
@@ -113,7 +118,13 @@ void SparseWalk::Predict(const SparseBelief& belief, const std::vector<int>& act
 StepValue SparseWalk::Evaluate(const SparseBelief& belief) {
   JointSupport& joint = joint_;
   joint.assign(1, {0, 1.0});
-  for (std::size_t f = 0; f < belief.factors.size(); ++f) {
+  if (belief.factors.size() == 1) {
+    // one factor: its entries (0 * n + s and 1.0 * p, exactly)
+    joint.clear();
+    joint.reserve(belief.factors[0].size());
+    for (const auto& [s, p] : belief.factors[0]) joint.emplace_back(s, p);
+  }
+  for (std::size_t f = belief.factors.size() == 1 ? 1 : 0; f < belief.factors.size(); ++f) {
     joint_next_.clear();
     joint_next_.reserve(joint.size() * belief.factors[f].size());
     for (const auto& [index, q] : joint) {
@@ -146,16 +157,34 @@ double SparseWalk::EdgeGain(const SparseBelief& belief, const std::vector<int>& 
   return gain;
 }
 
+namespace {
+
+// Mixes `word` into one lane (x, y) of the belief hash: one multiply each.
+inline void MixWord(std::uint64_t word, std::uint64_t& x, std::uint64_t& y) {
+  x = (x ^ word) * 0x9e3779b97f4a7c15ULL;
+  x ^= x >> 32;
+  y = (y + word) * 0xff51afd7ed558ccdULL;
+  y ^= y >> 29;
+}
+
+}  // namespace
+
 Key SparseWalk::Hash(const SparseBelief& belief) const {
-  // one multiply per word and lane, a full mix at the end
-  std::uint64_t a = 0x243f6a8885a308d3ULL;
-  std::uint64_t b = 0x13198a2e03707344ULL;
-  const double inverse = options_.exact ? 0.0 : 1.0 / options_.memo_tolerance;
+  // every entry's word first, then four independent lanes (word i to lane i % 4) whose
+  // multiplies overlap, and a full mix of every lane at the end
+  const bool exact = options_.exact;
+  const double inverse = exact ? 0.0 : 1.0 / options_.memo_tolerance;
+  std::size_t capacity = 0;
+  for (const auto& factor : belief.factors) capacity += factor.size() + 1;
+  words_.resize(capacity);
+  std::uint64_t* words = words_.data();
+  std::size_t count = 0;
   for (std::size_t f = 0; f < belief.factors.size(); ++f) {
-    a = (a ^ (0xfffff000ULL + f)) * 0x9e3779b97f4a7c15ULL;
+    const std::uint64_t factor = (0xfffff000ULL + f) * 0xd6e8feb86659fd93ULL;
+    const std::size_t first = count;
     for (const auto& [s, q] : belief.factors[f]) {
       std::uint64_t bits = 0;
-      if (options_.exact) {
+      if (exact) {
         std::memcpy(&bits, &q, sizeof bits);
       } else {
         // q >= 0: rounding half up is llround
@@ -164,14 +193,29 @@ Key SparseWalk::Hash(const SparseBelief& belief) const {
         if (grid == 0) continue;
         bits = grid;
       }
-      const std::uint64_t word = bits ^ (static_cast<std::uint64_t>(s) * 0xc2b2ae3d27d4eb4fULL);
-      a = (a ^ word) * 0x9e3779b97f4a7c15ULL;
-      a ^= a >> 32;
-      b = (b + word) * 0xff51afd7ed558ccdULL;
-      b ^= b >> 29;
+      words[count++] = bits ^ (static_cast<std::uint64_t>(s) * 0xc2b2ae3d27d4eb4fULL) ^ factor;
     }
+    // the factor's length ends it, so that entries cannot move between factors unseen
+    words[count] = factor ^ (count - first);
+    ++count;
   }
-  return Key{common::Splitmix64(a), common::Splitmix64(b ^ a)};
+  std::uint64_t a0 = 0x243f6a8885a308d3ULL, a1 = 0xa4093822299f31d0ULL;
+  std::uint64_t a2 = 0x082efa98ec4e6c89ULL, a3 = 0x452821e638d01377ULL;
+  std::uint64_t b0 = 0x13198a2e03707344ULL, b1 = 0xbe5466cf34e90c6cULL;
+  std::uint64_t b2 = 0xc0ac29b7c97c50ddULL, b3 = 0x3f84d5b5b5470917ULL;
+  std::size_t i = 0;
+  for (; i + 4 <= count; i += 4) {
+    MixWord(words[i], a0, b0);
+    MixWord(words[i + 1], a1, b1);
+    MixWord(words[i + 2], a2, b2);
+    MixWord(words[i + 3], a3, b3);
+  }
+  for (; i < count; ++i) MixWord(words[i], a0, b0);
+  std::uint64_t key_a = common::Splitmix64(a0 ^ count);
+  std::uint64_t key_b = common::Splitmix64(b0 ^ count);
+  for (const std::uint64_t lane : {a1, a2, a3}) key_a = common::Splitmix64(key_a ^ lane);
+  for (const std::uint64_t lane : {b1, b2, b3}) key_b = common::Splitmix64(key_b ^ lane);
+  return Key{key_a, common::Splitmix64(key_b ^ key_a)};
 }
 
 int SparseWalk::Intern(const SparseBelief& belief) {

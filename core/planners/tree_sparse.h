@@ -6,6 +6,7 @@
 // to the core.
 
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -78,6 +79,7 @@ class SparseWalk {
   std::vector<SparseBelief> levels_;  // [remaining depth]: the child being expanded there
   JointSupport joint_;
   JointSupport joint_next_;
+  mutable std::vector<std::uint64_t> words_;  // Hash's per-entry words, reused
 };
 
 }  // namespace ecaif::core::planners

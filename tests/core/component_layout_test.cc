@@ -3,6 +3,7 @@
 // contraction, with beliefs straddling pymdp's exp(-16) support threshold) and whole policy
 // posteriors with both planners; and the layout's checks of A.
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -195,6 +196,36 @@ TEST(ComponentLayoutTest, JointLikelihoodIsBitwiseTheGeneralPaths) {
     }
   }
   EXPECT_EQ(checks, 60);
+}
+
+TEST(ComponentLayoutTest, PredictedObservationsAreBitwiseTheFormerLoops) {
+  // the marginals summed in a register per run of equal values: the same additions in the same
+  // order as the former one store per state and modality
+  std::mt19937_64 rng(43);
+  int checks = 0;
+  for (const Spec& spec : Specs()) {
+    GenerativeModel model = StructuredModel(spec.sizes, spec.num_obs, spec.kinds, false, rng);
+    model.layout = MakeComponentLayout(model, spec.sizes);
+    const ComponentLayout& layout = *model.layout;
+    const std::size_t num_modalities = spec.sizes.size();
+    for (int trial = 0; trial < 9; ++trial) {
+      JointSupport q = RandomJoint(NumJointStates(spec.sizes), trial % 3, rng);
+      if (trial % 2 == 1) std::shuffle(q.begin(), q.end(), rng);  // any order of the states
+      std::vector<Eigen::VectorXd> marginals;
+      for (int size : spec.sizes) marginals.push_back(Eigen::VectorXd::Zero(size));
+      for (const auto& [s, x] : q) {
+        const int* values = layout.values.data() + static_cast<std::size_t>(s) * num_modalities;
+        for (std::size_t m = 0; m < num_modalities; ++m) marginals[m][values[m]] += x;
+      }
+      const std::vector<Eigen::VectorXd> qo = LayoutPredictObservations(layout, q);
+      for (std::size_t m = 0; m < num_modalities; ++m) {
+        const Eigen::VectorXd expected = layout.likelihood[m] * marginals[m];
+        EXPECT_EQ((qo[m].array() != expected.array()).count(), 0) << "modality " << m;
+      }
+      ++checks;
+    }
+  }
+  EXPECT_EQ(checks, 45);
 }
 
 TEST(ComponentLayoutTest, ThresholdIsPymdps) {
