@@ -254,6 +254,56 @@ double OutcomeClassNegativeEntropy(const ComponentLayout& layout, const JointSup
                                                       &representatives);
 }
 
+// Adds every state's probability of `joint` to marginal[k_m(s)], in the order of `joint`, with
+// each value's sum in a register while consecutive states share it (the same additions in the
+// same order as one store per state).
+void SumMarginal(const ComponentLayout& layout, const JointSupport& joint, std::size_t m,
+                 Eigen::VectorXd& marginal) {
+  const std::size_t num_modalities = layout.sizes.size();
+  const int* values = layout.values.data() + m;
+  int current = -1;
+  double sum = 0.0;
+  for (const auto& [s, q] : joint) {
+    const int k = values[static_cast<std::size_t>(s) * num_modalities];
+    if (k != current) {
+      if (current >= 0) marginal[current] = sum;
+      current = k;
+      sum = marginal[k];
+    }
+    sum += q;
+  }
+  if (current >= 0) marginal[current] = sum;
+}
+
+// SumMarginal of all M modalities in one pass (M the number of modalities, known at compile
+// time so that the M running sums stay in registers and their additions overlap).
+template <std::size_t M>
+void SumMarginals(const ComponentLayout& layout, const JointSupport& joint,
+                  std::vector<Eigen::VectorXd>& marginals) {
+  double* marginal[M];
+  int current[M];
+  double sum[M];
+  for (std::size_t m = 0; m < M; ++m) {
+    marginal[m] = marginals[m].data();
+    current[m] = -1;
+    sum[m] = 0.0;
+  }
+  for (const auto& [s, q] : joint) {
+    const int* values = layout.values.data() + static_cast<std::size_t>(s) * M;
+    for (std::size_t m = 0; m < M; ++m) {
+      if (values[m] != current[m]) {
+        if (current[m] >= 0) marginal[m][current[m]] = sum[m];
+        current[m] = values[m];
+        sum[m] = marginal[m][current[m]];
+      }
+      sum[m] += q;
+    }
+  }
+  for (std::size_t m = 0; m < M; ++m) {
+    if (current[m] >= 0) marginal[m][current[m]] = sum[m];
+  }
+}
+
 }  // namespace
 
 void ValidateLayout(const GenerativeModel& model, const ComponentLayout& layout) {
@@ -320,23 +370,21 @@ std::vector<Eigen::VectorXd> LayoutPredictObservations(const ComponentLayout& la
   const std::size_t num_modalities = layout.sizes.size();
   std::vector<Eigen::VectorXd> marginals;
   for (int size : layout.sizes) marginals.push_back(Eigen::VectorXd::Zero(size));
-  for (std::size_t m = 0; m < num_modalities; ++m) {
-    // each value's sum in a register while consecutive states share it (the same additions in
-    // the same order as one store per state)
-    double* marginal = marginals[m].data();
-    const int* values = layout.values.data() + m;
-    int current = -1;
-    double sum = 0.0;
-    for (const auto& [s, q] : joint) {
-      const int k = values[static_cast<std::size_t>(s) * num_modalities];
-      if (k != current) {
-        if (current >= 0) marginal[current] = sum;
-        current = k;
-        sum = marginal[k];
-      }
-      sum += q;
-    }
-    if (current >= 0) marginal[current] = sum;
+  switch (num_modalities) {
+    case 1:
+      SumMarginals<1>(layout, joint, marginals);
+      break;
+    case 2:
+      SumMarginals<2>(layout, joint, marginals);
+      break;
+    case 3:
+      SumMarginals<3>(layout, joint, marginals);
+      break;
+    case 4:
+      SumMarginals<4>(layout, joint, marginals);
+      break;
+    default:
+      for (std::size_t m = 0; m < num_modalities; ++m) SumMarginal(layout, joint, m, marginals[m]);
   }
   std::vector<Eigen::VectorXd> qo;
   qo.reserve(num_modalities);

@@ -73,6 +73,42 @@ Eigen::VectorXd& FillClassTensor(const ComponentLayout& layout, const JointSuppo
   return tensor;
 }
 
+// Writes y = constant * sum(x) + diagonal .* x and y[c] = constant * sum(x) for one run x of
+// the last axis (c entries), the sum in class order.
+inline void ContractRun(const double* x, double sum, Eigen::Index c, double constant,
+                        const double* diagonal, double* y) {
+  for (Eigen::Index o = 0; o < c; ++o) y[o] = constant * sum + diagonal[o] * x[o];
+  y[c] = constant * sum;
+}
+
+// ContractClassAxis for the last axis (post = 1): runs of c entries, four runs' sums at a time
+// (each run's own additions in class order) so that their latencies overlap.
+void ContractLastClassAxis(const double* in, double* out, Eigen::Index pre, Eigen::Index c,
+                           double constant, const double* diagonal) {
+  Eigen::Index p = 0;
+  for (; p + 4 <= pre; p += 4) {
+    const double* x = in + p * c;
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    for (Eigen::Index k = 0; k < c; ++k) {
+      s0 += x[k];
+      s1 += x[c + k];
+      s2 += x[2 * c + k];
+      s3 += x[3 * c + k];
+    }
+    double* y = out + p * (c + 1);
+    ContractRun(x, s0, c, constant, diagonal, y);
+    ContractRun(x + c, s1, c, constant, diagonal, y + (c + 1));
+    ContractRun(x + 2 * c, s2, c, constant, diagonal, y + 2 * (c + 1));
+    ContractRun(x + 3 * c, s3, c, constant, diagonal, y + 3 * (c + 1));
+  }
+  for (; p < pre; ++p) {
+    const double* x = in + p * c;
+    double sum = 0.0;
+    for (Eigen::Index k = 0; k < c; ++k) sum += x[k];
+    ContractRun(x, sum, c, constant, diagonal, out + p * (c + 1));
+  }
+}
+
 // Contracts axis m of the class tensor `in` (shape `dims`) with a_m restricted to the named
 // values plus one row for the others into `out` (axis m one class longer): per position r of
 // the later axes, total = sum_k x[k] in class order, y[o] = constant * total + diagonal[o] *
@@ -90,28 +126,28 @@ void ContractClassAxis(const ComponentLayout& layout, const OutcomeClasses& clas
   const Eigen::VectorXd& diagonal = layout.remainder_diagonal[m];
   const std::vector<int>& values = classes.values[m];
   out.resize(pre * (c + 1) * post);
+  // the diagonal entries of the named values, in class order
+  thread_local std::vector<double> class_diagonal;
+  class_diagonal.resize(static_cast<std::size_t>(c));
+  for (Eigen::Index o = 0; o < c; ++o) {
+    class_diagonal[static_cast<std::size_t>(o)] = diagonal[values[static_cast<std::size_t>(o)]];
+  }
+  if (post == 1) {
+    ContractLastClassAxis(in.data(), out.data(), pre, c, constant, class_diagonal.data());
+    return;
+  }
   thread_local std::vector<double> totals;
   totals.resize(static_cast<std::size_t>(post));
   double* __restrict total = totals.data();
   for (Eigen::Index p = 0; p < pre; ++p) {
     const double* __restrict x = in.data() + p * c * post;
     double* __restrict y = out.data() + p * (c + 1) * post;
-    if (post == 1) {
-      // the last axis: the sum in a register
-      double sum = 0.0;
-      for (Eigen::Index k = 0; k < c; ++k) sum += x[k];
-      for (Eigen::Index o = 0; o < c; ++o) {
-        y[o] = constant * sum + diagonal[values[static_cast<std::size_t>(o)]] * x[o];
-      }
-      y[c] = constant * sum;
-      continue;
-    }
     for (Eigen::Index r = 0; r < post; ++r) total[r] = 0.0;
     for (Eigen::Index k = 0; k < c; ++k) {
       for (Eigen::Index r = 0; r < post; ++r) total[r] += x[k * post + r];
     }
     for (Eigen::Index o = 0; o < c; ++o) {
-      const double d = diagonal[values[static_cast<std::size_t>(o)]];
+      const double d = class_diagonal[static_cast<std::size_t>(o)];
       for (Eigen::Index r = 0; r < post; ++r) {
         y[o * post + r] = constant * total[r] + d * x[o * post + r];
       }

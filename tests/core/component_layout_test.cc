@@ -203,7 +203,11 @@ TEST(ComponentLayoutTest, PredictedObservationsAreBitwiseTheFormerLoops) {
   // order as the former one store per state and modality
   std::mt19937_64 rng(43);
   int checks = 0;
-  for (const Spec& spec : Specs()) {
+  std::vector<Spec> specs = Specs();
+  // five modalities: the loop that is not specialised by the number of modalities
+  specs.push_back(
+      {{2, 3, 2, 2, 3}, {2, 3, 2, 2, 3}, std::vector<Likelihood>(5, Likelihood::kDense)});
+  for (const Spec& spec : specs) {
     GenerativeModel model = StructuredModel(spec.sizes, spec.num_obs, spec.kinds, false, rng);
     model.layout = MakeComponentLayout(model, spec.sizes);
     const ComponentLayout& layout = *model.layout;
@@ -225,7 +229,7 @@ TEST(ComponentLayoutTest, PredictedObservationsAreBitwiseTheFormerLoops) {
       ++checks;
     }
   }
-  EXPECT_EQ(checks, 45);
+  EXPECT_EQ(checks, 54);
 }
 
 TEST(ComponentLayoutTest, ThresholdIsPymdps) {
