@@ -98,6 +98,8 @@ TEST_F(PaperLayoutPathsTest, InfoGainEqualsTheOtherPathsAlongAnEpisode) {
   core::Observation obs = FirstObservation();
   int fewer = 0;
   int checks = 0;
+  std::size_t first_logs = 0;  // the first decision's logarithms, with and without representatives
+  std::size_t first_all_logs = 0;
   for (int t = 0; t < 6; ++t) {
     const core::Decision decision = core::Decide(model_.model, options, beliefs, obs, rng);
     std::vector<Eigen::VectorXd> predicted = {decision.qs[0]};
@@ -130,6 +132,10 @@ TEST_F(PaperLayoutPathsTest, InfoGainEqualsTheOtherPathsAlongAnEpisode) {
       EXPECT_NEAR(gain, expected_log_likelihood - former, tolerance);
       if (logs * 2 < all_logs) ++fewer;
       if (t == 0) {
+        first_logs += logs;
+        first_all_logs += all_logs;
+      }
+      if (t == 0) {
         EXPECT_NEAR(gain, core::StatesInfoGain(general, joint), tolerance);
       }
       ++checks;
@@ -140,6 +146,9 @@ TEST_F(PaperLayoutPathsTest, InfoGainEqualsTheOtherPathsAlongAnEpisode) {
   EXPECT_EQ(checks, 6 * 21);
   // the wide beliefs of the first two decisions need less than half the logarithms
   EXPECT_GE(fewer, 2 * 21);
+  RecordProperty("first_decision_logarithms", std::to_string(first_logs));
+  RecordProperty("first_decision_logarithms_without_representatives",
+                 std::to_string(first_all_logs));
 }
 
 }  // namespace
