@@ -1,6 +1,7 @@
-// The component layout (core/component_layout.h): making and checking it, the observation
-// and utility shortcuts, and LayoutStatesInfoGain, which picks the cheapest of the three paths of
-// core/layout/info_gain_paths.h (per state, dense contraction, outcome classes) by a cost model.
+// The component layout (core/component_layout.h): making and checking it, the observation,
+// likelihood and utility shortcuts, and LayoutStatesInfoGain, which picks the cheapest of the
+// three paths of core/layout/info_gain_paths.h (per state, dense contraction, outcome classes)
+// by a cost model.
 #include "core/component_layout.h"
 
 #include <algorithm>
@@ -235,6 +236,74 @@ InfoGainPath ChooseInfoGainPath(const ComponentLayout& layout, const JointSuppor
   return direct <= contract ? InfoGainPath::kPerState : InfoGainPath::kContraction;
 }
 
+// Returns ClassOutcomeNegativeEntropy of `joint` (`classes` from CountOutcomeClasses), with
+// the classes' representatives when there are many classes: the same number, fewer logarithms.
+double OutcomeClassNegativeEntropy(const ComponentLayout& layout, const JointSupport& joint,
+                                   double threshold,
+                                   const layout_internal::OutcomeClasses& classes) {
+  double count = 1.0;
+  for (const std::vector<int>& values : classes.values) {
+    count *= static_cast<double>(values.size() + 1);
+  }
+  if (count < 64.0) {
+    return layout_internal::ClassOutcomeNegativeEntropy(layout, joint, threshold, classes);
+  }
+  thread_local layout_internal::ClassRepresentatives representatives;
+  layout_internal::FindClassRepresentatives(layout, joint, threshold, classes, representatives);
+  return layout_internal::ClassOutcomeNegativeEntropy(layout, joint, threshold, classes,
+                                                      &representatives);
+}
+
+// Adds every state's probability of `joint` to marginal[k_m(s)], in the order of `joint`, with
+// each value's sum in a register while consecutive states share it (the same additions in the
+// same order as one store per state).
+void SumMarginal(const ComponentLayout& layout, const JointSupport& joint, std::size_t m,
+                 Eigen::VectorXd& marginal) {
+  const std::size_t num_modalities = layout.sizes.size();
+  const int* values = layout.values.data() + m;
+  int current = -1;
+  double sum = 0.0;
+  for (const auto& [s, q] : joint) {
+    const int k = values[static_cast<std::size_t>(s) * num_modalities];
+    if (k != current) {
+      if (current >= 0) marginal[current] = sum;
+      current = k;
+      sum = marginal[k];
+    }
+    sum += q;
+  }
+  if (current >= 0) marginal[current] = sum;
+}
+
+// SumMarginal of all M modalities in one pass (M the number of modalities, known at compile
+// time so that the M running sums stay in registers and their additions overlap).
+template <std::size_t M>
+void SumMarginals(const ComponentLayout& layout, const JointSupport& joint,
+                  std::vector<Eigen::VectorXd>& marginals) {
+  double* marginal[M];
+  int current[M];
+  double sum[M];
+  for (std::size_t m = 0; m < M; ++m) {
+    marginal[m] = marginals[m].data();
+    current[m] = -1;
+    sum[m] = 0.0;
+  }
+  for (const auto& [s, q] : joint) {
+    const int* values = layout.values.data() + static_cast<std::size_t>(s) * M;
+    for (std::size_t m = 0; m < M; ++m) {
+      if (values[m] != current[m]) {
+        if (current[m] >= 0) marginal[m][current[m]] = sum[m];
+        current[m] = values[m];
+        sum[m] = marginal[m][current[m]];
+      }
+      sum[m] += q;
+    }
+  }
+  for (std::size_t m = 0; m < M; ++m) {
+    if (current[m] >= 0) marginal[m][current[m]] = sum[m];
+  }
+}
+
 }  // namespace
 
 void ValidateLayout(const GenerativeModel& model, const ComponentLayout& layout) {
@@ -301,9 +370,21 @@ std::vector<Eigen::VectorXd> LayoutPredictObservations(const ComponentLayout& la
   const std::size_t num_modalities = layout.sizes.size();
   std::vector<Eigen::VectorXd> marginals;
   for (int size : layout.sizes) marginals.push_back(Eigen::VectorXd::Zero(size));
-  for (const auto& [s, q] : joint) {
-    const int* values = layout.values.data() + static_cast<std::size_t>(s) * num_modalities;
-    for (std::size_t m = 0; m < num_modalities; ++m) marginals[m][values[m]] += q;
+  switch (num_modalities) {
+    case 1:
+      SumMarginals<1>(layout, joint, marginals);
+      break;
+    case 2:
+      SumMarginals<2>(layout, joint, marginals);
+      break;
+    case 3:
+      SumMarginals<3>(layout, joint, marginals);
+      break;
+    case 4:
+      SumMarginals<4>(layout, joint, marginals);
+      break;
+    default:
+      for (std::size_t m = 0; m < num_modalities; ++m) SumMarginal(layout, joint, m, marginals[m]);
   }
   std::vector<Eigen::VectorXd> qo;
   qo.reserve(num_modalities);
@@ -312,21 +393,40 @@ std::vector<Eigen::VectorXd> LayoutPredictObservations(const ComponentLayout& la
   return qo;
 }
 
-double LayoutStatesInfoGain(const ComponentLayout& layout, const JointSupport& joint) {
+Eigen::VectorXd LayoutJointLikelihood(const ComponentLayout& layout, const Observation& obs) {
+  const std::size_t num_modalities = layout.sizes.size();
+  const Eigen::Index num_states = layout.expected_log_likelihood.size();
+  Eigen::VectorXd likelihood = Eigen::VectorXd::Ones(num_states);
+  for (std::size_t m = 0; m < num_modalities; ++m) {
+    if (obs[m] == kMissingObservation) continue;
+    // the row of a_m for the observed outcome, one entry per value of component m
+    const Eigen::VectorXd row = layout.dense_likelihood[m].row(obs[m]).transpose();
+    const int* values = layout.values.data() + m;
+    for (Eigen::Index s = 0; s < num_states; ++s) {
+      likelihood[s] *= row[values[static_cast<std::size_t>(s) * num_modalities]];
+    }
+  }
+  return likelihood;
+}
+
+double LayoutStatesInfoGain(const ComponentLayout& layout, const JointSupport& all) {
   const double threshold = InfoGainThreshold();
   double expected_log_likelihood = 0.0;
-  std::size_t support = 0;
-  for (const auto& [s, q] : joint) {
+  // the states above the threshold, once: every path reads only these
+  thread_local JointSupport joint;
+  joint.clear();
+  for (const auto& [s, q] : all) {
     if (!(q > threshold)) continue;
     expected_log_likelihood += q * layout.expected_log_likelihood[s];
-    ++support;
+    joint.emplace_back(s, q);
   }
+  const std::size_t support = joint.size();
   if (support == 0) return 0.0;
   thread_local layout_internal::OutcomeClasses classes;
   switch (ChooseInfoGainPath(layout, joint, threshold, support, classes)) {
     case InfoGainPath::kOutcomeClasses:
       return expected_log_likelihood -
-             layout_internal::ClassOutcomeNegativeEntropy(layout, joint, threshold, classes);
+             OutcomeClassNegativeEntropy(layout, joint, threshold, classes);
     case InfoGainPath::kPerState:
       return expected_log_likelihood -
              layout_internal::PerStateOutcomeNegativeEntropy(layout, joint, threshold);

@@ -58,12 +58,37 @@ bool HasUniformOffDiagonal(const ComponentLayout& layout, std::size_t m);
 double CountOutcomeClasses(const ComponentLayout& layout, const JointSupport& joint,
                            double threshold, OutcomeClasses& classes);
 
+// Per modality m and outcome class c of an OutcomeClasses: of[m][c], an earlier class of axis m
+// whose value's slice of the belief (its states above the threshold with component m at that
+// value, as a function of the other components) looks equal to c's by an order-independent
+// hash, with the same count of states and the same diagonal entry of a_m; c itself when none
+// does, and for the class of the other values. Swapping two values with equal slices leaves the
+// belief and the predicted joint outcome unchanged, so their classes' probabilities are equal
+// bit for bit (the contraction computes them by the same operations on the same numbers).
+struct ClassRepresentatives {
+  std::vector<std::vector<int>> of;  // [m][class]: its representative class, <= class
+};
+
+// Fills `representatives` (its contents on entry do not matter) for `classes` from
+// CountOutcomeClasses of the same joint and threshold, every a_m HasUniformOffDiagonal: one
+// hash per state and modality. A hash collision makes a wrong representative, which
+// ClassOutcomeNegativeEntropy detects (the probabilities differ) at the cost of one logarithm.
+void FindClassRepresentatives(const ComponentLayout& layout, const JointSupport& joint,
+                              double threshold, const OutcomeClasses& classes,
+                              ClassRepresentatives& representatives);
+
 // The outcome-class path (core/layout/outcome_classes.cc), for `classes` from
 // CountOutcomeClasses of the same joint and threshold, every a_m HasUniformOffDiagonal: the
 // belief as a tensor over the support's values, contracted along each axis m with a_m
 // restricted to those values plus one row for all the other outcome values, each class's term
-// counted as many times as it has outcomes. Costs about 10 operations per class.
+// counted as many times as it has outcomes. Costs about 10 operations per class and a
+// logarithm per class, except that with `representatives` (FindClassRepresentatives) a class
+// whose representative class holds a bitwise equal probability takes its logarithm from there.
+// The result is the same bit for bit with or without them, whatever earlier classes they name
+// (of[m][c] in [0, c]); `logs` (when not null) gets the number of logarithms computed.
 double ClassOutcomeNegativeEntropy(const ComponentLayout& layout, const JointSupport& joint,
-                                   double threshold, const OutcomeClasses& classes);
+                                   double threshold, const OutcomeClasses& classes,
+                                   const ClassRepresentatives* representatives = nullptr,
+                                   std::size_t* logs = nullptr);
 
 }  // namespace ecaif::core::layout_internal

@@ -3,6 +3,7 @@
 // contraction, with beliefs straddling pymdp's exp(-16) support threshold) and whole policy
 // posteriors with both planners; and the layout's checks of A.
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -169,6 +170,66 @@ TEST(ComponentLayoutTest, FastPathEqualsGeneralPath) {
   }
   EXPECT_EQ(checks, 90);
   RecordProperty("largest_difference", Scientific(largest));
+}
+
+TEST(ComponentLayoutTest, JointLikelihoodIsBitwiseTheGeneralPaths) {
+  // the same entries of A multiplied in the same order, with and without missing modalities
+  std::mt19937_64 rng(41);
+  int checks = 0;
+  for (const Spec& spec : Specs()) {
+    for (const bool factors : {false, true}) {
+      GenerativeModel general = StructuredModel(spec.sizes, spec.num_obs, spec.kinds, factors, rng);
+      GenerativeModel fast = general;
+      fast.layout = MakeComponentLayout(fast, spec.sizes);
+      for (int trial = 0; trial < 6; ++trial) {
+        Observation obs;
+        for (int o : spec.num_obs) {
+          const int value = std::uniform_int_distribution<int>(-1, o - 1)(rng);
+          obs.push_back(value < 0 ? kMissingObservation : value);
+        }
+        const Eigen::VectorXd expected = JointLikelihood(general, obs);
+        const Eigen::VectorXd actual = JointLikelihood(fast, obs);
+        ASSERT_EQ(actual.size(), expected.size());
+        for (Eigen::Index s = 0; s < expected.size(); ++s) EXPECT_EQ(actual[s], expected[s]);
+        ++checks;
+      }
+    }
+  }
+  EXPECT_EQ(checks, 60);
+}
+
+TEST(ComponentLayoutTest, PredictedObservationsAreBitwiseTheFormerLoops) {
+  // the marginals summed in a register per run of equal values: the same additions in the same
+  // order as the former one store per state and modality
+  std::mt19937_64 rng(43);
+  int checks = 0;
+  std::vector<Spec> specs = Specs();
+  // five modalities: the loop that is not specialised by the number of modalities
+  specs.push_back(
+      {{2, 3, 2, 2, 3}, {2, 3, 2, 2, 3}, std::vector<Likelihood>(5, Likelihood::kDense)});
+  for (const Spec& spec : specs) {
+    GenerativeModel model = StructuredModel(spec.sizes, spec.num_obs, spec.kinds, false, rng);
+    model.layout = MakeComponentLayout(model, spec.sizes);
+    const ComponentLayout& layout = *model.layout;
+    const std::size_t num_modalities = spec.sizes.size();
+    for (int trial = 0; trial < 9; ++trial) {
+      JointSupport q = RandomJoint(NumJointStates(spec.sizes), trial % 3, rng);
+      if (trial % 2 == 1) std::shuffle(q.begin(), q.end(), rng);  // any order of the states
+      std::vector<Eigen::VectorXd> marginals;
+      for (int size : spec.sizes) marginals.push_back(Eigen::VectorXd::Zero(size));
+      for (const auto& [s, x] : q) {
+        const int* values = layout.values.data() + static_cast<std::size_t>(s) * num_modalities;
+        for (std::size_t m = 0; m < num_modalities; ++m) marginals[m][values[m]] += x;
+      }
+      const std::vector<Eigen::VectorXd> qo = LayoutPredictObservations(layout, q);
+      for (std::size_t m = 0; m < num_modalities; ++m) {
+        const Eigen::VectorXd expected = layout.likelihood[m] * marginals[m];
+        EXPECT_EQ((qo[m].array() != expected.array()).count(), 0) << "modality " << m;
+      }
+      ++checks;
+    }
+  }
+  EXPECT_EQ(checks, 54);
 }
 
 TEST(ComponentLayoutTest, ThresholdIsPymdps) {
