@@ -36,9 +36,12 @@ namespace ecaif::core {
 
 namespace {
 
+using planners::AddMarginals;
+using planners::AddSparseMarginals;
 using planners::DeterministicTarget;
 using planners::KeyLanes;
 using planners::PosteriorRun;
+using planners::SparseSupport;
 
 // A 128-bit memo key: two independent 64-bit hashes of a node's depth and belief.
 struct Key {
@@ -201,19 +204,9 @@ class FastSearch {
   std::size_t memo_hits() const { return memo_hits_; }
 
  private:
-  // Returns the nonzero states of `qs` in increasing order when the search is sparse and they
-  // are at most a quarter of its states; empty (dense) otherwise.
+  // Returns SparseSupport of `qs` when the search is sparse; empty (dense) otherwise.
   std::vector<int> Support(const Belief& qs) const {
-    std::vector<int> support;
-    if (!sparse_) return support;
-    const Eigen::VectorXd& q = qs[0];
-    const Eigen::Index most = q.size() / 4;
-    for (Eigen::Index s = 0; s < q.size(); ++s) {
-      if (q[s] == 0.0) continue;
-      if (static_cast<Eigen::Index>(support.size()) == most) return {};
-      support.push_back(static_cast<int>(s));
-    }
-    return support;
+    return sparse_ ? SparseSupport(qs[0]) : std::vector<int>{};
   }
 
   // Writes PredictStates(qs, action) into `next.qs` (its buffers reused), a deterministic
@@ -273,9 +266,9 @@ class FastSearch {
         kept_marginals_[m].setZero();
       }
       if (step.support.empty()) {
-        AddMarginals(*joint);
+        AddMarginals(*layout_, *joint, marginals_, kept_marginals_, digits_);
       } else {
-        AddSparseMarginals(*joint, step.support);
+        AddSparseMarginals(*layout_, *joint, step.support, marginals_, kept_marginals_);
       }
       for (std::size_t m = 0; m < num_modalities; ++m) {
         step.outcomes[m] = layout_->likelihood[m] * marginals_[m];
@@ -302,71 +295,6 @@ class FastSearch {
       }
     }
     step.utility = ExpectedUtility(step.outcomes, log_preferences_);
-  }
-
-  // Adds to marginals_ and kept_marginals_ the components' marginals of `joint` over every state
-  // and over the states above exp(-16), by runs along the last component: its marginals entry
-  // by entry, the others once per run.
-  void AddMarginals(const Eigen::VectorXd& joint) {
-    const double threshold = InfoGainThreshold();
-    const std::size_t last = layout_->sizes.size() - 1;
-    const Eigen::Index run = layout_->sizes[last];
-    const Eigen::Index runs = joint.size() / run;
-    double* full_last = marginals_[last].data();
-    double* kept_last = kept_marginals_[last].data();
-    std::vector<int>& digit = digits_;
-    digit.assign(last, 0);
-    for (Eigen::Index r = 0; r < runs; ++r) {
-      const double* x = joint.data() + r * run;
-      double full = 0.0;
-      double kept = 0.0;
-      for (Eigen::Index i = 0; i < run; ++i) {
-        const double v = x[i];
-        const double k = v > threshold ? v : 0.0;
-        full_last[i] += v;
-        kept_last[i] += k;
-        full += v;
-        kept += k;
-      }
-      for (std::size_t m = last; m-- > 0;) {
-        marginals_[m][digit[m]] += full;
-        kept_marginals_[m][digit[m]] += kept;
-      }
-      for (std::size_t m = last; m-- > 0;) {
-        if (++digit[m] < layout_->sizes[m]) break;
-        digit[m] = 0;
-      }
-    }
-  }
-
-  // AddMarginals over the nonzero states `support` of `joint` (increasing) alone: the same sums
-  // in the same order, bit for bit, since every other state would add 0.
-  void AddSparseMarginals(const Eigen::VectorXd& joint, const std::vector<int>& support) {
-    const double threshold = InfoGainThreshold();
-    const std::size_t last = layout_->sizes.size() - 1;
-    const int run = layout_->sizes[last];
-    double* full_last = marginals_[last].data();
-    double* kept_last = kept_marginals_[last].data();
-    const std::size_t num_modalities = layout_->sizes.size();
-    std::size_t i = 0;
-    while (i < support.size()) {
-      const int r = support[i] / run;
-      double full = 0.0;
-      double kept = 0.0;
-      for (; i < support.size() && support[i] / run == r; ++i) {
-        const double v = joint[support[i]];
-        const double k = v > threshold ? v : 0.0;
-        full_last[support[i] % run] += v;
-        kept_last[support[i] % run] += k;
-        full += v;
-        kept += k;
-      }
-      const int* values = &layout_->values[static_cast<std::size_t>(r) * run * num_modalities];
-      for (std::size_t m = last; m-- > 0;) {
-        marginals_[m][values[m]] += full;
-        kept_marginals_[m][values[m]] += kept;
-      }
-    }
   }
 
   // Returns sum over the joint outcomes k of `step` with probability p >= state_prune_threshold

@@ -75,4 +75,79 @@ std::vector<int> DeterministicTarget(const SparseMatrix& b) {
   return target;
 }
 
+std::vector<int> SparseSupport(const Eigen::VectorXd& q) {
+  std::vector<int> support;
+  const Eigen::Index most = q.size() / 4;
+  for (Eigen::Index s = 0; s < q.size(); ++s) {
+    if (q[s] == 0.0) continue;
+    if (static_cast<Eigen::Index>(support.size()) == most) return {};
+    support.push_back(static_cast<int>(s));
+  }
+  return support;
+}
+
+void AddMarginals(const ComponentLayout& layout, const Eigen::VectorXd& joint,
+                  std::vector<Eigen::VectorXd>& full, std::vector<Eigen::VectorXd>& kept,
+                  std::vector<int>& digits) {
+  const double threshold = InfoGainThreshold();
+  const std::size_t last = layout.sizes.size() - 1;
+  const Eigen::Index run = layout.sizes[last];
+  const Eigen::Index runs = joint.size() / run;
+  double* full_last = full[last].data();
+  double* kept_last = kept[last].data();
+  digits.assign(last, 0);
+  for (Eigen::Index r = 0; r < runs; ++r) {
+    const double* x = joint.data() + r * run;
+    double run_full = 0.0;
+    double run_kept = 0.0;
+    for (Eigen::Index i = 0; i < run; ++i) {
+      const double v = x[i];
+      const double k = v > threshold ? v : 0.0;
+      full_last[i] += v;
+      kept_last[i] += k;
+      run_full += v;
+      run_kept += k;
+    }
+    for (std::size_t m = last; m-- > 0;) {
+      full[m][digits[m]] += run_full;
+      kept[m][digits[m]] += run_kept;
+    }
+    for (std::size_t m = last; m-- > 0;) {
+      if (++digits[m] < layout.sizes[m]) break;
+      digits[m] = 0;
+    }
+  }
+}
+
+void AddSparseMarginals(const ComponentLayout& layout, const Eigen::VectorXd& joint,
+                        const std::vector<int>& support, std::vector<Eigen::VectorXd>& full,
+                        std::vector<Eigen::VectorXd>& kept) {
+  const double threshold = InfoGainThreshold();
+  const std::size_t num_modalities = layout.sizes.size();
+  const std::size_t last = num_modalities - 1;
+  const int run = layout.sizes[last];
+  double* full_last = full[last].data();
+  double* kept_last = kept[last].data();
+  std::size_t i = 0;
+  while (i < support.size()) {
+    const int r = support[i] / run;
+    double run_full = 0.0;
+    double run_kept = 0.0;
+    for (; i < support.size() && support[i] / run == r; ++i) {
+      const double v = joint[support[i]];
+      const double k = v > threshold ? v : 0.0;
+      full_last[support[i] % run] += v;
+      kept_last[support[i] % run] += k;
+      run_full += v;
+      run_kept += k;
+    }
+    // the run's first state holds the values of the components before the last
+    const int* values = &layout.values[static_cast<std::size_t>(r) * run * num_modalities];
+    for (std::size_t m = last; m-- > 0;) {
+      full[m][values[m]] += run_full;
+      kept[m][values[m]] += run_kept;
+    }
+  }
+}
+
 }  // namespace ecaif::core::planners

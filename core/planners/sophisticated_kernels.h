@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/component_layout.h"
 #include "core/generative_model.h"
 
 namespace ecaif::core::planners {
@@ -31,5 +32,23 @@ double PosteriorRun(const double* __restrict q, const double* __restrict row, do
 // Returns target[s], the state column s of `b` sends all its mass to, when every column of `b`
 // has one nonzero entry and it is 1; empty otherwise.
 std::vector<int> DeterministicTarget(const SparseMatrix& b);
+
+// Returns the nonzero states of `q` in increasing order when they are at most a quarter of its
+// states; empty (the belief is dense) otherwise.
+std::vector<int> SparseSupport(const Eigen::VectorXd& q);
+
+// Adds to full[m] and kept[m] (one vector of layout.sizes[m] entries per modality) the
+// components' marginals of the flat joint belief `joint` over every state and over the states
+// above exp(-16) (InfoGainThreshold), by runs along the last component: its marginals entry by
+// entry, the others once per run. `digits` is scratch space.
+void AddMarginals(const ComponentLayout& layout, const Eigen::VectorXd& joint,
+                  std::vector<Eigen::VectorXd>& full, std::vector<Eigen::VectorXd>& kept,
+                  std::vector<int>& digits);
+
+// AddMarginals over the nonzero states `support` of `joint` (in increasing order) alone: the same
+// sums in the same order, bit for bit, since every other state would add 0.
+void AddSparseMarginals(const ComponentLayout& layout, const Eigen::VectorXd& joint,
+                        const std::vector<int>& support, std::vector<Eigen::VectorXd>& full,
+                        std::vector<Eigen::VectorXd>& kept);
 
 }  // namespace ecaif::core::planners
