@@ -314,6 +314,18 @@ void BindInference(py::module_& m) {
       "qs'[f] = B[f][:, :, action[f]] qs[f]: the belief one step ahead.");
 }
 
+// Binds auto_prune_mass.
+void BindPlannerDefaults(py::module_& m) {
+  m.def(
+      "auto_prune_mass",
+      [](const std::string& planner) {
+        return core::AutoPruneMass(core::ParsePlannerKind(planner));
+      },
+      py::arg("planner"),
+      "The cut a planner takes when none is given (core::AutoPruneMass): 0.001 for 'si', 0 for "
+      "'tree', 'enumerate' and 'si_pymdp'.");
+}
+
 // Binds infer_policies, backwards_induction.
 void BindPlanning(py::module_& m) {
   m.def(
@@ -368,15 +380,6 @@ void BindPlanning(py::module_& m) {
       "use_param_info_gain adds the information gain of the model's pA and pB. prune_mass is "
       "core::PlannerOptions::prune_mass (0: exact): the classic planners' approximate mode, "
       "the cut of every node's belief in 'si', nothing in 'si_pymdp'.");
-
-  m.def(
-      "auto_prune_mass",
-      [](const std::string& planner) {
-        return core::AutoPruneMass(core::ParsePlannerKind(planner));
-      },
-      py::arg("planner"),
-      "The cut a planner takes when none is given (core::AutoPruneMass): 0.001 for 'si', 0 for "
-      "'tree', 'enumerate' and 'si_pymdp'.");
 
   m.def(
       "backwards_induction",
@@ -476,5 +479,6 @@ PYBIND11_MODULE(_ecaif, m) {
   BindModelLearning(model);
   BindInference(m);
   BindPlanning(m);
+  BindPlannerDefaults(m);
   BindTools(m);
 }
