@@ -88,23 +88,11 @@ std::vector<std::pair<int, double>> PruneToMass(std::vector<std::pair<int, doubl
   const auto larger = [](const auto& x, const auto& y) {
     return x.second != y.second ? x.second > y.second : x.first < y.first;
   };
-  // the kept entries are the shortest prefix, in `larger` order, whose running sum reaches
-  // `keep`: order only as long a prefix as that needs, growing it fourfold (the order is total,
-  // so every prefix is the full sort's)
+  // the kept entries: the shortest prefix, in `larger` order, reaching 1 - prune_mass of total
   std::vector<std::pair<int, double>> order = entries;
-  const double keep = (1.0 - prune_mass) * total;
-  double kept = 0.0;
-  std::size_t count = 0;
-  std::size_t ordered = 0;
-  std::size_t prefix = std::min<std::size_t>(16, order.size());
-  while (true) {
-    std::partial_sort(order.begin() + static_cast<std::ptrdiff_t>(ordered),
-                      order.begin() + static_cast<std::ptrdiff_t>(prefix), order.end(), larger);
-    while (count < prefix && kept < keep) kept += order[count++].second;
-    if (kept >= keep || prefix == order.size()) break;
-    ordered = prefix;
-    prefix = std::min(order.size(), prefix * 4);
-  }
+  const auto [count, kept] =
+      planners::ShortestPrefixReaching(order, (1.0 - prune_mass) * total, larger,
+                                       [](const std::pair<int, double>& e) { return e.second; });
   if (count == order.size()) return entries;
   order.resize(count);
   std::sort(order.begin(), order.end());

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/maths.h"
+#include "core/planners/common.h"
 #include "core/planners/sophisticated_common.h"
 #include "core/sophisticated.h"
 
@@ -115,22 +116,11 @@ Eigen::VectorXd CutTail(const Eigen::VectorXd& q, double mass) {
     total += q[s];
   }
   if (values.size() <= 1) return q;
-  // the largest values in decreasing order until their running sum reaches `keep`, sorting
-  // only as long a prefix as that needs (growing it fourfold)
-  const double keep = (1.0 - mass) * total;
-  double kept = 0.0;
-  std::size_t count = 0;
-  std::size_t ordered = 0;
-  std::size_t prefix = std::min<std::size_t>(16, values.size());
-  while (true) {
-    std::partial_sort(values.begin() + static_cast<std::ptrdiff_t>(ordered),
-                      values.begin() + static_cast<std::ptrdiff_t>(prefix), values.end(),
-                      std::greater<>());
-    while (count < prefix && kept < keep) kept += values[count++];
-    if (kept >= keep || prefix == values.size()) break;
-    ordered = prefix;
-    prefix = std::min(values.size(), prefix * 4);
-  }
+  // the largest values in decreasing order until their running sum reaches 1 - mass of the total
+  const std::size_t count =
+      ShortestPrefixReaching(values, (1.0 - mass) * total, std::greater<>(), [](double v) {
+        return v;
+      }).first;
   const double floor = values[count - 1] * (1.0 - kTieTolerance);
   Eigen::VectorXd cut = Eigen::VectorXd::Zero(q.size());
   double cut_total = 0.0;
