@@ -212,25 +212,35 @@ INSTANTIATE_TEST_SUITE_P(
 // The paper's noisy world model (3375 states, 20 actions) from every posterior of the fixture:
 // the fast search through the component layout equals the reference, at si_horizon 2, in both
 // modes.
+// Expects, from every other posterior of the world model's fixture at si_horizon 2, the fast
+// search with the layout (`with_layout`) and without it (`file.model`) to equal the reference
+// search, with the planner `kind` and the cut `prune_mass`.
+void ExpectFastEqualsReferenceOnTheWorldModel(const io::ModelFile& file,
+                                              const GenerativeModel& with_layout, PlannerKind kind,
+                                              double prune_mass) {
+  for (std::size_t k = 0; k < file.steps.size(); k += 2) {
+    SCOPED_TRACE(PlannerName(kind) + ", step " + std::to_string(k));
+    PlannerOptions options = file.options.planner;
+    options.kind = kind;
+    options.si.horizon = 2;
+    options.prune_mass = prune_mass;
+    const Belief& qs = *file.steps[k].qs;
+    const PolicyPosterior fast = InferPoliciesSophisticated(with_layout, qs, options);
+    const PolicyPosterior general = InferPoliciesSophisticated(file.model, qs, options);
+    options.si.reference = true;
+    const PolicyPosterior reference = InferPoliciesSophisticated(file.model, qs, options);
+    ExpectNear(fast.G, reference.G, "G");
+    ExpectNear(fast.q_pi, reference.q_pi, "q_pi");
+    ExpectNear(general.G, reference.G, "G without layout");
+  }
+}
+
 TEST(SophisticatedWorldTest, FastEqualsReferenceOnTheNoisyWorldModel) {
   io::ModelFile file = io::LoadModelFile("tests/testdata/pymdp/world_ecaif_P5_L1_noisyA.json");
   GenerativeModel with_layout = file.model;
   with_layout.layout = MakeComponentLayout(file.model, {15, 15, 15});
   for (PlannerKind kind : {PlannerKind::kSophisticatedPymdp, PlannerKind::kSophisticated}) {
-    for (std::size_t k = 0; k < file.steps.size(); k += 2) {
-      SCOPED_TRACE(PlannerName(kind) + ", step " + std::to_string(k));
-      PlannerOptions options = file.options.planner;
-      options.kind = kind;
-      options.si.horizon = 2;
-      const Belief& qs = *file.steps[k].qs;
-      const PolicyPosterior fast = InferPoliciesSophisticated(with_layout, qs, options);
-      const PolicyPosterior general = InferPoliciesSophisticated(file.model, qs, options);
-      options.si.reference = true;
-      const PolicyPosterior reference = InferPoliciesSophisticated(file.model, qs, options);
-      ExpectNear(fast.G, reference.G, "G");
-      ExpectNear(fast.q_pi, reference.q_pi, "q_pi");
-      ExpectNear(general.G, reference.G, "G without layout");
-    }
+    ExpectFastEqualsReferenceOnTheWorldModel(file, with_layout, kind, 0.0);
   }
 }
 
@@ -242,21 +252,7 @@ TEST(SophisticatedWorldTest, TheCutSearchEqualsItsReferenceAndScoresFewNodes) {
   io::ModelFile file = io::LoadModelFile("tests/testdata/pymdp/world_ecaif_P5_L1_noisyA.json");
   GenerativeModel with_layout = file.model;
   with_layout.layout = MakeComponentLayout(file.model, {15, 15, 15});
-  for (std::size_t k = 0; k < file.steps.size(); k += 2) {
-    SCOPED_TRACE("step " + std::to_string(k));
-    PlannerOptions options = file.options.planner;
-    options.kind = PlannerKind::kSophisticated;
-    options.si.horizon = 2;
-    options.prune_mass = 1e-3;
-    const Belief& qs = *file.steps[k].qs;
-    const PolicyPosterior fast = InferPoliciesSophisticated(with_layout, qs, options);
-    const PolicyPosterior general = InferPoliciesSophisticated(file.model, qs, options);
-    options.si.reference = true;
-    const PolicyPosterior reference = InferPoliciesSophisticated(file.model, qs, options);
-    ExpectNear(fast.G, reference.G, "G");
-    ExpectNear(fast.q_pi, reference.q_pi, "q_pi");
-    ExpectNear(general.G, reference.G, "G without layout");
-  }
+  ExpectFastEqualsReferenceOnTheWorldModel(file, with_layout, PlannerKind::kSophisticated, 1e-3);
   PlannerOptions options = file.options.planner;
   options.kind = PlannerKind::kSophisticated;
   options.si.horizon = 3;
