@@ -209,9 +209,6 @@ INSTANTIATE_TEST_SUITE_P(
       return PlannerName(std::get<0>(info.param)) + "_H" + std::to_string(std::get<1>(info.param));
     });
 
-// The paper's noisy world model (3375 states, 20 actions) from every posterior of the fixture:
-// the fast search through the component layout equals the reference, at si_horizon 2, in both
-// modes.
 // Expects, from every other posterior of the world model's fixture at si_horizon 2, the fast
 // search with the layout (`with_layout`) and without it (`file.model`) to equal the reference
 // search, with the planner `kind` and the cut `prune_mass`.
@@ -235,6 +232,9 @@ void ExpectFastEqualsReferenceOnTheWorldModel(const io::ModelFile& file,
   }
 }
 
+// The paper's noisy world model (3375 states, 20 actions) from every posterior of the fixture:
+// the fast search through the component layout equals the reference, at si_horizon 2, in both
+// modes.
 TEST(SophisticatedWorldTest, FastEqualsReferenceOnTheNoisyWorldModel) {
   io::ModelFile file = io::LoadModelFile("tests/testdata/pymdp/world_ecaif_P5_L1_noisyA.json");
   GenerativeModel with_layout = file.model;
